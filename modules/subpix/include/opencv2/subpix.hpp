@@ -1,0 +1,211 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#ifndef OPENCV_SUBPIX_HPP
+#define OPENCV_SUBPIX_HPP
+
+#include <opencv2/core.hpp>
+
+/**
+@defgroup subpix Sub-pixel chessboard corner localization by blurred-corner model fitting
+
+This module refines chessboard corners by fitting a physical model of the blurred corner to the
+image, as proposed by Yang et al. @cite Yang2018subpix, and goes past the paper with the exact
+closed form of the blurred corner, whose fit reaches the Cramér–Rao lower bound.
+
+A corner is the product of two ideal straight edges through \f$(x_0, y_0)\f$ with inclinations
+\f$\alpha\f$ and \f$\beta\f$ (paper Eq. 1–3),
+\f[
+\chi(\omega, u, v) = (u - x_0)\sin\omega - (v - y_0)\cos\omega, \qquad
+C_i(u, v) = \operatorname{sgn}\chi(\alpha, u, v)\,\operatorname{sgn}\chi(\beta, u, v),
+\f]
+blurred by an isotropic Gaussian point spread function of standard deviation \f$\sigma\f$ and
+mapped to gray levels by a gain \f$\lambda\f$ and an offset \f$\kappa\f$ (Eq. 4–5):
+\f[
+I(u, v) \approx \kappa + \lambda\, (G_\sigma \ast C_i)(u, v).
+\f]
+The seven parameters \f$(x_0, y_0, \alpha, \beta, \sigma, \lambda, \kappa)\f$ are fitted to the
+window around the initial corner by Gauss–Newton iterations with Levenberg–Marquardt damping
+(Eq. 7). Two models of the blurred corner \f$C_f = G_\sigma \ast C_i\f$ are available:
+
+- #CORNER_MODEL_EXACT (default): with \f$h = \chi(\alpha)/\sigma\f$, \f$k = \chi(\beta)/\sigma\f$ and
+  \f$\rho = \cos(\alpha - \beta)\f$, the blurred corner is exactly
+  \f[
+  C_f = 1 - 2\Phi(-h) - 2\Phi(-k) + 4\Phi_2(-h, -k; \rho),
+  \f]
+  where \f$\Phi\f$ is the standard normal CDF and \f$\Phi_2\f$ the bivariate normal CDF with
+  correlation \f$\rho\f$ (evaluated by the Drezner–Wesolowsky/Genz quadrature @cite Genz2004).
+- #CORNER_MODEL_TANH: the paper's approximation (Eq. 8–9), the product of two blurred edges plus
+  the remainder term \f$\Delta\f$, with \f$\operatorname{erf}(x)\f$ replaced by
+  \f$\tanh(\rho_t x)\f$.
+
+The sensor's pixel integration (a box of variance 1/12 px²) is folded into \f$\sigma\f$ by
+default, or integrated by Gauss–Legendre quadrature (CornerModelParams::pixelQuadrature).
+*/
+
+namespace cv
+{
+
+//! @addtogroup subpix
+//! @{
+
+//! Model of the blurred corner fitted by cornerSubPixModelEx().
+enum CornerModelType
+{
+    CORNER_MODEL_TANH  = 0, //!< the paper's approximation: erf replaced by tanh, plus the remainder term (Eq. 8–9)
+    CORNER_MODEL_EXACT = 1  //!< exact blurred corner (bivariate normal CDF); reaches the Cramér–Rao bound
+};
+
+/** @brief Per-corner status reported by cornerSubPixModelEx().
+
+Values below #CORNER_FAILED mean the corner was refined (its position was updated). Values from
+#CORNER_FAILED on mean the corner could not be refined: its input position is kept unchanged.
+*/
+enum CornerStatus
+{
+    CORNER_CONVERGED    = 0,  //!< converged: the last step moved the corner by less than criteria.epsilon
+    CORNER_MAX_ITER     = 1,  //!< refined, but criteria.maxCount iterations were reached before convergence
+    CORNER_CLIPPED      = 2,  //!< refined from a window clipped by the image border (fewer pixels)
+    CORNER_FAILED       = 16, //!< first failure code; corners with status >= CORNER_FAILED keep their input position
+    CORNER_DIVERGED     = 16, //!< the fit moved farther than the window allows (CornerModelParams::maxShift)
+    CORNER_LOW_CONTRAST = 17, //!< flat patch or gain below CornerModelParams::minContrast / minSNR
+    CORNER_DEGENERATE   = 18, //!< no two distinct edge directions (single edge, shear outside ~26°..154°)
+    CORNER_OUTSIDE      = 19  //!< corner not finite, outside the image, or too little of its window inside
+};
+
+/** @brief Columns of the per-corner result matrix written by cornerSubPixModelEx().
+
+The result is an N×#CORNER_RESULT_COLS matrix of type CV_64FC1, one row per corner. For a failed
+corner (status >= #CORNER_FAILED) every column except status and iterations is 0 and the RMSE is -1.
+Angles are in radians, canonicalised to \f$0 \le \alpha < \pi\f$, \f$\alpha < \beta < \alpha + \pi\f$
+and \f$\lambda > 0\f$ (the quadrant between the edges, counter-clockwise from \f$\alpha\f$ to
+\f$\beta\f$ in image coordinates, is the bright one).
+*/
+enum CornerResultColumn
+{
+    CORNER_COL_STATUS     = 0,  //!< #CornerStatus
+    CORNER_COL_RMSE       = 1,  //!< fit RMSE of paper Eq. 11: \f$\sqrt{\sum\varepsilon^2 / N}\f$ over the N pixels fitted (gray levels)
+    CORNER_COL_SIGMA      = 2,  //!< fitted blur \f$\sigma\f$ (px); includes the pixel box unless pixelQuadrature > 1
+    CORNER_COL_ALPHA      = 3,  //!< edge inclination \f$\alpha\f$ (rad)
+    CORNER_COL_BETA       = 4,  //!< edge inclination \f$\beta\f$ (rad)
+    CORNER_COL_GAIN       = 5,  //!< gain \f$\lambda\f$: half the bright-dark difference (gray levels)
+    CORNER_COL_OFFSET     = 6,  //!< offset \f$\kappa\f$: mean of bright and dark levels (gray levels)
+    CORNER_COL_ITERATIONS = 7,  //!< Gauss–Newton iterations (Jacobian evaluations) used
+    CORNER_COL_COV_XX     = 8,  //!< covariance of the corner position \f$\hat\sigma^2 (J^TJ)^{-1}\f$, xx (px²)
+    CORNER_COL_COV_XY     = 9,  //!< covariance, xy (px²)
+    CORNER_COL_COV_YY     = 10, //!< covariance, yy (px²)
+    CORNER_COL_SHIFT      = 11, //!< distance between the input and the refined corner (px)
+    CORNER_RESULT_COLS    = 12  //!< number of columns
+};
+
+/** @brief Options of cornerSubPixModelEx(). The defaults are those used by cornerSubPixModel().
+*/
+struct CV_EXPORTS_W_SIMPLE CornerModelParams
+{
+    CV_WRAP CornerModelParams()
+        : model(CORNER_MODEL_EXACT), initialSigma(1.0), tanhRho(1.203), pixelQuadrature(1),
+          lmDamping(1e-3), lmMaxRejects(12), maxShift(0.0), minContrast(0.0), minSNR(1.0),
+          useThreads(true)
+    {}
+    CV_PROP_RW int    model;           //!< #CornerModelType
+    CV_PROP_RW double initialSigma;    //!< starting blur \f$\sigma\f$ (px), paper: 1
+    CV_PROP_RW double tanhRho;         //!< \f$\rho_t\f$ of the tanh model, \f$\operatorname{erf}(x)\approx\tanh(\rho_t x)\f$; 1.203 minimises the largest error (0.019)
+    CV_PROP_RW int    pixelQuadrature; //!< 1: model sampled at pixel centres (pixel box folded into σ); n = 2..4: n×n Gauss–Legendre points over the pixel
+    CV_PROP_RW double lmDamping;       //!< initial Levenberg–Marquardt damping, relative to diag(JᵀJ)
+    CV_PROP_RW int    lmMaxRejects;    //!< rejected (cost-increasing) steps allowed in a row before the fit stops
+    CV_PROP_RW double maxShift;        //!< largest allowed distance from the input corner (px); <= 0: half the smaller side of winSize, at least 2
+    CV_PROP_RW double minContrast;     //!< smallest gain λ accepted (image units); <= 0: 1% of the range of integer depths, 0 for float images
+    CV_PROP_RW double minSNR;          //!< smallest ratio λ / σ̂ (gain over residual noise) accepted
+    CV_PROP_RW bool   useThreads;      //!< refine the corners in parallel (cv::parallel_for_); results do not depend on it
+};
+
+/** @brief Refines corner locations by fitting a blurred-corner model; a drop-in for cv::cornerSubPix.
+
+Same arguments and the same meaning as cv::cornerSubPix @cite Yang2018subpix. Each corner is refined
+independently from the pixels of the window centred at its rounded input position, with the
+default CornerModelParams (exact model). A corner that cannot be refined keeps its input position;
+use cornerSubPixModelEx() to get the reason and the fit quality.
+
+@param image Input single-channel or 3/4-channel (BGR/BGRA, converted to gray with the
+cv::COLOR_BGR2GRAY weights) image of depth CV_8U, CV_16U, CV_32F or CV_64F.
+@param corners Initial coordinates of the corners, refined in place: std::vector<Point2f> or an
+N×1 / 1×N matrix of type CV_32FC2 or CV_64FC2.
+@param winSize Half of the side length of the search window: the window is
+(winSize.width*2+1)×(winSize.height*2+1). Both sides must be at least 2.
+@param zeroZone Half of the size of a dead region in the middle of the window whose pixels are
+left out of the fit; (-1,-1) means there is no such region.
+@param criteria Iteration stop: at most criteria.maxCount Gauss–Newton iterations (100 when the
+COUNT flag is not set), stopping when the corner moves by less than criteria.epsilon in one step.
+ */
+CV_EXPORTS_W void cornerSubPixModel(InputArray image, InputOutputArray corners, Size winSize,
+                                    Size zeroZone, TermCriteria criteria);
+
+/** @brief Refines corner locations by blurred-corner model fitting and reports per-corner quality.
+
+As cornerSubPixModel(), with options and with one row of results per corner (see
+#CornerResultColumn): status, the fit RMSE of paper Eq. 11, the fitted \f$\sigma, \alpha, \beta,
+\lambda, \kappa\f$, the number of iterations and the 2×2 covariance of the corner position
+\f$\hat\sigma^2 (J^TJ)^{-1}\f$ with \f$\hat\sigma^2 = \sum\varepsilon^2/(N-7)\f$.
+
+@param image See cornerSubPixModel().
+@param corners See cornerSubPixModel(); corners with status >= #CORNER_FAILED are left unchanged.
+@param winSize See cornerSubPixModel().
+@param zeroZone See cornerSubPixModel().
+@param criteria See cornerSubPixModel().
+@param results Output N×#CORNER_RESULT_COLS matrix of type CV_64FC1.
+@param params Model and solver options.
+ */
+CV_EXPORTS_W void cornerSubPixModelEx(InputArray image, InputOutputArray corners, Size winSize,
+                                      Size zeroZone, TermCriteria criteria, OutputArray results,
+                                      const CornerModelParams& params = CornerModelParams());
+
+/** @brief Renders a chessboard seen by a pinhole camera with lens distortion: the exact synthetic
+images used by the module's tests, benchmarks and samples.
+
+The board lies in the plane Z = 0 of its frame: square (i, j) covers
+\f$[i s, (i+1) s] \times [j s, (j+1) s]\f$ with \f$s\f$ = squareSize, it is dark when i + j is
+even, and everything outside the board is bright. Its inner corners are the points
+\f$(i s, j s, 0)\f$, i = 1..boardSquares.width-1, j = 1..boardSquares.height-1. The image is
+sampled on a grid of supersample×supersample points per pixel (each point mapped to the board
+through the inverse of the lens distortion and the camera pose), blurred by a Gaussian point
+spread function of standard deviation psfSigma pixels, and integrated over each pixel's area.
+
+@param image Output CV_32FC1 image of size roi.size(): pixels roi of the full image, no noise.
+@param roi Pixels of the full image to render (x, y is the top-left pixel).
+@param cameraMatrix 3×3 camera matrix.
+@param distCoeffs Distortion coefficients (k1, k2, p1, p2[, k3]) as in cv::projectPoints, or empty.
+@param rvec Rotation (Rodrigues vector) from board to camera frame.
+@param tvec Translation from board to camera frame.
+@param boardSquares Number of squares along x and y.
+@param squareSize Side of a square, in the units of tvec.
+@param gMin Gray level of the dark squares.
+@param gMax Gray level of the bright squares and of the surroundings.
+@param psfSigma Standard deviation of the Gaussian PSF (px); 0 for none.
+@param supersample Samples per pixel along each axis (1..32).
+ */
+CV_EXPORTS_W void renderChessboard(OutputArray image, Rect roi, InputArray cameraMatrix,
+                                   InputArray distCoeffs, InputArray rvec, InputArray tvec,
+                                   Size boardSquares, double squareSize, double gMin, double gMax,
+                                   double psfSigma, int supersample = 8);
+
+/** @brief Inner corners of the board rendered by renderChessboard(), projected with the same camera
+model: the exact ground truth of the synthetic images.
+
+@param corners Output (boardSquares.width-1)*(boardSquares.height-1) corners, CV_64FC2, row by row
+(x fastest), in the order of cv::findChessboardCorners for a board of that pattern size.
+@param cameraMatrix See renderChessboard() (the skew element K(0,1) is honoured).
+@param distCoeffs See renderChessboard().
+@param rvec See renderChessboard().
+@param tvec See renderChessboard().
+@param boardSquares See renderChessboard().
+@param squareSize See renderChessboard().
+ */
+CV_EXPORTS_W void projectChessboardCorners(OutputArray corners, InputArray cameraMatrix, InputArray distCoeffs,
+                                           InputArray rvec, InputArray tvec, Size boardSquares, double squareSize);
+
+//! @}
+
+} // namespace cv
+
+#endif // OPENCV_SUBPIX_HPP

@@ -1,0 +1,113 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// Univariate and bivariate standard normal distribution functions.
+#ifndef OPENCV_SUBPIX_NORMAL_CDF_HPP
+#define OPENCV_SUBPIX_NORMAL_CDF_HPP
+
+#include <cmath>
+#include "opencv2/core.hpp"
+
+namespace cv { namespace subpix {
+
+static const double kInvSqrt2   = 0.70710678118654752440;
+static const double kInvSqrt2Pi = 0.39894228040143267794;
+static const double kPi         = 3.14159265358979323846;
+
+//! standard normal density
+inline double normPdf(double x) { return kInvSqrt2Pi * std::exp(-0.5 * x * x); }
+//! standard normal CDF
+inline double normCdf(double x) { return 0.5 * std::erfc(-x * kInvSqrt2); }
+
+/** Upper orthant probability L(h, k; rho) = P(X > h, Y > k) of the standard bivariate normal with
+correlation rho, for |rho| <= kMaxRho. Drezner–Wesolowsky as refined by Genz (2004):
+  L = Phi(-h) Phi(-k) + 1/(2 pi) * int_0^{asin rho} exp(-(h^2 + k^2 - 2hk sin t) / (2 cos^2 t)) dt,
+integrated by Gauss–Legendre quadrature with 6, 12 or 20 points (error < 1e-14 for |rho| < 0.925).
+The nodes depend on rho only, so they are set once per rho and reused for every pixel. */
+class BivariateNormal
+{
+public:
+    static const int kMaxNodes = 20;
+    static constexpr double kMaxRho = 0.925;
+
+    void setRho(double rho);
+    double rho() const { return rho_; }
+
+    //! L(h, k; rho), given Phi(-h) Phi(-k) already computed by the caller
+    inline double upper(double h, double k, double phPk) const
+    {
+        const double hk = h * k, hs = 0.5 * (h * h + k * k);
+        double s = 0;
+        for (int i = 0; i < n_; i++)
+            s += a_[i] * std::exp((sn_[i] * hk - hs) * inv_[i]);
+        return phPk + s;
+    }
+
+private:
+    double rho_ = 0;
+    int n_ = 0;
+    double a_[kMaxNodes], sn_[kMaxNodes], inv_[kMaxNodes];
+};
+
+//! n-point Gauss–Legendre nodes and weights on [-1, 1] (n <= 20), computed once and cached.
+struct GLTable
+{
+    double x[21][20], w[21][20];
+    GLTable()
+    {
+        // Newton iteration on the Legendre polynomial P_n, started at the Chebyshev estimate
+        for (int n = 1; n <= 20; n++)
+            for (int i = 0; i < n; i++)
+            {
+                double z = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 1;
+                for (int it = 0; it < 100; it++)
+                {
+                    double p0 = 1, p1 = 0;
+                    for (int j = 1; j <= n; j++)
+                    {
+                        double p2 = p1; p1 = p0;
+                        p0 = ((2.0 * j - 1) * z * p1 - (j - 1.0) * p2) / j;
+                    }
+                    dp = n * (z * p0 - p1) / (z * z - 1);
+                    double dz = p0 / dp;
+                    z -= dz;
+                    if (std::abs(dz) < 1e-16) break;
+                }
+                x[n][i] = z;
+                w[n][i] = 2 / ((1 - z * z) * dp * dp);
+            }
+    }
+};
+inline void gaussLegendre(int n, const double*& nodes, const double*& weights)
+{
+    CV_Assert(n >= 1 && n <= 20);
+    static const GLTable table;  // thread-safe initialisation (C++11 magic static)
+    nodes = table.x[n];
+    weights = table.w[n];
+}
+
+inline void BivariateNormal::setRho(double rho)
+{
+    CV_DbgAssert(std::abs(rho) <= kMaxRho);
+    rho_ = rho;
+    const double ar = std::abs(rho);
+    const int n = ar < 0.3 ? 6 : ar < 0.75 ? 12 : 20;
+    const double asr = 0.5 * std::asin(rho);
+    const double* x; const double* w;
+    gaussLegendre(n, x, w);
+    // substitute t = asr * (1 + x), x in [-1, 1]
+    n_ = asr == 0 ? 0 : n;
+    for (int i = 0; i < n_; i++)
+    {
+        const double sn = std::sin(asr * (1 + x[i]));
+        a_[i] = w[i] * asr / (2 * kPi);
+        sn_[i] = sn;
+        inv_[i] = 1 / (1 - sn * sn);
+    }
+}
+
+
+}} // namespace cv::subpix
+
+#endif

@@ -1,0 +1,163 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// renderChessboard: exact synthetic chessboard images (supersampled, blurred, pixel-integrated).
+#include "precomp.hpp"
+
+namespace cv {
+
+namespace {
+
+Matx33d rodriguesToMatrix(const Vec3d& r)
+{
+    const double th = norm(r);
+    if (th < 1e-15) return Matx33d::eye();
+    const Vec3d k = r * (1.0 / th);
+    const Matx33d K(0, -k[2], k[1], k[2], 0, -k[0], -k[1], k[0], 0);
+    return Matx33d::eye() + std::sin(th) * K + (1 - std::cos(th)) * (K * K);
+}
+
+Mat_<double> toDoubleVector(InputArray a, const char* what)
+{
+    Mat m = a.getMat();
+    if (m.empty()) return Mat_<double>();
+    if (!(m.total() == 0 || m.isContinuous()))
+        CV_Error(Error::StsBadArg, std::string(what) + ": must be a continuous array");
+    Mat_<double> d;
+    m.reshape(1, 1).convertTo(d, CV_64F);
+    return d;
+}
+
+//! Pinhole camera with Brown–Conrady distortion (k1, k2, p1, p2, k3) and a board pose.
+struct BoardCamera
+{
+    double fx = 1, fy = 1, cx = 0, cy = 0, skew = 0;
+    double k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0;
+    bool distorted = false;
+    Matx33d H, Hi;  // board plane (X, Y, 1) -> normalised image plane, and its inverse
+
+    BoardCamera(InputArray _K, InputArray _dist, InputArray _rvec, InputArray _tvec)
+    {
+        const Mat_<double> Kv = toDoubleVector(_K, "cameraMatrix must be 3x3");
+        CV_CheckEQ((int)Kv.total(), 9, "cameraMatrix must be 3x3");
+        const Mat_<double> dv = toDoubleVector(_dist, "distCoeffs");
+        CV_Check((int)dv.total(), dv.total() == 0 || dv.total() == 4 || dv.total() == 5,
+                 "distCoeffs must have 0, 4 or 5 elements (k1, k2, p1, p2[, k3])");
+        const Mat_<double> rv = toDoubleVector(_rvec, "rvec"), tv = toDoubleVector(_tvec, "tvec");
+        CV_CheckEQ((int)rv.total(), 3, "rvec must have 3 elements");
+        CV_CheckEQ((int)tv.total(), 3, "tvec must have 3 elements");
+        fx = Kv(0); skew = Kv(1); cx = Kv(2); fy = Kv(4); cy = Kv(5);
+        CV_Check(fx, fx > 0 && fy > 0, "focal lengths must be positive");
+        if (dv.total() >= 4) { k1 = dv(0); k2 = dv(1); p1 = dv(2); p2 = dv(3); }
+        if (dv.total() == 5) k3 = dv(4);
+        distorted = k1 != 0 || k2 != 0 || p1 != 0 || p2 != 0 || k3 != 0;
+        const Matx33d R = rodriguesToMatrix(Vec3d(rv(0), rv(1), rv(2)));
+        H = Matx33d(R(0, 0), R(0, 1), tv(0), R(1, 0), R(1, 1), tv(1), R(2, 0), R(2, 1), tv(2));
+        CV_Check(determinant(H), std::abs(determinant(H)) > 1e-12, "the board plane passes through the camera centre");
+        Hi = H.inv();
+    }
+
+    //! normalised undistorted point -> pixel
+    Point2d project(double xn, double yn) const
+    {
+        const double r2 = xn * xn + yn * yn;
+        const double rad = 1 + r2 * (k1 + r2 * (k2 + r2 * k3));
+        const double xd = xn * rad + 2 * p1 * xn * yn + p2 * (r2 + 2 * xn * xn);
+        const double yd = yn * rad + p1 * (r2 + 2 * yn * yn) + 2 * p2 * xn * yn;
+        return Point2d(fx * xd + skew * yd + cx, fy * yd + cy);
+    }
+
+    //! pixel -> normalised undistorted point (fixed-point inversion of the distortion)
+    Point2d unproject(double x, double y) const
+    {
+        const double yd = (y - cy) / fy, xd = (x - cx - skew * yd) / fx;
+        double xn = xd, yn = yd;
+        if (distorted)
+            for (int it = 0; it < 30; it++)
+            {
+                const double r2 = xn * xn + yn * yn;
+                const double rad = 1 + r2 * (k1 + r2 * (k2 + r2 * k3));
+                const double dx = 2 * p1 * xn * yn + p2 * (r2 + 2 * xn * xn);
+                const double dy = p1 * (r2 + 2 * yn * yn) + 2 * p2 * xn * yn;
+                xn = (xd - dx) / rad; yn = (yd - dy) / rad;
+            }
+        return Point2d(xn, yn);
+    }
+};
+
+} // namespace
+
+void projectChessboardCorners(OutputArray _corners, InputArray K, InputArray dist, InputArray rvec,
+                              InputArray tvec, Size boardSquares, double squareSize)
+{
+    CV_CheckGE(boardSquares.width, 2, "projectChessboardCorners: the board needs at least 2x2 squares");
+    CV_CheckGE(boardSquares.height, 2, "projectChessboardCorners: the board needs at least 2x2 squares");
+    const BoardCamera cam(K, dist, rvec, tvec);
+    Mat_<Vec2d> out((boardSquares.width - 1) * (boardSquares.height - 1), 1);
+    int n = 0;
+    for (int j = 1; j < boardSquares.height; j++)
+        for (int i = 1; i < boardSquares.width; i++)
+        {
+            const Vec3d c = cam.H * Vec3d(i * squareSize, j * squareSize, 1.0);
+            CV_Check(c[2], c[2] > 0, "projectChessboardCorners: a corner is behind the camera");
+            const Point2d p = cam.project(c[0] / c[2], c[1] / c[2]);
+            out(n++) = Vec2d(p.x, p.y);
+        }
+    out.copyTo(_corners);
+}
+
+void renderChessboard(OutputArray _image, Rect roi, InputArray _K, InputArray _dist, InputArray _rvec,
+                      InputArray _tvec, Size boardSquares, double squareSize, double gMin, double gMax,
+                      double psfSigma, int supersample)
+{
+    CV_INSTRUMENT_REGION();
+    CV_CheckGT(roi.width, 0, "renderChessboard: empty roi"); CV_CheckGT(roi.height, 0, "renderChessboard: empty roi");
+    CV_CheckGE(boardSquares.width, 2, "renderChessboard: the board needs at least 2x2 squares");
+    CV_CheckGE(boardSquares.height, 2, "renderChessboard: the board needs at least 2x2 squares");
+    CV_Check(squareSize, squareSize > 0 && std::isfinite(squareSize), "renderChessboard: squareSize must be positive");
+    CV_Check(psfSigma, psfSigma >= 0 && psfSigma < 100, "renderChessboard: psfSigma must be in [0, 100)");
+    CV_Check(supersample, supersample >= 1 && supersample <= 32, "renderChessboard: supersample must be 1..32");
+    CV_Check(gMin, std::isfinite(gMin) && std::isfinite(gMax), "renderChessboard: gray levels must be finite");
+    const BoardCamera cam(_K, _dist, _rvec, _tvec);
+    const double boardW = boardSquares.width * squareSize, boardH = boardSquares.height * squareSize;
+
+    // supersampled grid over the roi plus a margin for the PSF
+    const int S = supersample;
+    const int margin = psfSigma > 0 ? (int)std::ceil(4 * psfSigma) + 1 : 0;
+    const Rect ext(roi.x - margin, roi.y - margin, roi.width + 2 * margin, roi.height + 2 * margin);
+    Mat_<float> hi(ext.height * S, ext.width * S);
+    parallel_for_(Range(0, hi.rows), [&](const Range& rows) {
+        for (int r = rows.start; r < rows.end; r++)
+        {
+            float* out = hi[r];
+            const double y = ext.y - 0.5 + (r + 0.5) / S;  // pixel centres at integer coordinates
+            for (int c = 0; c < hi.cols; c++)
+            {
+                const double x = ext.x - 0.5 + (c + 0.5) / S;
+                const Point2d n = cam.unproject(x, y);
+                const Vec3d b = cam.Hi * Vec3d(n.x, n.y, 1.0);
+                double value = gMax;
+                if (b[2] > 0)
+                {
+                    const double X = b[0] / b[2], Y = b[1] / b[2];
+                    if (X >= 0 && X < boardW && Y >= 0 && Y < boardH)
+                    {
+                        const long i = (long)std::floor(X / squareSize), j = (long)std::floor(Y / squareSize);
+                        value = ((i + j) % 2 == 0) ? gMin : gMax;
+                    }
+                }
+                out[c] = (float)value;
+            }
+        }
+    });
+    // Gaussian PSF, then integration over each pixel's area
+    if (psfSigma > 0)
+        GaussianBlur(hi, hi, Size(), psfSigma * S, psfSigma * S, BORDER_REFLECT);
+    Mat lo;
+    if (S > 1) resize(hi, lo, ext.size(), 0, 0, INTER_AREA);
+    else lo = hi;
+    lo(Rect(margin, margin, roi.width, roi.height)).copyTo(_image);
+}
+
+} // namespace cv
