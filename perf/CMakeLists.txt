@@ -1,0 +1,21 @@
+# Repo-level benchmark study (regenerates doc/results). Builds as part of the standalone project,
+# or on its own against an OpenCV build that has the subpix module (in-tree mode):
+#   cmake -S perf -B build-bench -DOpenCV_DIR=<opencv build dir>
+if(NOT TARGET subpix)
+  cmake_minimum_required(VERSION 3.16)
+  project(subpix_bench CXX)
+  set(CMAKE_CXX_STANDARD 11)
+  if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+  endif()
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d subpix)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  set(SUBPIX_BENCH_LIBS ${OpenCV_LIBS})
+  set(SUBPIX_SRC_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../modules/subpix/src)
+else()
+  set(SUBPIX_BENCH_LIBS subpix)
+  set(SUBPIX_SRC_DIR ${SUBPIX_MODULE_DIR}/src)
+endif()
+add_executable(subpix_bench subpix_bench.cpp)
+target_include_directories(subpix_bench PRIVATE ${SUBPIX_SRC_DIR})
+target_link_libraries(subpix_bench PRIVATE ${SUBPIX_BENCH_LIBS} Eigen3::Eigen)
