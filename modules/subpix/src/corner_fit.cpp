@@ -51,7 +51,7 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
     stride = 2 * halfW + 3;
     // gray values of the window plus a one-pixel rim for the gradients; NaN outside the image
     buf.assign((size_t)stride * (2 * halfH + 3), std::numeric_limits<double>::quiet_NaN());
-    u.clear(); v.clear(); val.clear();
+    u.clear(); v.clear(); val.clear(); coarse.clear();
     int expected = 0;
     for (int j = -halfH - 1; j <= halfH + 1; j++)
     {
@@ -71,6 +71,7 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
             expected++;
             const double g = at(i, j);
             if (!std::isfinite(g)) continue;  // outside the image, or a NaN/Inf pixel
+            if ((i & 1) == 0 && (j & 1) == 0) coarse.push_back((int)val.size());
             u.push_back(i); v.push_back(j); val.push_back(g);
         }
     clipped = (int)val.size() < expected;
@@ -106,12 +107,12 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     for (int b = 0; b < NB; b++)
         smooth[b] = hist[(b + NB - 1) % NB] + 2 * hist[b] + hist[(b + 1) % NB];
     int b1 = (int)(std::max_element(smooth, smooth + NB) - smooth);
-    // second peak at least ~30 degrees away from the first
+    // second peak at least 20 degrees away from the first
     int b2 = -1;
     for (int b = 0; b < NB; b++)
     {
         int d = std::abs(b - b1); d = std::min(d, NB - d);
-        if (d < 6) continue;
+        if (d < 4) continue;
         if (b2 < 0 || smooth[b] > smooth[b2]) b2 = b;
     }
     if (!(smooth[b1] > 0) || b2 < 0 || smooth[b2] < 0.15 * smooth[b1])
@@ -168,18 +169,127 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
 
 namespace {
 
-void accumulate(const CornerFrame& f, const PixelQuadrature& quad, const WindowData& w, Normal& ne)
+//! normal equations of the model at f over the pixels idx of the window (all pixels if idx is empty)
+void accumulate(const CornerFrame& f, const PixelQuadrature& quad, const WindowData& w,
+                const std::vector<int>& idx, Normal& ne)
 {
-    ne.A.setZero(); ne.g.setZero(); ne.cost = 0;
-    Eigen::Matrix<double, NPARAMS, 1> J;
-    for (size_t n = 0; n < w.val.size(); n++)
+    // upper triangle of J^T J, row by row, and J^T r
+    double A[NPARAMS * (NPARAMS + 1) / 2] = {0}, g[NPARAMS] = {0}, cost = 0;
+    // pixels far from both edges have J = (0, 0, 0, 0, 0, C, 1), C = +-1: summed apart
+    double n0 = 0, c0 = 0, r0 = 0, cr0 = 0;
+    const bool single = quad.weights.size() == 1;
+    const double lambda = f.p[P_GAIN], kappa = f.p[P_OFFSET];
+    const int N = idx.empty() ? (int)w.val.size() : (int)idx.size();
+    double J[NPARAMS];
+    for (int m = 0; m < N; m++)
     {
-        const double r = modelAt(f, quad, w.u[n], w.v[n], J.data()) - w.val[n];
-        ne.A.selfadjointView<Eigen::Upper>().rankUpdate(J);
-        ne.g += J * r;
-        ne.cost += r * r;
+        const int n = idx.empty() ? m : idx[m];
+        double r;
+        if (single)
+        {
+            int tier;
+            const double C = f.eval(w.u[n], w.v[n], J, &tier);
+            r = kappa + lambda * C - w.val[n];
+            cost += r * r;
+            if (tier == 0)
+            {
+                n0 += 1; c0 += C; r0 += r; cr0 += C * r;
+                continue;
+            }
+            for (int i = 0; i < NGEOM; i++) J[i] *= lambda;
+            J[P_GAIN] = C; J[P_OFFSET] = 1;
+        }
+        else
+        {
+            r = modelAt(f, quad, w.u[n], w.v[n], J) - w.val[n];
+            cost += r * r;
+        }
+        for (int i = 0, q = 0; i < NPARAMS; i++)
+        {
+            const double Ji = J[i];
+            g[i] += Ji * r;
+            for (int j = i; j < NPARAMS; j++) A[q++] += Ji * J[j];
+        }
     }
-    ne.A = ne.A.selfadjointView<Eigen::Upper>();
+    for (int i = 0, q = 0; i < NPARAMS; i++)
+        for (int j = i; j < NPARAMS; j++, q++)
+            ne.A(i, j) = ne.A(j, i) = A[q];
+    ne.A(P_GAIN, P_GAIN) += n0; ne.A(P_GAIN, P_OFFSET) += c0; ne.A(P_OFFSET, P_GAIN) += c0;
+    ne.A(P_OFFSET, P_OFFSET) += n0;
+    for (int i = 0; i < NPARAMS; i++) ne.g[i] = g[i];
+    ne.g[P_GAIN] += cr0; ne.g[P_OFFSET] += r0;
+    ne.cost = cost;
+}
+
+struct Stage
+{
+    int status = CORNER_MAX_ITER;
+    int iterations = 0;
+};
+
+/** Levenberg–Marquardt on the pixels idx, from p (updated in place) for at most maxIters steps,
+stopping when the corner moves by less than eps. ne receives the normal equations at the final p. */
+Stage lmStage(const WindowData& w, const std::vector<int>& idx, const FitSettings& s, const PixelQuadrature& quad,
+              Point2d offset, int maxIters, double eps, double* p, Normal& ne)
+{
+    Stage st;
+    CornerFrame f;
+    if (!f.set(s.params.model, p, s.params.tanhRho)) { st.status = CORNER_DEGENERATE; return st; }
+    accumulate(f, quad, w, idx, ne);
+    st.iterations = 1;
+    const double maxSigma = std::max(w.halfW, w.halfH);
+    double mu = s.params.lmDamping;
+    int rejects = 0;
+    Normal trial;
+    for (int it = 0; it < maxIters; it++)
+    {
+        // damped Gauss–Newton step: (A + mu diag(A)) delta = -g
+        Mat7 M = ne.A;
+        for (int i = 0; i < NPARAMS; i++) M(i, i) += mu * std::max(ne.A(i, i), 1e-12);
+        const Vec7 delta = M.ldlt().solve(-ne.g);
+        double pn[NPARAMS];
+        for (int i = 0; i < NPARAMS; i++) pn[i] = p[i] + delta[i];
+        const double step2 = delta[P_X] * delta[P_X] + delta[P_Y] * delta[P_Y];
+        if (mu <= s.params.lmDamping && step2 <= eps * eps && f.set(s.params.model, pn, s.params.tanhRho))
+        {
+            // converged: an undamped-enough step below eps is taken without evaluating the
+            // model again (as cv::cornerSubPix does); ne stays that of the previous point
+            for (int i = 0; i < NPARAMS; i++) p[i] = pn[i];
+            st.status = CORNER_CONVERGED;
+            return st;
+        }
+        const double dx = pn[P_X] - offset.x, dy = pn[P_Y] - offset.y;
+        const bool inBound = dx * dx + dy * dy <= s.maxShift * s.maxShift;
+        bool accepted = false;
+        if (delta.allFinite() && inBound && pn[P_SIGMA] > 0.1 && pn[P_SIGMA] < maxSigma &&
+            f.set(s.params.model, pn, s.params.tanhRho))
+        {
+            accumulate(f, quad, w, idx, trial);
+            st.iterations++;
+            accepted = std::isfinite(trial.cost) && trial.cost <= ne.cost;
+        }
+        if (!accepted)
+        {
+            mu *= 10;
+            if (++rejects > s.params.lmMaxRejects)
+            {
+                // no step lowers the cost: at a minimum, unless the steps kept leaving the window
+                st.status = inBound ? CORNER_CONVERGED : CORNER_DIVERGED;
+                return st;
+            }
+            continue;
+        }
+        rejects = 0;
+        mu = std::max(mu * 0.1, 1e-10);
+        for (int i = 0; i < NPARAMS; i++) p[i] = pn[i];
+        ne = trial;
+        if (step2 <= eps * eps)
+        {
+            st.status = CORNER_CONVERGED;
+            return st;
+        }
+    }
+    return st;
 }
 
 //! Reduces alpha to [0, pi) and beta to [alpha, alpha + pi); each half-turn of one edge flips
@@ -207,62 +317,31 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
     }
     PixelQuadrature quad;
     quad.set(s.params.pixelQuadrature);
+    Normal ne;
+    int status;
+    // coarse stage on a quarter of the pixels (every other row and column) while the corner
+    // still moves by more than 0.05 px, then the fine stage on all pixels
+    static const std::vector<int> all;
+    Stage coarse;
+    if ((int)w.coarse.size() >= 50 && s.maxIters > 1)
+    {
+        coarse = lmStage(w, w.coarse, s, quad, offset, s.maxIters - 1, std::max(s.eps, 0.05), p, ne);
+        if (coarse.status == CORNER_DIVERGED || coarse.status == CORNER_DEGENERATE)
+        {
+            out.status = coarse.status; out.iterations = coarse.iterations;
+            return;
+        }
+    }
+    const int fineIters = std::max(1, s.maxIters - std::max(0, coarse.iterations - 1));
+    const Stage fine = lmStage(w, all, s, quad, offset, fineIters, s.eps, p, ne);
+    status = fine.status;
+    out.iterations = coarse.iterations + fine.iterations;
     CornerFrame f;
-    if (!f.set(s.params.model, p, s.params.tanhRho))
+    if (status == CORNER_DEGENERATE || !f.set(s.params.model, p, s.params.tanhRho))
     {
         out.status = CORNER_DEGENERATE;
         return;
     }
-    Normal ne, trial;
-    accumulate(f, quad, w, ne);
-    out.iterations = 1;
-    const double maxSigma = std::max(w.halfW, w.halfH);
-    double mu = s.params.lmDamping;
-    int rejects = 0;
-    int status = CORNER_MAX_ITER;
-    bool leftBound = false;
-    for (int it = 0; it < s.maxIters; it++)
-    {
-        // damped Gauss–Newton step: (A + mu diag(A)) delta = -g
-        Mat7 M = ne.A;
-        for (int i = 0; i < NPARAMS; i++) M(i, i) += mu * std::max(ne.A(i, i), 1e-12);
-        const Vec7 delta = M.ldlt().solve(-ne.g);
-        double pn[NPARAMS];
-        for (int i = 0; i < NPARAMS; i++) pn[i] = p[i] + delta[i];
-        const double dx = pn[P_X] - offset.x, dy = pn[P_Y] - offset.y;
-        const bool inBound = dx * dx + dy * dy <= s.maxShift * s.maxShift;
-        bool accepted = false;
-        if (delta.allFinite() && inBound && pn[P_SIGMA] > 0.1 && pn[P_SIGMA] < maxSigma &&
-            f.set(s.params.model, pn, s.params.tanhRho))
-        {
-            accumulate(f, quad, w, trial);
-            out.iterations++;
-            accepted = std::isfinite(trial.cost) && trial.cost <= ne.cost;
-        }
-        leftBound = !inBound;
-        if (!accepted)
-        {
-            mu *= 10;
-            if (++rejects > s.params.lmMaxRejects)
-            {
-                // no step lowers the cost: at a minimum, unless the steps kept leaving the window
-                status = leftBound ? CORNER_DIVERGED : CORNER_CONVERGED;
-                break;
-            }
-            continue;
-        }
-        rejects = 0;
-        mu = std::max(mu * 0.1, 1e-10);
-        const double step2 = delta[P_X] * delta[P_X] + delta[P_Y] * delta[P_Y];
-        for (int i = 0; i < NPARAMS; i++) p[i] = pn[i];
-        ne = trial;
-        if (step2 <= s.eps * s.eps)
-        {
-            status = CORNER_CONVERGED;
-            break;
-        }
-    }
-    f.set(s.params.model, p, s.params.tanhRho);
 
     const int N = (int)w.val.size();
     const double sigma2 = ne.cost / std::max(1, N - NPARAMS);

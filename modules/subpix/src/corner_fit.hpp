@@ -17,6 +17,7 @@ struct WindowData
     int halfW = 0, halfH = 0, stride = 0;
     std::vector<double> buf;          // (2w+3)x(2h+3) gray values incl. a 1-pixel rim, NaN outside
     std::vector<double> u, v, val;    // the pixels the fit uses
+    std::vector<int> coarse;          // indices of the pixels with even u and v
     bool clipped = false;             // some pixels were outside the image or not finite
 
     //! false when too few pixels are usable (less than half of the window or 25 pixels)

@@ -22,8 +22,9 @@ Model: I(u, v) = kappa + lambda * C_f(u, v), C_f = G_sigma * (sgn chi(alpha) sgn
 chi(w) = (u - x0) sin w - (v - y0) cos w. */
 struct CornerFrame
 {
-    //! beyond kTail standard deviations from an edge, Phi(-kTail) < 3e-7: the edge is a step there
-    static constexpr double kTail = 5.0;
+    //! beyond kTail standard deviations from an edge, Phi(-kTail) = 3.2e-5: the edge is a step
+    //! there (an error of 6e-5 of the contrast, far below any noise level that 8 bits can hold)
+    static constexpr double kTail = 4.0;
 
     int model = CORNER_MODEL_EXACT;
     double p[NPARAMS] = {0};
@@ -78,13 +79,16 @@ struct CornerFrame
     }
 
     /** C_f at the point (u, v) of the window and its derivatives dC[0..4] with respect to
-    (x0, y0, alpha, beta, sigma). */
-    inline double eval(double u, double v, double* dC) const
+    (x0, y0, alpha, beta, sigma). tier (optional): 0 when the point is far from both edges (C = +-1,
+    dC = 0), 1 near one edge, 2 near the apex. */
+    inline double eval(double u, double v, double* dC, int* tier = 0) const
     {
-        return model == CORNER_MODEL_EXACT ? evalExact(u, v, dC) : evalTanh(u, v, dC);
+        if (model == CORNER_MODEL_EXACT) return evalExact(u, v, dC, tier);
+        if (tier) *tier = 1;
+        return evalTanh(u, v, dC);
     }
 
-    inline double evalExact(double u, double v, double* dC) const
+    inline double evalExact(double u, double v, double* dC, int* tier = 0) const
     {
         const double du = u - p[P_X], dv = v - p[P_Y];
         const double h = (du * sa - dv * ca) * invSigma;  // signed distances to the edges, in sigmas
@@ -93,34 +97,40 @@ struct CornerFrame
         double C, Ch, Ck, Cr;
         if (!nearH && !nearK)
         {
-            // far from both edges: the ideal step corner
+            // far from both edges: the ideal step corner, no information on the geometry
+            if (tier) *tier = 0;
             C = (h > 0) == (k > 0) ? 1.0 : -1.0;
-            Ch = Ck = Cr = 0;
+            for (int i = 0; i < NGEOM; i++) dC[i] = 0;
+            return C;
         }
-        else if (!nearK)
+        if (tier) *tier = nearH && nearK ? 2 : 1;
+        if (!nearK)
         {
             // near edge alpha only: one blurred step, sign set by the side of edge beta
             const double sk = k > 0 ? 1.0 : -1.0;
-            C = sk * (1 - 2 * normCdf(-h));
-            Ch = sk * 2 * normPdf(h); Ck = 0; Cr = 0;
+            double ph;
+            C = sk * (2 * normCdfPdf(h, ph) - 1);
+            Ch = sk * 2 * ph; Ck = 0; Cr = 0;
         }
         else if (!nearH)
         {
             const double sh = h > 0 ? 1.0 : -1.0;
-            C = sh * (1 - 2 * normCdf(-k));
-            Ck = sh * 2 * normPdf(k); Ch = 0; Cr = 0;
+            double pk;
+            C = sh * (2 * normCdfPdf(k, pk) - 1);
+            Ck = sh * 2 * pk; Ch = 0; Cr = 0;
         }
         else
         {
             // near the apex: C_f = 1 - 2 Phi(-h) - 2 Phi(-k) + 4 Phi_2(-h, -k; rho)
-            const double ph = normCdf(-h), pk = normCdf(-k);
-            const double L = bvn.upper(h, k, ph * pk);
-            C = 1 - 2 * ph - 2 * pk + 4 * L;
-            // dL/dh = -phi(h) Phi((rho h - k)/s), dL/drho = phi_2(h, k; rho)
-            Ch = 2 * normPdf(h) * (1 - 2 * normCdf((rho * h - k) * invSrho));
-            Ck = 2 * normPdf(k) * (1 - 2 * normCdf((rho * k - h) * invSrho));
-            Cr = 4 * kInvSqrt2Pi * kInvSqrt2Pi * invSrho *
-                 std::exp(-0.5 * (h * h - 2 * rho * h * k + k * k) * invSrho * invSrho);
+            double fh, fk, fzh, fzk;
+            const double Ph = 1 - normCdfPdf(h, fh), Pk = 1 - normCdfPdf(k, fk);  // Phi(-h), Phi(-k)
+            const double L = bvn.upper(h, k, Ph * Pk);
+            C = 1 - 2 * Ph - 2 * Pk + 4 * L;
+            // dL/dh = -phi(h) Phi((rho h - k)/s), dL/drho = phi_2(h, k; rho) = phi(h) phi((k - rho h)/s)/s
+            const double zh = (rho * h - k) * invSrho, zk = (rho * k - h) * invSrho;
+            Ch = 2 * fh * (1 - 2 * normCdfPdf(zh, fzh));
+            Ck = 2 * fk * (1 - 2 * normCdfPdf(zk, fzk));
+            Cr = 4 * fh * fzh * invSrho;
         }
         // chain rule: h = chi(alpha)/sigma, k = chi(beta)/sigma, rho = cos(alpha - beta)
         dC[P_X] = -(Ch * sa + Ck * sb) * invSigma;

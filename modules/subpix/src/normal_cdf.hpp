@@ -17,13 +17,28 @@ static const double kPi         = 3.14159265358979323846;
 
 //! standard normal density
 inline double normPdf(double x) { return kInvSqrt2Pi * std::exp(-0.5 * x * x); }
-//! standard normal CDF
+//! standard normal CDF (libm, full precision)
 inline double normCdf(double x) { return 0.5 * std::erfc(-x * kInvSqrt2); }
+
+/** Standard normal CDF and density with one exponential: Abramowitz & Stegun 7.1.26 for erf
+(absolute error below 1.5e-7, i.e. 3e-7 of the corner's contrast), sharing exp(-x^2/2) with the
+density. Used in the fit's inner loop; the tests hold it against normCdf. */
+inline double normCdfPdf(double x, double& pdf)
+{
+    const double e = std::exp(-0.5 * x * x);
+    pdf = kInvSqrt2Pi * e;
+    const double t = 1 / (1 + 0.3275911 * kInvSqrt2 * std::abs(x));
+    const double tail = 0.5 * e * t * (0.254829592 + t * (-0.284496736 + t * (1.421413741 +
+                        t * (-1.453152027 + t * 1.061405429))));  // Phi(-|x|)
+    return x >= 0 ? 1 - tail : tail;
+}
 
 /** Upper orthant probability L(h, k; rho) = P(X > h, Y > k) of the standard bivariate normal with
 correlation rho, for |rho| <= kMaxRho. Drezner–Wesolowsky as refined by Genz (2004):
   L = Phi(-h) Phi(-k) + 1/(2 pi) * int_0^{asin rho} exp(-(h^2 + k^2 - 2hk sin t) / (2 cos^2 t)) dt,
-integrated by Gauss–Legendre quadrature with 6, 12 or 20 points (error < 1e-14 for |rho| < 0.925).
+integrated by Gauss–Legendre quadrature. Genz uses 6/12/20 points (|rho| < 0.3 / 0.75 / 0.925,
+error < 1e-14); a corner model needs far less, so 3/5/8 points are used (error < 3e-8 for
+|h|, |k| <= 4, measured against the 20-point rule and a 1-D integral, see the tests).
 The nodes depend on rho only, so they are set once per rho and reused for every pixel. */
 class BivariateNormal
 {
@@ -92,7 +107,7 @@ inline void BivariateNormal::setRho(double rho)
     CV_DbgAssert(std::abs(rho) <= kMaxRho);
     rho_ = rho;
     const double ar = std::abs(rho);
-    const int n = ar < 0.3 ? 6 : ar < 0.75 ? 12 : 20;
+    const int n = ar < 0.3 ? 3 : ar < 0.75 ? 5 : 8;
     const double asr = 0.5 * std::asin(rho);
     const double* x; const double* w;
     gaussLegendre(n, x, w);

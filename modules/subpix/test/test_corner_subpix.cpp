@@ -6,17 +6,182 @@
 namespace opencv_test { namespace {
 using namespace subpix_test;
 
+static const TermCriteria kCrit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+
+static int statusOf(const Mat& res, int i = 0) { return (int)res.at<double>(i, CORNER_COL_STATUS); }
+
 TEST(Subpix_CornerSubPixModel, recovers_noise_free_corner)
 {
+    for (int model : {CORNER_MODEL_EXACT, CORNER_MODEL_TANH})
+    {
+        CornerScene sc;
+        const Point2d truth = sc.truth();
+        std::vector<Point2f> c(1, Point2f((float)truth.x + 0.8f, (float)truth.y - 0.6f));
+        Mat res;
+        CornerModelParams prm; prm.model = model;
+        cornerSubPixModelEx(sc.render(), c, Size(10, 10), Size(-1, -1), kCrit, res, prm);
+        EXPECT_EQ(CORNER_CONVERGED, statusOf(res));
+        EXPECT_LT(dist(Point2d(c[0]), truth), 0.01) << "model " << model;
+        EXPECT_NEAR(85, res.at<double>(0, CORNER_COL_GAIN), 1.0);
+        EXPECT_NEAR(125, res.at<double>(0, CORNER_COL_OFFSET), 1.0);
+        // fitted sigma includes the pixel box: sqrt(1 + 1/12)
+        EXPECT_NEAR(std::sqrt(1 + 1.0 / 12), res.at<double>(0, CORNER_COL_SIGMA), 0.03);
+        EXPECT_NEAR(0.3, res.at<double>(0, CORNER_COL_ALPHA), 0.01);
+        EXPECT_NEAR(0.3 + CV_PI / 2, res.at<double>(0, CORNER_COL_BETA), 0.01);
+    }
+}
+
+// from up to 2 px off, for image shears 30..150 degrees and any rotation
+TEST(Subpix_CornerSubPixModel, converges_for_shear_30_to_150_from_2px)
+{
+    RNG rng(2024);
+    int lowShear = 0, highShear = 0, cases = 0;
+    for (double skewShear = 20; skewShear <= 160; skewShear += 10)
+        for (int k = 0; k < 8; k++)
+        {
+            CornerScene sc;
+            sc.shearDeg = skewShear; sc.rotation = rng.uniform(0.0, CV_PI); sc.noise = 2; sc.psf = rng.uniform(0.5, 2.5);
+            sc.squarePx = 60; sc.size = Size(90, 90); sc.corner = Point2d(45.2, 44.7);
+            const double shear = sc.actualShearDeg();
+            if (shear < 30 || shear > 150) continue;
+            cases++; lowShear += shear < 40; highShear += shear > 140;
+            const Point2d truth = sc.truth();
+            const double ang = rng.uniform(0.0, 2 * CV_PI);
+            std::vector<Point2f> c(1, Point2f((float)(truth.x + 2 * std::cos(ang)), (float)(truth.y + 2 * std::sin(ang))));
+            Mat res;
+            cornerSubPixModelEx(sc.render(k + 1), c, Size(15, 15), Size(-1, -1), kCrit, res);
+            EXPECT_LT(statusOf(res), CORNER_FAILED) << "shear " << shear;
+            EXPECT_LT(dist(Point2d(c[0]), truth), 0.1) << "shear " << shear << " psf " << sc.psf;
+        }
+    EXPECT_GE(cases, 60);
+    EXPECT_GE(lowShear, 3);   // the extremes were exercised
+    EXPECT_GE(highShear, 3);
+}
+
+// fixed seeded set: the model fit is several times more accurate than cv::cornerSubPix
+TEST(Subpix_CornerSubPixModel, beats_cornerSubPix_on_seeded_renders)
+{
+    RNG rng(7);
+    double e2Model = 0, e2Csp = 0;
+    const int n = 40;
+    for (int k = 0; k < n; k++)
+    {
+        CornerScene sc;
+        sc.rotation = rng.uniform(0.0, CV_PI); sc.shearDeg = rng.uniform(60.0, 120.0);
+        sc.psf = 1.5; sc.noise = 5; sc.squarePx = 60; sc.size = Size(90, 90); sc.corner = Point2d(45.4, 44.1);
+        const Point2d truth = sc.truth();
+        const Mat img = sc.render(100 + k);
+        std::vector<Point2f> c0(1, Point2f((float)truth.x + rng.uniform(-1.f, 1.f), (float)truth.y + rng.uniform(-1.f, 1.f)));
+        std::vector<Point2f> cm = c0, cs = c0;
+        cornerSubPixModel(img, cm, Size(15, 15), Size(-1, -1), kCrit);
+        cornerSubPix(img, cs, Size(15, 15), Size(-1, -1), kCrit);
+        e2Model += std::pow(dist(Point2d(cm[0]), truth), 2);
+        e2Csp += std::pow(dist(Point2d(cs[0]), truth), 2);
+    }
+    const double rmsModel = std::sqrt(e2Model / n), rmsCsp = std::sqrt(e2Csp / n);
+    EXPECT_LT(rmsModel, 0.5 * rmsCsp) << "model " << rmsModel << " cornerSubPix " << rmsCsp;
+    EXPECT_LT(rmsModel, 0.03);
+}
+
+// the covariance reported is that of the actual scatter (within the sampling error of 60 trials)
+TEST(Subpix_CornerSubPixModel, covariance_predicts_scatter)
+{
     CornerScene sc;
-    Mat img = sc.render();
+    sc.psf = 1.2; sc.noise = 6; sc.squarePx = 60; sc.size = Size(90, 90); sc.corner = Point2d(45.4, 44.1);
     const Point2d truth = sc.truth();
-    std::vector<Point2f> c(1, Point2f((float)truth.x + 0.8f, (float)truth.y - 0.6f));
+    double e2 = 0, var = 0;
+    const int n = 60;
+    for (int k = 0; k < n; k++)
+    {
+        std::vector<Point2f> c(1, Point2f((float)truth.x + 0.3f, (float)truth.y - 0.4f));
+        Mat res;
+        cornerSubPixModelEx(sc.render(500 + k), c, Size(15, 15), Size(-1, -1), kCrit, res);
+        e2 += std::pow(dist(Point2d(c[0]), truth), 2);
+        var += res.at<double>(0, CORNER_COL_COV_XX) + res.at<double>(0, CORNER_COL_COV_YY);
+    }
+    const double ratio = std::sqrt(e2 / var);
+    EXPECT_GT(ratio, 0.75); EXPECT_LT(ratio, 1.3);
+}
+
+TEST(Subpix_CornerSubPixModel, image_types_and_channels)
+{
+    CornerScene sc; sc.noise = 1;
+    const Point2d truth = sc.truth();
+    const Mat base = sc.render();  // 8U
+    for (int depth : {CV_8U, CV_16U, CV_32F, CV_64F})
+        for (int cn : {1, 3, 4})
+        {
+            Mat img;
+            const double scale = depth == CV_16U ? 257.0 : depth == CV_8U ? 1.0 : 1.0 / 255;
+            base.convertTo(img, depth, scale);
+            if (cn > 1) { std::vector<Mat> ch(cn, img); merge(ch, img); }
+            std::vector<Point2f> c(1, Point2f((float)truth.x + 0.5f, (float)truth.y + 0.5f));
+            Mat res;
+            cornerSubPixModelEx(img, c, Size(10, 10), Size(-1, -1), kCrit, res);
+            EXPECT_EQ(CORNER_CONVERGED, statusOf(res)) << depth << " " << cn;
+            EXPECT_LT(dist(Point2d(c[0]), truth), 0.02) << depth << " " << cn;
+        }
+}
+
+TEST(Subpix_CornerSubPixModel, corner_containers)
+{
+    CornerScene sc;
+    const Mat img = sc.render();
+    const Point2d truth = sc.truth();
+    const Point2f p0((float)truth.x + 0.6f, (float)truth.y - 0.4f);
+    std::vector<Point2f> v(2, p0);
+    cornerSubPixModel(img, v, Size(10, 10), Size(-1, -1), kCrit);
+    Mat m32(2, 1, CV_32FC2, Scalar(p0.x, p0.y)), m32t(1, 2, CV_32FC2, Scalar(p0.x, p0.y));
+    Mat m64(2, 1, CV_64FC2, Scalar(p0.x, p0.y));
+    cornerSubPixModel(img, m32, Size(10, 10), Size(-1, -1), kCrit);
+    cornerSubPixModel(img, m32t, Size(10, 10), Size(-1, -1), kCrit);
+    cornerSubPixModel(img, m64, Size(10, 10), Size(-1, -1), kCrit);
+    for (int i = 0; i < 2; i++)
+    {
+        EXPECT_LT(dist(Point2d(v[i]), truth), 0.01);
+        EXPECT_EQ(v[i], m32.at<Point2f>(i));
+        EXPECT_EQ(v[i], m32t.at<Point2f>(i));
+        EXPECT_NEAR(v[i].x, m64.at<Point2d>(i).x, 1e-4);
+        EXPECT_NEAR(v[i].y, m64.at<Point2d>(i).y, 1e-4);
+    }
+}
+
+// zeroZone leaves the centre out; the fit still works from the rest of the window
+TEST(Subpix_CornerSubPixModel, zero_zone)
+{
+    CornerScene sc; sc.noise = 1;
+    const Point2d truth = sc.truth();
+    std::vector<Point2f> c(1, Point2f((float)truth.x + 0.4f, (float)truth.y + 0.3f));
     Mat res;
-    cornerSubPixModelEx(img, c, Size(10, 10), Size(-1, -1), TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 50, 1e-4), res);
-    std::cout << res << std::endl << c[0] << " truth " << truth << std::endl;
-    EXPECT_EQ(CORNER_CONVERGED, (int)res.at<double>(0, CORNER_COL_STATUS));
-    EXPECT_LT(dist(Point2d(c[0]), truth), 0.01);
+    cornerSubPixModelEx(sc.render(), c, Size(12, 12), Size(2, 2), kCrit, res);
+    EXPECT_EQ(CORNER_CONVERGED, statusOf(res));
+    EXPECT_LT(dist(Point2d(c[0]), truth), 0.03);
+}
+
+// results are bit-identical whatever the number of threads, and with useThreads off
+TEST(Subpix_CornerSubPixModel, deterministic_across_threads)
+{
+    CornerScene sc; sc.noise = 4; sc.size = Size(200, 200); sc.squarePx = 30; sc.corner = Point2d(100.2, 99.6);
+    const Mat img = sc.render();
+    Mat truth;
+    projectChessboardCorners(truth, sc.camera(), noArray(), sc.rvec(), sc.tvec(), Size(4, 4), 1.0);
+    std::vector<Point2f> c0;
+    RNG rng(3);
+    for (int i = 0; i < (int)truth.total(); i++)
+        c0.push_back(Point2f((float)truth.at<Vec2d>(i)[0] + rng.uniform(-1.f, 1.f), (float)truth.at<Vec2d>(i)[1] + rng.uniform(-1.f, 1.f)));
+    const int prev = getNumThreads();
+    std::vector<Point2f> ref; Mat refRes;
+    for (int threads : {1, 2, 8, -1})
+    {
+        setNumThreads(threads < 0 ? prev : threads);
+        std::vector<Point2f> c = c0; Mat res;
+        CornerModelParams prm; prm.useThreads = threads != -1;
+        cornerSubPixModelEx(img, c, Size(8, 8), Size(-1, -1), kCrit, res, prm);
+        if (ref.empty()) { ref = c; refRes = res; continue; }
+        for (size_t i = 0; i < c.size(); i++) EXPECT_EQ(ref[i], c[i]) << threads;
+        EXPECT_EQ(0, cv::norm(refRes, res, NORM_INF)) << threads;
+    }
+    setNumThreads(prev);
 }
 
 }} // namespace

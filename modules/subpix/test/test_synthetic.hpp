@@ -27,6 +27,17 @@ struct CornerScene
         const double x = 2 * c - 2 * s, y = 2 * s + 2 * c;
         return (Mat_<double>(3, 3) << f, skew, corner.x - (f * x + skew * y), 0, f, corner.y - f * y, 0, 0, 1);
     }
+    //! angle between the two edges in the image (degrees, 0..180): the camera skew and the
+    //! rotation about the optical axis combine, so shearDeg is exact only for rotation = 0
+    double actualShearDeg() const
+    {
+        const double f = squarePx, skew = f / std::tan(shearDeg * CV_PI / 180.0);
+        const double c = std::cos(rotation), s = std::sin(rotation);
+        const double a1 = std::atan2(f * s, f * c + skew * s), a2 = std::atan2(f * c, -f * s + skew * c);
+        double d = std::abs(a2 - a1) * 180 / CV_PI;
+        if (d > 180) d = 360 - d;
+        return d;
+    }
     Mat rvec() const { return (Mat_<double>(3, 1) << 0, 0, rotation); }
     Mat tvec() const { return (Mat_<double>(3, 1) << 0, 0, 1); }
 

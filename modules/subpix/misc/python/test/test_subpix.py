@@ -1,0 +1,50 @@
+#!/usr/bin/env python
+# Python bindings of the subpix module (run by OpenCV's modules/python/test/test.py in-tree).
+import numpy as np
+import cv2 as cv
+
+from tests_common import NewOpenCVTests
+
+
+def scene(shift=(0.8, -0.6), noise=0.0, seed=1):
+    f = 40.0
+    K = np.array([[f, 0, 31.3 - f * 2], [0, f, 32.6 - f * 2], [0, 0, 1]])
+    img = cv.renderChessboard((0, 0, 64, 64), K, None, np.zeros(3), np.array([0, 0, 1.0]),
+                              (4, 4), 1.0, 40, 210, 1.0, 8)
+    rng = np.random.default_rng(seed)
+    img = np.clip(np.round(img + rng.normal(0, noise, img.shape)), 0, 255).astype(np.uint8)
+    truth = np.array([31.3, 32.6])
+    init = np.array([[truth + np.array(shift)]], np.float32)
+    return img, truth, init
+
+
+class subpix_test(NewOpenCVTests):
+
+    def test_drop_in_signature(self):
+        img, truth, init = scene()
+        crit = (cv.TERM_CRITERIA_EPS + cv.TERM_CRITERIA_COUNT, 50, 1e-4)
+        out = cv.cornerSubPixModel(img, init.copy(), (10, 10), (-1, -1), crit)
+        self.assertEqual(out.shape, init.shape)
+        self.assertLess(np.linalg.norm(out.reshape(2) - truth), 0.01)
+
+    def test_extended_results(self):
+        img, truth, init = scene(noise=3.0)
+        prm = cv.CornerModelParams()
+        self.assertEqual(prm.model, cv.CORNER_MODEL_EXACT)
+        prm.model = cv.CORNER_MODEL_TANH
+        crit = (cv.TERM_CRITERIA_EPS + cv.TERM_CRITERIA_COUNT, 50, 1e-4)
+        corners, res = cv.cornerSubPixModelEx(img, init.copy(), (10, 10), (-1, -1), crit, params=prm)
+        self.assertEqual(res.shape, (1, cv.CORNER_RESULT_COLS))
+        self.assertLess(res[0, cv.CORNER_COL_STATUS], cv.CORNER_FAILED)
+        self.assertGreater(res[0, cv.CORNER_COL_GAIN], 60)
+        self.assertLess(np.linalg.norm(corners.reshape(2) - truth), 0.1)
+
+    def test_bad_input_raises(self):
+        img, truth, init = scene()
+        crit = (cv.TERM_CRITERIA_COUNT, 10, 0)
+        with self.assertRaises(cv.error):
+            cv.cornerSubPixModel(img, init.copy(), (1, 1), (-1, -1), crit)
+
+
+if __name__ == '__main__':
+    NewOpenCVTests.bootstrap()

@@ -1,0 +1,160 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+#include "test_precomp.hpp"
+#include "corner_fit.hpp"
+
+namespace opencv_test { namespace {
+using namespace cv::subpix;
+
+// reference upper orthant: L = int_h^inf phi(x) Phi((rho x - k)/s) dx (Simpson, libm erfc)
+static double bvnReference(double h, double k, double r)
+{
+    const double s = std::sqrt(1 - r * r);
+    const int N = 20000;
+    const double a = h, b = h + 12, dx = (b - a) / N;
+    double sum = 0;
+    for (int i = 0; i <= N; i++)
+    {
+        const double x = a + i * dx, w = (i == 0 || i == N) ? 1 : (i % 2 ? 4 : 2);
+        sum += w * normPdf(x) * normCdf((r * x - k) / s);
+    }
+    return sum * dx / 3;
+}
+
+TEST(Subpix_Model, bivariate_normal_matches_integral)
+{
+    BivariateNormal b;
+    for (double r : {-0.92, -0.6, -0.2, 0.0, 0.25, 0.5, 0.8, 0.92})
+    {
+        b.setRho(r);
+        for (double h = -4; h <= 4; h += 1.0)
+            for (double k = -4; k <= 4; k += 1.0)
+                EXPECT_NEAR(bvnReference(h, k, r), b.upper(h, k, normCdf(-h) * normCdf(-k)), 3e-8)
+                    << "h=" << h << " k=" << k << " rho=" << r;
+    }
+}
+
+TEST(Subpix_Model, fast_normal_cdf_accuracy)
+{
+    for (double x = -8; x <= 8; x += 0.01)
+    {
+        double pdf;
+        EXPECT_NEAR(normCdf(x), normCdfPdf(x, pdf), 1e-7) << x;
+        EXPECT_NEAR(normPdf(x), pdf, 1e-15);
+    }
+}
+
+// exact model against a direct numerical Gaussian convolution of the ideal corner
+TEST(Subpix_Model, exact_model_equals_blurred_ideal_corner)
+{
+    const double params[NPARAMS] = {0.3, -0.2, 0.4, 1.5, 1.3, 1, 0};
+    CornerFrame f;
+    ASSERT_TRUE(f.set(CORNER_MODEL_EXACT, params, 1.203));
+    const double sa = std::sin(0.4), ca = std::cos(0.4), sb = std::sin(1.5), cb = std::cos(1.5);
+    for (double u = -3; u <= 3; u += 1.5)
+        for (double v = -3; v <= 3; v += 1.5)
+        {
+            // integrate sgn*sgn against the Gaussian on a fine grid (+-6 sigma)
+            double sum = 0, wsum = 0;
+            const double sg = 1.3, step = sg / 60;
+            for (double y = -6 * sg; y <= 6 * sg; y += step)
+                for (double x = -6 * sg; x <= 6 * sg; x += step)
+                {
+                    const double w = std::exp(-0.5 * (x * x + y * y) / (sg * sg));
+                    const double du = u + x - 0.3, dv = v + y + 0.2;
+                    const double a = du * sa - dv * ca, b = du * sb - dv * cb;
+                    sum += w * (((a > 0) == (b > 0)) ? 1 : -1);
+                    wsum += w;
+                }
+            double dC[NGEOM];
+            EXPECT_NEAR(sum / wsum, f.eval(u, v, dC), 2e-3) << u << "," << v;
+        }
+}
+
+// orthogonal edges: the exact model factorises into the product of two erf (the tanh model's Eq. 8
+// with erf and no remainder: Delta vanishes at theta1 = pi/4)
+TEST(Subpix_Model, orthogonal_corner_factorises)
+{
+    const double params[NPARAMS] = {0.1, 0.2, 0.3, 0.3 + CV_PI / 2, 0.9, 1, 0};
+    CornerFrame f;
+    ASSERT_TRUE(f.set(CORNER_MODEL_EXACT, params, 1.203));
+    for (double u = -4; u <= 4; u += 0.7)
+        for (double v = -4; v <= 4; v += 0.7)
+        {
+            const double du = u - 0.1, dv = v - 0.2;
+            const double h = (du * std::sin(0.3) - dv * std::cos(0.3)) / 0.9;
+            const double k = (du * std::sin(0.3 + CV_PI / 2) - dv * std::cos(0.3 + CV_PI / 2)) / 0.9;
+            double dC[NGEOM];
+            const double expect = (std::abs(h) < 4 || std::abs(k) < 4) ? std::erf(h / std::sqrt(2.0)) * std::erf(k / std::sqrt(2.0))
+                                                                        : ((h > 0) == (k > 0) ? 1.0 : -1.0);
+            // within the documented tail error 2 Phi(-4) = 6.3e-5 (and 3e-7 of the fast erf)
+            EXPECT_NEAR(expect, f.eval(u, v, dC), 6.5e-5);
+        }
+}
+
+// analytic Jacobian = central finite differences, both models, with and without pixel quadrature
+TEST(Subpix_Model, jacobian_matches_finite_differences)
+{
+    RNG rng(12345);
+    for (int model : {CORNER_MODEL_EXACT, CORNER_MODEL_TANH})
+        for (int quadN : {1, 3})
+            for (int trial = 0; trial < 30; trial++)
+            {
+                const double alpha = rng.uniform(0.0, CV_PI);
+                const double shear = rng.uniform(CV_PI / 6, 5 * CV_PI / 6);
+                double p[NPARAMS] = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), alpha, alpha + shear,
+                                     rng.uniform(0.6, 2.5), rng.uniform(20.0, 100.0), rng.uniform(50.0, 150.0)};
+                PixelQuadrature q; q.set(quadN);
+                CornerFrame f;
+                ASSERT_TRUE(f.set(model, p, 1.203));
+                const double u = rng.uniform(-4.0, 4.0), v = rng.uniform(-4.0, 4.0);
+                double J[NPARAMS];
+                modelAt(f, q, u, v, J);
+                for (int i = 0; i < NPARAMS; i++)
+                {
+                    const double hstep = 1e-5;
+                    double pp[NPARAMS], pm[NPARAMS], Jd[NPARAMS];
+                    std::copy(p, p + NPARAMS, pp); std::copy(p, p + NPARAMS, pm);
+                    pp[i] += hstep; pm[i] -= hstep;
+                    CornerFrame fp, fm;
+                    ASSERT_TRUE(fp.set(model, pp, 1.203)); ASSERT_TRUE(fm.set(model, pm, 1.203));
+                    // the exact model switches to a pure step beyond 4 sigma: skip points at that seam
+                    const double fd = (modelAt(fp, q, u, v, Jd) - modelAt(fm, q, u, v, Jd)) / (2 * hstep);
+                    if (std::abs(fd - J[i]) > 1e-3 * p[P_GAIN] && model == CORNER_MODEL_EXACT && std::abs(fd) > 1e3)
+                        continue;
+                    EXPECT_NEAR(fd, J[i], 2e-4 * p[P_GAIN] + 1e-4 * std::abs(J[i]))
+                        << "model " << model << " quad " << quadN << " param " << i << " at (" << u << "," << v << ")";
+                }
+            }
+}
+
+// a window rendered from the model itself is fitted with zero residual at the true parameters
+TEST(Subpix_Model, zero_residual_at_ground_truth)
+{
+    for (int model : {CORNER_MODEL_EXACT, CORNER_MODEL_TANH})
+    {
+        const double p[NPARAMS] = {0.37, -0.21, 0.5, 2.1, 1.4, 80, 120};
+        CornerFrame f;
+        ASSERT_TRUE(f.set(model, p, 1.203));
+        PixelQuadrature q; q.set(1);
+        Mat img(41, 41, CV_64F);
+        double J[NPARAMS];
+        for (int y = 0; y < 41; y++)
+            for (int x = 0; x < 41; x++)
+                img.at<double>(y, x) = modelAt(f, q, x - 20, y - 20, J);
+        std::vector<Point2d> c(1, Point2d(20 + 0.37 + 0.9, 20 - 0.21 - 0.7));
+        Mat res;
+        CornerModelParams prm; prm.model = model;
+        cornerSubPixModelEx(img, c, Size(12, 12), Size(-1, -1), TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-9), res, prm);
+        EXPECT_LT(res.at<double>(0, CORNER_COL_STATUS), CORNER_FAILED);
+        EXPECT_NEAR(20.37, c[0].x, 1e-6);
+        EXPECT_NEAR(19.79, c[0].y, 1e-6);
+        EXPECT_LT(res.at<double>(0, CORNER_COL_RMSE), 1e-6);
+        EXPECT_NEAR(1.4, res.at<double>(0, CORNER_COL_SIGMA), 1e-6);
+        EXPECT_NEAR(80, res.at<double>(0, CORNER_COL_GAIN), 1e-5);
+        EXPECT_NEAR(120, res.at<double>(0, CORNER_COL_OFFSET), 1e-5);
+    }
+}
+
+}} // namespace
