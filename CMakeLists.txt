@@ -36,7 +36,7 @@ target_include_directories(subpix PUBLIC
   $<BUILD_INTERFACE:${SUBPIX_MODULE_DIR}/include>
   $<INSTALL_INTERFACE:include>
   PRIVATE ${SUBPIX_MODULE_DIR}/src)
-target_link_libraries(subpix PUBLIC ${OpenCV_LIBS} PRIVATE Eigen3::Eigen)
+target_link_libraries(subpix PUBLIC ${OpenCV_LIBS} PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
 target_include_directories(subpix PUBLIC ${OpenCV_INCLUDE_DIRS})
 set_target_properties(subpix PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -6,6 +6,7 @@
 #ifndef OPENCV_SUBPIX_CORNER_FIT_HPP
 #define OPENCV_SUBPIX_CORNER_FIT_HPP
 
+#include <vector>
 #include "corner_model.hpp"
 
 namespace cv { namespace subpix {

@@ -2,7 +2,7 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 #include "test_precomp.hpp"
-#include "corner_fit.hpp"
+#include "../src/corner_fit.hpp"
 
 namespace opencv_test { namespace {
 using namespace cv::subpix;

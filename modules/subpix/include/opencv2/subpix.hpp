@@ -170,6 +170,8 @@ even, and everything outside the board is bright. Its inner corners are the poin
 sampled on a grid of supersample×supersample points per pixel (each point mapped to the board
 through the inverse of the lens distortion and the camera pose), blurred by a Gaussian point
 spread function of standard deviation psfSigma pixels, and integrated over each pixel's area.
+The samples are points, so an edge exactly parallel to the pixel grid is placed to within
+1/(2·supersample) px; at any other orientation this averages out along the edge.
 
 @param image Output CV_32FC1 image of size roi.size(): pixels roi of the full image, no noise.
 @param roi Pixels of the full image to render (x, y is the top-left pixel).

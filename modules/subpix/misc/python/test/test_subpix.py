@@ -7,9 +7,12 @@ from tests_common import NewOpenCVTests
 
 
 def scene(shift=(0.8, -0.6), noise=0.0, seed=1):
-    f = 40.0
-    K = np.array([[f, 0, 31.3 - f * 2], [0, f, 32.6 - f * 2], [0, 0, 1]])
-    img = cv.renderChessboard((0, 0, 64, 64), K, None, np.zeros(3), np.array([0, 0, 1.0]),
+    # board corner (2, 2) at (31.3, 32.6), rotated by 0.3 rad about the optical axis (edges not
+    # aligned with the pixel grid, see renderChessboard's note on supersampling)
+    f, r = 40.0, 0.3
+    x, y = 2 * np.cos(r) - 2 * np.sin(r), 2 * np.sin(r) + 2 * np.cos(r)
+    K = np.array([[f, 0, 31.3 - f * x], [0, f, 32.6 - f * y], [0, 0, 1]])
+    img = cv.renderChessboard((0, 0, 64, 64), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]),
                               (4, 4), 1.0, 40, 210, 1.0, 8)
     rng = np.random.default_rng(seed)
     img = np.clip(np.round(img + rng.normal(0, noise, img.shape)), 0, 255).astype(np.uint8)

@@ -1,0 +1,12 @@
+# Samples: built by the standalone project, or on their own against an OpenCV build with subpix.
+if(NOT TARGET subpix)
+  cmake_minimum_required(VERSION 3.16)
+  project(subpix_samples CXX)
+  set(CMAKE_CXX_STANDARD 11)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d subpix)
+  set(SUBPIX_SAMPLE_LIBS ${OpenCV_LIBS})
+else()
+  set(SUBPIX_SAMPLE_LIBS subpix)
+endif()
+add_executable(subpix_calibrate subpix_calibrate.cpp)
+target_link_libraries(subpix_calibrate PRIVATE ${SUBPIX_SAMPLE_LIBS})

@@ -1,0 +1,185 @@
+// Calibrates a camera from chessboard photos with several corner refinements and compares them:
+// none, cv::cornerSubPix, cornerSubPixModel (exact and tanh models).
+//
+//   subpix_calibrate [--board 9x6] [--square 1.0] [--win N] [--out calib.yml] image...|folder
+//
+// With no images it uses OpenCV's sample photos samples/data/left*.jpg (9x6 board), looked up in
+// $SUBPIX_DATA, then in the OpenCV source fetched by scripts/fetch_opencv.sh.
+#include <opencv2/core.hpp>
+#include <opencv2/core/utils/filesystem.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/subpix.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+using namespace cv;
+
+namespace {
+
+std::vector<std::string> defaultImages()
+{
+    std::vector<std::string> dirs;
+    if (const char* d = std::getenv("SUBPIX_DATA")) dirs.push_back(d);
+    // the OpenCV source that scripts/fetch_opencv.sh put in the cache
+    std::vector<std::string> roots(1, "/var/cache/subpix");
+    if (const char* x = std::getenv("XDG_CACHE_HOME")) roots.push_back(std::string(x) + "/subpix");
+    if (const char* h = std::getenv("HOME")) roots.push_back(std::string(h) + "/.cache/subpix");
+    for (const std::string& root : roots)
+    {
+        if (!utils::fs::isDirectory(root)) continue;
+        std::vector<std::string> src;
+        utils::fs::glob_relative(root, "opencv-src-*", src, false, true);
+        for (const std::string& s : src)
+        {
+            std::vector<std::string> ver;
+            utils::fs::glob_relative(root + "/" + s, "opencv-*", ver, false, true);
+            for (const std::string& v : ver) dirs.push_back(root + "/" + s + "/" + v + "/samples/data");
+        }
+    }
+    for (const std::string& d : dirs)
+    {
+        std::vector<std::string> files;
+        for (int i = 1; i <= 14; i++)
+        {
+            char name[32]; snprintf(name, sizeof(name), "/left%02d.jpg", i);
+            if (utils::fs::exists(d + name)) files.push_back(d + name);
+        }
+        if (!files.empty()) return files;
+    }
+    return std::vector<std::string>();
+}
+
+struct Method { const char* name; int kind; };  // kind: 0 none, 1 cornerSubPix, 2 exact, 3 tanh
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    Size board(9, 6);
+    double square = 1.0;
+    int win = 0;
+    std::string out = "subpix_calibration.yml";
+    std::vector<std::string> inputs;
+    for (int i = 1; i < argc; i++)
+    {
+        const std::string a = argv[i];
+        if (a == "--board" && i + 1 < argc) { if (std::sscanf(argv[++i], "%dx%d", &board.width, &board.height) != 2) { std::cerr << "bad --board\n"; return 2; } }
+        else if (a == "--square" && i + 1 < argc) square = std::atof(argv[++i]);
+        else if (a == "--win" && i + 1 < argc) win = std::atoi(argv[++i]);
+        else if (a == "--out" && i + 1 < argc) out = argv[++i];
+        else if (a == "-h" || a == "--help") { std::cout << "usage: subpix_calibrate [--board WxH] [--square S] [--win N] [--out FILE] images...|folder\n"; return 0; }
+        else inputs.push_back(a);
+    }
+    std::vector<std::string> files;
+    for (const std::string& in : inputs)
+    {
+        if (utils::fs::isDirectory(in))
+        {
+            std::vector<std::string> f;
+            utils::fs::glob(in, "*.jpg;*.png;*.jpeg;*.bmp;*.tif", f);
+            std::sort(f.begin(), f.end());
+            files.insert(files.end(), f.begin(), f.end());
+        }
+        else files.push_back(in);
+    }
+    if (inputs.empty())
+    {
+        files = defaultImages();
+        if (files.empty())
+        {
+            std::cerr << "error: no images given and OpenCV's samples/data/left*.jpg not found "
+                         "(set SUBPIX_DATA or run scripts/fetch_opencv.sh)\n";
+            return 1;
+        }
+        std::cout << "default data: " << files.size() << " images from " << files[0].substr(0, files[0].rfind('/')) << "\n";
+    }
+
+    // detection once; every refinement starts from the same detected corners
+    std::vector<Mat> images;
+    std::vector<std::vector<Point2f> > detected;
+    std::vector<std::string> used;
+    Size imageSize;
+    int failures = 0;
+    for (const std::string& f : files)
+    {
+        Mat img = imread(f, IMREAD_GRAYSCALE);
+        if (img.empty()) { std::cerr << "warning: cannot read " << f << "\n"; failures++; continue; }
+        if (imageSize.area() && img.size() != imageSize) { std::cerr << "warning: " << f << " has a different size, skipped\n"; failures++; continue; }
+        std::vector<Point2f> c;
+        if (!findChessboardCorners(img, board, c, CALIB_CB_ADAPTIVE_THRESH + CALIB_CB_NORMALIZE_IMAGE))
+        { std::cerr << "warning: no " << board.width << "x" << board.height << " board found in " << f << "\n"; failures++; continue; }
+        imageSize = img.size();
+        images.push_back(img); detected.push_back(c); used.push_back(f);
+    }
+    if (images.size() < 3)
+    {
+        std::cerr << "error: " << images.size() << " usable views, at least 3 are needed\n";
+        return 1;
+    }
+    // window: half the smallest distance between neighbouring corners, capped at 15
+    if (win <= 0)
+    {
+        double dmin = 1e9;
+        for (const std::vector<Point2f>& c : detected)
+            for (int j = 0; j < board.height; j++)
+                for (int i = 0; i < board.width; i++)
+                {
+                    const Point2f p = c[j * board.width + i];
+                    if (i + 1 < board.width) dmin = std::min(dmin, (double)norm(p - c[j * board.width + i + 1]));
+                    if (j + 1 < board.height) dmin = std::min(dmin, (double)norm(p - c[(j + 1) * board.width + i]));
+                }
+        win = std::max(2, std::min(15, (int)std::floor(dmin / 2)));
+    }
+    std::cout << used.size() << " views, board " << board.width << "x" << board.height << ", window " << 2 * win + 1
+              << "x" << 2 * win + 1 << " (winSize " << win << ")\n\n";
+
+    std::vector<Point3f> obj;
+    for (int j = 0; j < board.height; j++)
+        for (int i = 0; i < board.width; i++) obj.push_back(Point3f((float)(i * square), (float)(j * square), 0));
+    const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+    const Method methods[] = {{"none", 0}, {"cv::cornerSubPix", 1}, {"cornerSubPixModel EXACT", 2}, {"cornerSubPixModel TANH", 3}};
+    std::printf("| method | RMS reproj. px | fx | fy | cx | cy | k1 | k2 | rejected | refine ms |\n|---|---|---|---|---|---|---|---|---|---|\n");
+    Mat bestK, bestD; double bestRms = 1e9; std::string bestName;
+    for (const Method& m : methods)
+    {
+        std::vector<std::vector<Point2f> > pts = detected;
+        int rejected = 0;
+        const auto t0 = std::chrono::steady_clock::now();
+        for (size_t v = 0; v < pts.size(); v++)
+        {
+            if (m.kind == 1) cornerSubPix(images[v], pts[v], Size(win, win), Size(-1, -1), crit);
+            else if (m.kind >= 2)
+            {
+                CornerModelParams prm;
+                prm.model = m.kind == 2 ? CORNER_MODEL_EXACT : CORNER_MODEL_TANH;
+                Mat res;
+                cornerSubPixModelEx(images[v], pts[v], Size(win, win), Size(-1, -1), crit, res, prm);
+                for (int i = 0; i < res.rows; i++) rejected += res.at<double>(i, CORNER_COL_STATUS) >= CORNER_FAILED;
+            }
+        }
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        std::vector<std::vector<Point3f> > objs(pts.size(), obj);
+        Mat K, D, stdIn, stdEx, perView;
+        std::vector<Mat> rv, tv;
+        const double rms = calibrateCamera(objs, pts, imageSize, K, D, rv, tv, stdIn, stdEx, perView);
+        std::printf("| %s | %.4f | %.2f±%.2f | %.2f±%.2f | %.2f±%.2f | %.2f±%.2f | %.4f±%.4f | %.4f±%.4f | %d | %.1f |\n",
+                    m.name, rms, K.at<double>(0, 0), stdIn.at<double>(0), K.at<double>(1, 1), stdIn.at<double>(1),
+                    K.at<double>(0, 2), stdIn.at<double>(2), K.at<double>(1, 2), stdIn.at<double>(3),
+                    D.at<double>(0), stdIn.at<double>(4), D.at<double>(1), stdIn.at<double>(5), rejected, ms);
+        if (m.kind >= 1 && rms < bestRms) { bestRms = rms; bestK = K; bestD = D; bestName = m.name; }
+    }
+    FileStorage fs(out, FileStorage::WRITE);
+    if (!fs.isOpened()) { std::cerr << "error: cannot write " << out << "\n"; return 1; }
+    fs << "method" << bestName << "image_width" << imageSize.width << "image_height" << imageSize.height
+       << "camera_matrix" << bestK << "distortion_coefficients" << bestD << "rms" << bestRms;
+    std::cout << "\nwrote " << out << " (" << bestName << ", lowest RMS)\n";
+    if (failures) std::cout << failures << " input(s) skipped, see warnings\n";
+    return 0;
+}

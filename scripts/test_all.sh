@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# README command 2: set up, build both ways, run every test:
+#   1. standalone GoogleTest suite (ctest)            4. in-tree perf sanity (opencv_perf_subpix)
+#   2. installed package + consumer project           5. Python tests of the in-tree cv2
+#   3. in-tree accuracy tests (opencv_test_subpix)    6. repo-level tests (samples on real photos, bench)
+# Ends with one line "N passed, N failed" counting the six groups.
+set -uo pipefail
+REPO=$(cd "$(dirname "$0")/.." && pwd)
+passed=0; failed=0; failures=()
+step() {  # step NAME command...
+  local name=$1; shift
+  echo; echo "=== $name"
+  local t0=$SECONDS
+  if "$@"; then passed=$((passed + 1)); echo "=== $name: OK ($((SECONDS - t0)) s)"
+  else failed=$((failed + 1)); failures+=("$name"); echo "=== $name: FAILED ($((SECONDS - t0)) s)"; fi
+}
+set -e
+bash "$REPO/scripts/install_deps.sh"
+BUILD=$(bash "$REPO/scripts/build_standalone.sh")
+set +e
+step "standalone tests" ctest --test-dir "$BUILD" --output-on-failure
+consumer() {
+  local prefix; prefix=$(mktemp -d)
+  cmake --install "$BUILD" --prefix "$prefix" >/dev/null &&
+  cmake -S "$REPO/test/consumer" -B "$prefix/consumer-build" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" >/dev/null &&
+  cmake --build "$prefix/consumer-build" >/dev/null && "$prefix/consumer-build/consumer"
+}
+step "installed package consumer" consumer
+INTREE=$(bash "$REPO/scripts/build_intree.sh" | tail -n 1)
+if [ -x "$INTREE/bin/opencv_test_subpix" ]; then
+  step "in-tree opencv_test_subpix" "$INTREE/bin/opencv_test_subpix"
+  step "in-tree opencv_perf_subpix sanity" "$INTREE/bin/opencv_perf_subpix" --perf_min_samples=1 --perf_force_samples=1
+  step "python tests" bash "$REPO/test/run_python_tests.sh" "$INTREE"
+else
+  failed=$((failed + 3)); failures+=("in-tree build")
+fi
+step "repo-level tests" bash "$REPO/test/run_repo_tests.sh" "$BUILD"
+echo
+[ ${#failures[@]} -eq 0 ] || echo "failed: ${failures[*]}"
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]

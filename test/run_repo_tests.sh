@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Repo-level tests: the main job on OpenCV's real photos (table, files, exit codes, bad paths),
+# and a short run of the benchmark study.
+set -uo pipefail
+REPO=$(cd "$(dirname "$0")/.." && pwd)
+BUILD=$1
+SRC=$(bash "$REPO/scripts/fetch_opencv.sh")
+work=$(mktemp -d)
+fail=0
+check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
+CAL="$BUILD/samples/subpix_calibrate"
+SUBPIX_DATA="$SRC/samples/data" "$CAL" --out "$work/cal.yml" > "$work/main.txt" 2>&1; rc=$?
+cat "$work/main.txt"
+check "main job exits 0 on the default data" "[ $rc -eq 0 ]"
+check "table has the four methods" "[ \$(grep -c '^| \\(none\\|cv::cornerSubPix\\|cornerSubPixModel\\)' '$work/main.txt') -eq 4 ]"
+check "calibration YAML written" "grep -q camera_matrix '$work/cal.yml'"
+# on real photos the model fit must beat cornerSubPix's reprojection RMS
+csp=$(awk -F'|' '/^\| cv::cornerSubPix/ {print $3}' "$work/main.txt")
+exact=$(awk -F'|' '/^\| cornerSubPixModel EXACT/ {print $3}' "$work/main.txt")
+check "EXACT RMS ($exact) below cornerSubPix RMS ($csp)" "awk 'BEGIN{exit !($exact < $csp)}'"
+"$CAL" /nonexistent/a.jpg /nonexistent/b.jpg > "$work/bad.txt" 2>&1; rc=$?
+check "unreadable files: non-zero exit" "[ $rc -ne 0 ]"
+check "unreadable files: message names the file" "grep -q '/nonexistent/a.jpg' '$work/bad.txt'"
+"$CAL" --board 7x7 "$SRC/samples/data/left01.jpg" "$SRC/samples/data/left02.jpg" "$SRC/samples/data/left03.jpg" > "$work/nob.txt" 2>&1; rc=$?
+check "no board found: non-zero exit and message" "[ $rc -ne 0 ] && grep -q 'no 7x7 board found' '$work/nob.txt'"
+"$BUILD/perf/subpix_bench" accuracy --trials 3 --out "$work/acc.md" > /dev/null 2>&1; rc=$?
+check "benchmark study runs and writes its table" "[ $rc -eq 0 ] && grep -q 'CRLB' '$work/acc.md'"
+exit $fail
