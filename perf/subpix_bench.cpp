@@ -144,6 +144,7 @@ bool refine(Method m, const Trial& tr, Point2d& out, bool threads = false)
         Mat res;
         cornerSubPixModelEx(tr.image, c, Size(kWin, kWin), Size(-1, -1), kCrit, res, prm);
         ok = res.at<double>(0, CORNER_COL_STATUS) < CORNER_FAILED;
+        if (!ok && std::getenv("SUBPIX_BENCH_VERBOSE")) std::cerr << "status " << res.row(0) << "\n";
     }
     out = Point2d(c[0].x, c[0].y);
     return ok;
@@ -177,7 +178,7 @@ void runCell(RNG& rng, int trials, double psf, double noise, const Mat& dist, co
             Point2d r;
             const bool ok = refine((Method)m, tr, r);
             const double e = std::hypot(r.x - tr.truth.x, r.y - tr.truth.y);
-            if (!ok || e > 0.5) st[m].failures++;
+            if (!ok || e > 0.5) { st[m].failures++; if (std::getenv("SUBPIX_BENCH_VERBOSE")) std::cerr << "fail " << kMethodName[m] << " ok=" << ok << " err=" << e << "\n"; }
             else st[m].err.push_back(e);
         }
     }

@@ -81,7 +81,7 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
 bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, double* p)
 {
     // 1. edge directions: two peaks of the histogram of gradient orientations (mod pi),
-    //    weighted by the gradient magnitude and by closeness to the initial corner
+    //    weighted by the squared gradient magnitude and by closeness to the initial corner
     const int NB = 36;
     double hist[NB] = {0};
     std::vector<double> ang, wt;
@@ -90,13 +90,17 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     for (size_t n = 0; n < w.val.size(); n++)
     {
         const int i = (int)w.u[n], j = (int)w.v[n];
-        const double gx = 0.5 * (w.at(i + 1, j) - w.at(i - 1, j));
-        const double gy = 0.5 * (w.at(i, j + 1) - w.at(i, j - 1));
+        // Sobel gradient (smooths across the derivative, robust to noise)
+        const double gx = (w.at(i + 1, j - 1) + 2 * w.at(i + 1, j) + w.at(i + 1, j + 1)) -
+                          (w.at(i - 1, j - 1) + 2 * w.at(i - 1, j) + w.at(i - 1, j + 1));
+        const double gy = (w.at(i - 1, j + 1) + 2 * w.at(i, j + 1) + w.at(i + 1, j + 1)) -
+                          (w.at(i - 1, j - 1) + 2 * w.at(i, j - 1) + w.at(i + 1, j - 1));
         if (!std::isfinite(gx) || !std::isfinite(gy)) continue;
-        const double mag = std::sqrt(gx * gx + gy * gy);
-        if (mag <= 0) continue;
+        const double mag2 = gx * gx + gy * gy;
+        if (mag2 <= 0) continue;
         const double dx = i - offset.x, dy = j - offset.y;
-        const double weight = mag * std::exp(-0.5 * (dx * dx + dy * dy) / r2);
+        // squared magnitude: edges stand out of the noise floor by their SNR squared
+        const double weight = mag2 * std::exp(-0.5 * (dx * dx + dy * dy) / r2);
         double a = std::atan2(gy, gx);
         if (a < 0) a += kPi;
         if (a >= kPi) a -= kPi;
@@ -115,7 +119,7 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
         if (d < 4) continue;
         if (b2 < 0 || smooth[b] > smooth[b2]) b2 = b;
     }
-    if (!(smooth[b1] > 0) || b2 < 0 || smooth[b2] < 0.15 * smooth[b1])
+    if (!(smooth[b1] > 0) || b2 < 0 || smooth[b2] < 0.08 * smooth[b1])
         return false;  // a single edge or no structure
     // refine each peak by the weighted circular mean (doubled angles) of the nearby orientations
     double normals[2];

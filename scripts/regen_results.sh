@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Regenerates doc/results/*.md with the benchmark study and the main job (standalone build).
+set -euo pipefail
+REPO=$(cd "$(dirname "$0")/.." && pwd)
+BUILD=$(bash "$REPO/scripts/build_standalone.sh")
+OUT=$REPO/doc/results
+mkdir -p "$OUT"
+"$BUILD/perf/subpix_bench" accuracy --trials "${TRIALS:-100}" --out "$OUT/accuracy.md" >/dev/null
+"$BUILD/perf/subpix_bench" distortion --trials "${TRIALS:-100}" --out "$OUT/distortion.md" >/dev/null
+"$BUILD/perf/subpix_bench" speed --trials 200 --out "$OUT/speed.md" >/dev/null
+SRC=$(bash "$REPO/scripts/fetch_opencv.sh")
+{ echo "### Calibration from OpenCV's samples/data/left*.jpg"; echo
+  echo "Regenerate: \`bash scripts/run_main.sh\` (subpix_calibrate on the 13 left*.jpg photos, 9×6 board)"; echo
+  SUBPIX_DATA="$SRC/samples/data" "$BUILD/samples/subpix_calibrate" --out "$(mktemp -d)/cal.yml" | grep '^|'; } > "$OUT/calibration.md"
