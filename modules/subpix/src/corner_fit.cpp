@@ -84,9 +84,10 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     //    weighted by the squared gradient magnitude and by closeness to the initial corner
     const int NB = 36;
     double hist[NB] = {0};
-    std::vector<double> ang, wt;
-    ang.reserve(w.val.size()); wt.reserve(w.val.size());
-    const double r2 = 0.25 * (w.halfW * w.halfW + w.halfH * w.halfH);
+    struct Orient { int bin; float w, c2, s2; };  // bin of the orientation, weight, cos/sin of twice it
+    std::vector<Orient> ori;
+    ori.reserve(w.val.size());
+    const double R2 = w.halfW * w.halfW + w.halfH * w.halfH;
     for (size_t n = 0; n < w.val.size(); n++)
     {
         const int i = (int)w.u[n], j = (int)w.v[n];
@@ -98,14 +99,18 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
         if (!std::isfinite(gx) || !std::isfinite(gy)) continue;
         const double mag2 = gx * gx + gy * gy;
         if (mag2 <= 0) continue;
+        // squared magnitude (edges stand out of the noise floor by their SNR squared), tapered
+        // by the distance to the initial corner
         const double dx = i - offset.x, dy = j - offset.y;
-        // squared magnitude: edges stand out of the noise floor by their SNR squared
-        const double weight = mag2 * std::exp(-0.5 * (dx * dx + dy * dy) / r2);
-        double a = std::atan2(gy, gx);
-        if (a < 0) a += kPi;
-        if (a >= kPi) a -= kPi;
-        ang.push_back(a); wt.push_back(weight);
-        hist[std::min(NB - 1, (int)(a / kPi * NB))] += weight;
+        const double taper = std::max(0.0, 1 - (dx * dx + dy * dy) / R2);
+        const double weight = mag2 * taper * taper;
+        if (weight <= 0) continue;
+        float deg = fastAtan2((float)gy, (float)gx);  // 0..360, ~0.3 degree accuracy: enough for binning
+        if (deg >= 180.f) deg -= 180.f;
+        const int bin = std::min(NB - 1, (int)(deg * (NB / 180.f)));
+        Orient o = {bin, (float)weight, (float)((gx * gx - gy * gy) / mag2), (float)(2 * gx * gy / mag2)};
+        ori.push_back(o);
+        hist[bin] += weight;
     }
     double smooth[NB];
     for (int b = 0; b < NB; b++)
@@ -121,18 +126,18 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     }
     if (!(smooth[b1] > 0) || b2 < 0 || smooth[b2] < 0.08 * smooth[b1])
         return false;  // a single edge or no structure
-    // refine each peak by the weighted circular mean (doubled angles) of the nearby orientations
+    // refine each peak by the weighted circular mean (doubled angles) of the orientations within
+    // two bins of it
     double normals[2];
     for (int q = 0; q < 2; q++)
     {
-        const double centre = ((q == 0 ? b1 : b2) + 0.5) * kPi / NB;
+        const int centre = q == 0 ? b1 : b2;
         double sc = 0, ss = 0;
-        for (size_t n = 0; n < ang.size(); n++)
+        for (const Orient& o : ori)
         {
-            double d = ang[n] - centre;
-            d -= kPi * std::floor(d / kPi + 0.5);
-            if (std::abs(d) > 2.0 * kPi / NB) continue;
-            sc += wt[n] * std::cos(2 * ang[n]); ss += wt[n] * std::sin(2 * ang[n]);
+            int d = std::abs(o.bin - centre); d = std::min(d, NB - d);
+            if (d > 2) continue;
+            sc += o.w * o.c2; ss += o.w * o.s2;
         }
         normals[q] = 0.5 * std::atan2(ss, sc);
     }
@@ -171,58 +176,125 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     return true;
 }
 
-namespace {
-
-//! normal equations of the model at f over the pixels idx of the window (all pixels if idx is empty)
-void accumulate(const CornerFrame& f, const PixelQuadrature& quad, const WindowData& w,
-                const std::vector<int>& idx, Normal& ne)
+//! the pixels one stage of the fit uses, as contiguous float arrays, and the fit's scratch buffers
+struct StageData
 {
-    // upper triangle of J^T J, row by row, and J^T r
-    double A[NPARAMS * (NPARAMS + 1) / 2] = {0}, g[NPARAMS] = {0}, cost = 0;
-    // pixels far from both edges have J = (0, 0, 0, 0, 0, C, 1), C = +-1: summed apart
-    double n0 = 0, c0 = 0, r0 = 0, cr0 = 0;
-    const bool single = quad.weights.size() == 1;
-    const double lambda = f.p[P_GAIN], kappa = f.p[P_OFFSET];
-    const int N = idx.empty() ? (int)w.val.size() : (int)idx.size();
-    double J[NPARAMS];
-    for (int m = 0; m < N; m++)
+    std::vector<float> u, v, val;
+    // scratch
+    std::vector<float> C, dC[NGEOM], Cq, dCq[NGEOM], r;
+    std::vector<unsigned char> tier, tierq;
+    BatchWorkspace ws;
+
+    // pixels modelled as the ideal step throughout the stage (C = s = +-1): only their sums
+    double nFar = 0, sFar = 0, vFar = 0, svFar = 0, vvFar = 0;
+
+    void select(const WindowData& w, const std::vector<int>& idx)
     {
-        const int n = idx.empty() ? m : idx[m];
-        double r;
-        if (single)
+        const int n = idx.empty() ? (int)w.val.size() : (int)idx.size();
+        u.resize(n); v.resize(n); val.resize(n);
+        for (int m = 0; m < n; m++)
         {
-            int tier;
-            const double C = f.eval(w.u[n], w.v[n], J, &tier);
-            r = kappa + lambda * C - w.val[n];
-            cost += r * r;
-            if (tier == 0)
+            const int i = idx.empty() ? m : idx[m];
+            u[m] = (float)w.u[i]; v[m] = (float)w.v[i]; val[m] = (float)w.val[i];
+        }
+        nFar = sFar = vFar = svFar = vvFar = 0;
+    }
+
+    /** All pixels, split by the distance to the edges at the parameters f (exact model): within
+    kNear sigmas of an edge they are fitted; beyond kFar of both they are the step and enter by
+    their sums; in between they are left out: their information on the geometry is below 1e-3 of
+    the total (phi(3)^2 / phi(0)^2 = 1.1e-4) and their gray levels add little to that of the
+    far pixels on gain and offset. */
+    void selectInformative(const WindowData& w, const CornerFrame& f)
+    {
+        static const double kNear = 3.0, kFar = CornerFrame::kTail + 0.5;
+        u.clear(); v.clear(); val.clear();
+        nFar = sFar = vFar = svFar = vvFar = 0;
+        for (size_t i = 0; i < w.val.size(); i++)
+        {
+            const double du = w.u[i] - f.p[P_X], dv = w.v[i] - f.p[P_Y];
+            const double h = (du * f.sa - dv * f.ca) * f.invSigma, k = (du * f.sb - dv * f.cb) * f.invSigma;
+            const double m = std::min(std::abs(h), std::abs(k));
+            if (m < kNear)
             {
-                n0 += 1; c0 += C; r0 += r; cr0 += C * r;
-                continue;
+                u.push_back((float)w.u[i]); v.push_back((float)w.v[i]); val.push_back((float)w.val[i]);
             }
-            for (int i = 0; i < NGEOM; i++) J[i] *= lambda;
-            J[P_GAIN] = C; J[P_OFFSET] = 1;
-        }
-        else
-        {
-            r = modelAt(f, quad, w.u[n], w.v[n], J) - w.val[n];
-            cost += r * r;
-        }
-        for (int i = 0, q = 0; i < NPARAMS; i++)
-        {
-            const double Ji = J[i];
-            g[i] += Ji * r;
-            for (int j = i; j < NPARAMS; j++) A[q++] += Ji * J[j];
+            else if (std::abs(h) > kFar && std::abs(k) > kFar)
+            {
+                const double sg = (h > 0) == (k > 0) ? 1.0 : -1.0, g = w.val[i];
+                nFar += 1; sFar += sg; vFar += g; svFar += sg * g; vvFar += g * g;
+            }
         }
     }
-    for (int i = 0, q = 0; i < NPARAMS; i++)
-        for (int j = i; j < NPARAMS; j++, q++)
-            ne.A(i, j) = ne.A(j, i) = A[q];
-    ne.A(P_GAIN, P_GAIN) += n0; ne.A(P_GAIN, P_OFFSET) += c0; ne.A(P_OFFSET, P_GAIN) += c0;
-    ne.A(P_OFFSET, P_OFFSET) += n0;
-    for (int i = 0; i < NPARAMS; i++) ne.g[i] = g[i];
-    ne.g[P_GAIN] += cr0; ne.g[P_OFFSET] += r0;
-    ne.cost = cost;
+};
+
+namespace {
+
+//! normal equations of the model at f over the stage's pixels
+void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd, Normal& ne)
+{
+    const int n = (int)sd.val.size();
+    sd.C.resize(n); sd.tier.resize(n);
+    float* dC[NGEOM];
+    for (int i = 0; i < NGEOM; i++) { sd.dC[i].resize(n); dC[i] = sd.dC[i].data(); }
+    if (quad.weights.size() == 1)
+        evalBatch(f, sd.u.data(), sd.v.data(), n, sd.C.data(), dC, sd.tier.data(), sd.ws);
+    else
+    {
+        // area average of C_f over each pixel: weighted sum over the quadrature points
+        std::fill(sd.C.begin(), sd.C.end(), 0.f);
+        std::fill(sd.tier.begin(), sd.tier.end(), (unsigned char)0);
+        for (int i = 0; i < NGEOM; i++) std::fill(sd.dC[i].begin(), sd.dC[i].end(), 0.f);
+        sd.Cq.resize(n); sd.tierq.resize(n);
+        float* dCq[NGEOM];
+        for (int i = 0; i < NGEOM; i++) { sd.dCq[i].resize(n); dCq[i] = sd.dCq[i].data(); }
+        std::vector<float> uq(n), vq(n);
+        for (size_t q = 0; q < quad.weights.size(); q++)
+        {
+            const float w = (float)quad.weights[q];
+            for (int m = 0; m < n; m++) { uq[m] = sd.u[m] + (float)quad.offsets[q].x; vq[m] = sd.v[m] + (float)quad.offsets[q].y; }
+            evalBatch(f, uq.data(), vq.data(), n, sd.Cq.data(), dCq, sd.tierq.data(), sd.ws);
+            for (int m = 0; m < n; m++)
+            {
+                sd.C[m] += w * sd.Cq[m];
+                for (int i = 0; i < NGEOM; i++) dC[i][m] += w * dCq[i][m];
+                sd.tier[m] = std::max(sd.tier[m], sd.tierq[m]);
+            }
+        }
+    }
+    // J = (lambda dC_0..4, C, 1) per pixel; J^T J and J^T r as dot products of the float columns
+    // (pixels far from both edges have dC = 0 and add to the C and 1 columns only)
+    typedef Eigen::Map<const Eigen::VectorXf> Col;
+    const float lambda = (float)f.p[P_GAIN], kappa = (float)f.p[P_OFFSET];
+    sd.r.resize(n);
+    Eigen::Map<Eigen::VectorXf> r(sd.r.data(), n);
+    const Col C(sd.C.data(), n), val(sd.val.data(), n);
+    r = (kappa + lambda * C.array() - val.array()).matrix();
+    const Col d[NGEOM] = {Col(dC[0], n), Col(dC[1], n), Col(dC[2], n), Col(dC[3], n), Col(dC[4], n)};
+    const double l = lambda;
+    for (int i = 0; i < NGEOM; i++)
+    {
+        for (int j = i; j < NGEOM; j++) ne.A(i, j) = ne.A(j, i) = l * l * d[i].dot(d[j]);
+        ne.A(i, P_GAIN) = ne.A(P_GAIN, i) = l * d[i].dot(C);
+        ne.A(i, P_OFFSET) = ne.A(P_OFFSET, i) = l * d[i].sum();
+        ne.g[i] = l * d[i].dot(r);
+    }
+    ne.A(P_GAIN, P_GAIN) = C.squaredNorm();
+    ne.A(P_GAIN, P_OFFSET) = ne.A(P_OFFSET, P_GAIN) = C.sum();
+    ne.A(P_OFFSET, P_OFFSET) = n;
+    ne.g[P_GAIN] = C.dot(r);
+    ne.g[P_OFFSET] = r.sum();
+    ne.cost = r.cast<double>().squaredNorm();
+    if (sd.nFar > 0)
+    {
+        // step pixels: r = kappa + lambda s - g, J = (0, 0, 0, 0, 0, s, 1)
+        const double K = f.p[P_OFFSET], L = f.p[P_GAIN];
+        ne.A(P_GAIN, P_GAIN) += sd.nFar; ne.A(P_OFFSET, P_OFFSET) += sd.nFar;
+        ne.A(P_GAIN, P_OFFSET) += sd.sFar; ne.A(P_OFFSET, P_GAIN) += sd.sFar;
+        ne.g[P_GAIN] += K * sd.sFar + L * sd.nFar - sd.svFar;
+        ne.g[P_OFFSET] += K * sd.nFar + L * sd.sFar - sd.vFar;
+        ne.cost += sd.nFar * (K * K + L * L) + sd.vvFar + 2 * K * L * sd.sFar - 2 * K * sd.vFar - 2 * L * sd.svFar;
+    }
 }
 
 struct Stage
@@ -233,13 +305,13 @@ struct Stage
 
 /** Levenberg–Marquardt on the pixels idx, from p (updated in place) for at most maxIters steps,
 stopping when the corner moves by less than eps. ne receives the normal equations at the final p. */
-Stage lmStage(const WindowData& w, const std::vector<int>& idx, const FitSettings& s, const PixelQuadrature& quad,
+Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, const PixelQuadrature& quad,
               Point2d offset, int maxIters, double eps, double* p, Normal& ne)
 {
     Stage st;
     CornerFrame f;
     if (!f.set(s.params.model, p, s.params.tanhRho)) { st.status = CORNER_DEGENERATE; return st; }
-    accumulate(f, quad, w, idx, ne);
+    accumulate(f, quad, sd, ne);
     st.iterations = 1;
     const double maxSigma = std::max(w.halfW, w.halfH);
     double mu = s.params.lmDamping;
@@ -254,10 +326,10 @@ Stage lmStage(const WindowData& w, const std::vector<int>& idx, const FitSetting
         double pn[NPARAMS];
         for (int i = 0; i < NPARAMS; i++) pn[i] = p[i] + delta[i];
         const double step2 = delta[P_X] * delta[P_X] + delta[P_Y] * delta[P_Y];
-        if (mu <= s.params.lmDamping && step2 <= eps * eps && f.set(s.params.model, pn, s.params.tanhRho))
+        if (step2 <= eps * eps && f.set(s.params.model, pn, s.params.tanhRho))
         {
-            // converged: an undamped-enough step below eps is taken without evaluating the
-            // model again (as cv::cornerSubPix does); ne stays that of the previous point
+            // converged: a step below eps is taken without evaluating the model again (as
+            // cv::cornerSubPix does); ne stays that of the previous point
             for (int i = 0; i < NPARAMS; i++) p[i] = pn[i];
             st.status = CORNER_CONVERGED;
             return st;
@@ -268,12 +340,19 @@ Stage lmStage(const WindowData& w, const std::vector<int>& idx, const FitSetting
         if (delta.allFinite() && inBound && pn[P_SIGMA] > 0.1 && pn[P_SIGMA] < maxSigma &&
             f.set(s.params.model, pn, s.params.tanhRho))
         {
-            accumulate(f, quad, w, idx, trial);
+            accumulate(f, quad, sd, trial);
             st.iterations++;
-            accepted = std::isfinite(trial.cost) && trial.cost <= ne.cost;
+            // the cost is summed from float residuals: changes below 1e-6 of it are rounding
+            accepted = std::isfinite(trial.cost) && trial.cost <= ne.cost * (1 + 1e-6);
         }
         if (!accepted)
         {
+            if (inBound && step2 <= 100 * eps * eps)
+            {
+                // a step within 10 eps that does not lower the cost: at the minimum
+                st.status = CORNER_CONVERGED;
+                return st;
+            }
             mu *= 10;
             if (++rejects > s.params.lmMaxRejects)
             {
@@ -310,7 +389,10 @@ void canonicalAngles(double& alpha, double& beta, double& lambda)
 
 } // namespace
 
-void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, CornerFit& out)
+//! the coarse stage (a quarter of the pixels) runs until the corner moves by less than this (px)
+static const double kCoarseEps = 0.005;
+
+void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, CornerFit& out, StageData& scratch)
 {
     out = CornerFit();
     double p[NPARAMS];
@@ -326,10 +408,12 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
     // coarse stage on a quarter of the pixels (every other row and column) while the corner
     // still moves by more than 0.05 px, then the fine stage on all pixels
     static const std::vector<int> all;
+    StageData& sd = scratch;
     Stage coarse;
     if ((int)w.coarse.size() >= 50 && s.maxIters > 1)
     {
-        coarse = lmStage(w, w.coarse, s, quad, offset, s.maxIters - 1, std::max(s.eps, 0.05), p, ne);
+        sd.select(w, w.coarse);
+        coarse = lmStage(w, sd, s, quad, offset, s.maxIters - 1, std::max(s.eps, kCoarseEps), p, ne);
         if (coarse.status == CORNER_DIVERGED || coarse.status == CORNER_DEGENERATE)
         {
             out.status = coarse.status; out.iterations = coarse.iterations;
@@ -337,7 +421,13 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
         }
     }
     const int fineIters = std::max(1, s.maxIters - std::max(0, coarse.iterations - 1));
-    const Stage fine = lmStage(w, all, s, quad, offset, fineIters, s.eps, p, ne);
+    CornerFrame f0;
+    if (s.params.model == CORNER_MODEL_EXACT && quad.weights.size() == 1 && f0.set(s.params.model, p, s.params.tanhRho) &&
+        coarse.status == CORNER_CONVERGED)
+        sd.selectInformative(w, f0);
+    else
+        sd.select(w, all);
+    const Stage fine = lmStage(w, sd, s, quad, offset, fineIters, s.eps, p, ne);
     status = fine.status;
     out.iterations = coarse.iterations + fine.iterations;
     CornerFrame f;
@@ -405,6 +495,7 @@ public:
     void operator()(const Range& range) const CV_OVERRIDE
     {
         subpix::WindowData w;
+        subpix::StageData scratch;
         for (int n = range.start; n < range.end; n++)
         {
             const Point2d c0 = pts_[n];
@@ -418,7 +509,7 @@ public:
             else
             {
                 const Point2d offset(c0.x - w.center.x, c0.y - w.center.y);
-                subpix::fitCorner(w, offset, s_, fit);
+                subpix::fitCorner(w, offset, s_, fit, scratch);
             }
             row[CORNER_COL_STATUS] = fit.status;
             row[CORNER_COL_ITERATIONS] = fit.iterations;

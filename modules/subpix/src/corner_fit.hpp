@@ -59,8 +59,10 @@ inline double modelAt(const CornerFrame& f, const PixelQuadrature& quad, double 
 //! orientations, sigma given, gain/offset from the gray levels; false for no two edge directions
 bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, double* p);
 
+struct StageData;  // scratch buffers of the fit (corner_fit.cpp)
+
 //! Levenberg–Marquardt fit of one window, corner starting at offset (window coordinates)
-void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, CornerFit& out);
+void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, CornerFit& out, StageData& scratch);
 
 inline void PixelQuadrature::set(int n)
 {

@@ -8,6 +8,8 @@
 
 #include "opencv2/subpix.hpp"
 #include "normal_cdf.hpp"
+#include "model_math.hpp"
+#include <vector>
 
 namespace cv { namespace subpix {
 
@@ -79,103 +81,217 @@ struct CornerFrame
     }
 
     /** C_f at the point (u, v) of the window and its derivatives dC[0..4] with respect to
-    (x0, y0, alpha, beta, sigma). tier (optional): 0 when the point is far from both edges (C = +-1,
-    dC = 0), 1 near one edge, 2 near the apex. */
-    inline double eval(double u, double v, double* dC, int* tier = 0) const
-    {
-        if (model == CORNER_MODEL_EXACT) return evalExact(u, v, dC, tier);
-        if (tier) *tier = 1;
-        return evalTanh(u, v, dC);
-    }
+    (x0, y0, alpha, beta, sigma), in double precision. tier (optional): 0 when the point is far
+    from both edges (C = +-1, dC = 0), 1 near one edge, 2 near the apex. The fit evaluates the
+    same formulas (the *Term templates below) on float chunks of pixels: evalBatch(). */
+    inline double eval(double u, double v, double* dC, int* tier = 0) const;
 
-    inline double evalExact(double u, double v, double* dC, int* tier = 0) const
+    //! 0: far from both edges, 1: near one edge only, 2: near the apex (both edges)
+    static inline int tierOf(double h, double k)
     {
-        const double du = u - p[P_X], dv = v - p[P_Y];
-        const double h = (du * sa - dv * ca) * invSigma;  // signed distances to the edges, in sigmas
-        const double k = (du * sb - dv * cb) * invSigma;
-        const bool nearH = std::abs(h) < kTail, nearK = std::abs(k) < kTail;
-        double C, Ch, Ck, Cr;
-        if (!nearH && !nearK)
-        {
-            // far from both edges: the ideal step corner, no information on the geometry
-            if (tier) *tier = 0;
-            C = (h > 0) == (k > 0) ? 1.0 : -1.0;
-            for (int i = 0; i < NGEOM; i++) dC[i] = 0;
-            return C;
-        }
-        if (tier) *tier = nearH && nearK ? 2 : 1;
-        if (!nearK)
-        {
-            // near edge alpha only: one blurred step, sign set by the side of edge beta
-            const double sk = k > 0 ? 1.0 : -1.0;
-            double ph;
-            C = sk * (2 * normCdfPdf(h, ph) - 1);
-            Ch = sk * 2 * ph; Ck = 0; Cr = 0;
-        }
-        else if (!nearH)
-        {
-            const double sh = h > 0 ? 1.0 : -1.0;
-            double pk;
-            C = sh * (2 * normCdfPdf(k, pk) - 1);
-            Ck = sh * 2 * pk; Ch = 0; Cr = 0;
-        }
-        else
-        {
-            // near the apex: C_f = 1 - 2 Phi(-h) - 2 Phi(-k) + 4 Phi_2(-h, -k; rho)
-            double fh, fk, fzh, fzk;
-            const double Ph = 1 - normCdfPdf(h, fh), Pk = 1 - normCdfPdf(k, fk);  // Phi(-h), Phi(-k)
-            const double L = bvn.upper(h, k, Ph * Pk);
-            C = 1 - 2 * Ph - 2 * Pk + 4 * L;
-            // dL/dh = -phi(h) Phi((rho h - k)/s), dL/drho = phi_2(h, k; rho) = phi(h) phi((k - rho h)/s)/s
-            const double zh = (rho * h - k) * invSrho, zk = (rho * k - h) * invSrho;
-            Ch = 2 * fh * (1 - 2 * normCdfPdf(zh, fzh));
-            Ck = 2 * fk * (1 - 2 * normCdfPdf(zk, fzk));
-            Cr = 4 * fh * fzh * invSrho;
-        }
-        // chain rule: h = chi(alpha)/sigma, k = chi(beta)/sigma, rho = cos(alpha - beta)
-        dC[P_X] = -(Ch * sa + Ck * sb) * invSigma;
-        dC[P_Y] = (Ch * ca + Ck * cb) * invSigma;
-        dC[P_ALPHA] = Ch * (du * ca + dv * sa) * invSigma - Cr * sab;
-        dC[P_BETA] = Ck * (du * cb + dv * sb) * invSigma + Cr * sab;
-        dC[P_SIGMA] = -(Ch * h + Ck * k) * invSigma;
-        return C;
-    }
-
-    inline double evalTanh(double u, double v, double* dC) const
-    {
-        const double du = u - p[P_X], dv = v - p[P_Y];
-        const double h = (du * sa - dv * ca) * invSigma;
-        const double k = (du * sb - dv * cb) * invSigma;
-        // product of the two blurred edges (Eq. 8), erf(x/sqrt2) ~ tanh(c x/sqrt2)
-        const double ea = std::tanh(cs * h), eb = std::tanh(cs * k);
-        const double dea = cs * (1 - ea * ea), deb = cs * (1 - eb * eb);
-        // remainder term (Eq. 9): Delta = g (1 - t(q)^2), q^2 = (d1 m^2 + d2 n^2)/sigma^2,
-        // m, n = distances to the bisector theta2 and to its normal
-        const double m = du * st2 - dv * ct2, n = du * ct2 + dv * st2;
-        const double Q = d1 * m * m + d2 * n * n;
-        const double q = std::sqrt(Q) * invSigma;
-        const double tq = std::tanh(cs * q);
-        const double D = 1 - tq * tq;
-        // dD/dQ = -2 t t'(q) / (2 sigma sqrt(Q)) = -(t/q) t'(q) / sigma^2, finite at q = 0
-        const double tOverQ = q > 1e-8 ? tq / q : cs;
-        const double dDdQ = -tOverQ * cs * (1 - tq * tq) * invSigma * invSigma;
-        const double dQdx = -2 * (d1 * m * st2 + d2 * n * ct2);
-        const double dQdy = 2 * (d1 * m * ct2 - d2 * n * st2);
-        const double dQdt2 = 2 * m * n * (d1 - d2);
-        const double dQdt1 = m * m * dd1 + n * n * dd2;
-        const double dDelta_t1 = dg * D + g * dDdQ * dQdt1;
-        const double dDelta_t2 = g * dDdQ * dQdt2;
-        const double Ch = eb * dea, Ck = ea * deb;
-        dC[P_X] = -(Ch * sa + Ck * sb) * invSigma + g * dDdQ * dQdx;
-        dC[P_Y] = (Ch * ca + Ck * cb) * invSigma + g * dDdQ * dQdy;
-        // theta1 = (beta - alpha)/2, theta2 = (beta + alpha)/2
-        dC[P_ALPHA] = Ch * (du * ca + dv * sa) * invSigma + 0.5 * (dDelta_t2 - dDelta_t1);
-        dC[P_BETA] = Ck * (du * cb + dv * sb) * invSigma + 0.5 * (dDelta_t2 + dDelta_t1);
-        // d/dsigma at fixed Q: dq/dsigma = -q/sigma, hence dD/dsigma = -2 Q dDdQ / sigma
-        dC[P_SIGMA] = -(Ch * h + Ck * k) * invSigma - 2 * g * dDdQ * Q * invSigma;
-        return ea * eb + g * D;
+        return (std::abs(h) < kTail) + (std::abs(k) < kTail);
     }
 };
+
+// ---- the model's formulas, written once for T = double (tests, Fisher information) and
+// ---- T = FloatChunk (the fit's inner loop, vectorised by Eigen)
+
+//! one blurred edge at signed distance x (in sigmas): C = erf(x/sqrt2) = 2 Phi(x) - 1, dC/dx = 2 phi(x)
+template<typename T> inline void edgeTerm(const T& x, T& C, T& dCdx)
+{
+    typedef typename MathScalar<T>::type S;
+    T pdf;
+    const T cdf = mathCdfPdf(x, pdf);
+    C = S(2) * cdf - S(1);
+    dCdx = S(2) * pdf;
+}
+
+//! near the apex: C_f = 1 - 2 Phi(-h) - 2 Phi(-k) + 4 Phi_2(-h, -k; rho) and dC/dh, dC/dk, dC/drho
+template<typename T> inline void apexTerm(const CornerFrame& f, const T& h, const T& k, T& C, T& Ch, T& Ck, T& Cr)
+{
+    typedef typename MathScalar<T>::type S;
+    T fh, fk, fzh, fzk;
+    const T Ph = S(1) - mathCdfPdf(h, fh), Pk = S(1) - mathCdfPdf(k, fk);  // Phi(-h), Phi(-k)
+    const T L = f.bvn.upperT(h, k, T(Ph * Pk));
+    C = S(1) - S(2) * (Ph + Pk) + S(4) * L;
+    // dL/dh = -phi(h) Phi((rho h - k)/s), dL/drho = phi_2(h, k; rho) = phi(h) phi((k - rho h)/s)/s
+    const S rho = (S)f.rho, is = (S)f.invSrho;
+    const T zh = (rho * h - k) * is, zk = (rho * k - h) * is;
+    Ch = S(2) * fh * (S(1) - S(2) * mathCdfPdf(zh, fzh));
+    Ck = S(2) * fk * (S(1) - S(2) * mathCdfPdf(zk, fzk));
+    Cr = (S(4) * is) * fh * fzh;
+}
+
+//! chain rule from (h, k, rho) to (x0, y0, alpha, beta, sigma):
+//! h = chi(alpha)/sigma, k = chi(beta)/sigma, rho = cos(alpha - beta)
+template<typename T, typename Out>
+inline void chainRule(const CornerFrame& f, const T& du, const T& dv, const T& h, const T& k,
+                      const T& Ch, const T& Ck, const T& Cr, Out* dC)
+{
+    typedef typename MathScalar<T>::type S;
+    const S sa = (S)f.sa, ca = (S)f.ca, sb = (S)f.sb, cb = (S)f.cb, is = (S)f.invSigma, sab = (S)f.sab;
+    dC[P_X] = -(Ch * sa + Ck * sb) * is;
+    dC[P_Y] = (Ch * ca + Ck * cb) * is;
+    dC[P_ALPHA] = Ch * (du * ca + dv * sa) * is - Cr * sab;
+    dC[P_BETA] = Ck * (du * cb + dv * sb) * is + Cr * sab;
+    dC[P_SIGMA] = -(Ch * h + Ck * k) * is;
+}
+
+//! the paper's model (Eq. 8-9) with erf(x/sqrt2) ~ tanh(c x/sqrt2): value and dC[0..4]
+template<typename T, typename Out>
+inline T tanhTerm(const CornerFrame& f, const T& du, const T& dv, Out* dC)
+{
+    typedef typename MathScalar<T>::type S;
+    const S sa = (S)f.sa, ca = (S)f.ca, sb = (S)f.sb, cb = (S)f.cb, is = (S)f.invSigma, cs = (S)f.cs;
+    const S st2 = (S)f.st2, ct2 = (S)f.ct2, d1 = (S)f.d1, d2 = (S)f.d2, g = (S)f.g;
+    const T h = (du * sa - dv * ca) * is;
+    const T k = (du * sb - dv * cb) * is;
+    // product of the two blurred edges (Eq. 8)
+    const T ea = mathTanh(T(cs * h)), eb = mathTanh(T(cs * k));
+    const T dea = cs * (S(1) - ea * ea), deb = cs * (S(1) - eb * eb);
+    // remainder term (Eq. 9): Delta = g (1 - t(q)^2), q^2 = (d1 m^2 + d2 n^2)/sigma^2,
+    // m, n = distances to the bisector theta2 and to its normal
+    const T m = du * st2 - dv * ct2, n = du * ct2 + dv * st2;
+    const T Q = d1 * m * m + d2 * n * n;
+    const T q = mathSqrt(Q) * is;
+    const T tq = mathTanh(T(cs * q));
+    const T D = S(1) - tq * tq;
+    // dD/dQ = -2 t t'(q) / (2 sigma sqrt(Q)) = -(t/q) t'(q) / sigma^2, finite at q = 0
+    const T tOverQ = mathSelectPositive(T(q - S(1e-6)), T(tq / mathMax(q, S(1e-6))), T(q * S(0) + cs));
+    const T dDdQ = -tOverQ * (cs * is * is) * D;
+    const T dQdx = S(-2) * (d1 * m * st2 + d2 * n * ct2);
+    const T dQdy = S(2) * (d1 * m * ct2 - d2 * n * st2);
+    const T dQdt2 = (S(2) * (d1 - d2)) * m * n;
+    const T dQdt1 = (S)f.dd1 * m * m + (S)f.dd2 * n * n;
+    const T dDelta_t1 = (S)f.dg * D + g * dDdQ * dQdt1;
+    const T dDelta_t2 = g * dDdQ * dQdt2;
+    const T Ch = eb * dea, Ck = ea * deb;
+    dC[P_X] = -(Ch * sa + Ck * sb) * is + g * dDdQ * dQdx;
+    dC[P_Y] = (Ch * ca + Ck * cb) * is + g * dDdQ * dQdy;
+    // theta1 = (beta - alpha)/2, theta2 = (beta + alpha)/2
+    dC[P_ALPHA] = Ch * (du * ca + dv * sa) * is + S(0.5) * (dDelta_t2 - dDelta_t1);
+    dC[P_BETA] = Ck * (du * cb + dv * sb) * is + S(0.5) * (dDelta_t2 + dDelta_t1);
+    // d/dsigma at fixed Q: dq/dsigma = -q/sigma, hence dD/dsigma = -2 Q dDdQ / sigma
+    dC[P_SIGMA] = -(Ch * h + Ck * k) * is - (S(2) * g * is) * dDdQ * Q;
+    return ea * eb + g * D;
+}
+
+inline double CornerFrame::eval(double u, double v, double* dC, int* tier) const
+{
+    const double du = u - p[P_X], dv = v - p[P_Y];
+    double C, Ch = 0, Ck = 0, Cr = 0;
+    if (model == CORNER_MODEL_TANH)
+    {
+        if (tier) *tier = 1;
+        return tanhTerm(*this, du, dv, dC);
+    }
+    const double h = (du * sa - dv * ca) * invSigma, k = (du * sb - dv * cb) * invSigma;
+    const int t = tierOf(h, k);
+    if (tier) *tier = t;
+    if (t == 0)
+        C = (h > 0) == (k > 0) ? 1.0 : -1.0;
+    else if (t == 1)
+    {
+        const bool onH = std::abs(h) < kTail;
+        const double s = (onH ? k : h) > 0 ? 1.0 : -1.0;
+        double Ce, De;
+        edgeTerm(onH ? h : k, Ce, De);
+        C = s * Ce;
+        (onH ? Ch : Ck) = s * De;
+    }
+    else
+        apexTerm(*this, h, k, C, Ch, Ck, Cr);
+    chainRule(*this, du, dv, h, k, Ch, Ck, Cr, dC);
+    return C;
+}
+
+/** Model at n points, float precision, vectorised in chunks: C[i] and dC[j][i] (j = 0..4) and the
+tier of each point (0: C = +-1 and dC = 0). The buffers of ws are reused between calls. */
+struct BatchWorkspace
+{
+    std::vector<int> idx1, idx2;
+};
+inline void evalBatch(const CornerFrame& f, const float* u, const float* v, int n, float* C, float* const* dC,
+                      unsigned char* tier, BatchWorkspace& ws)
+{
+    const float x0 = (float)f.p[P_X], y0 = (float)f.p[P_Y];
+    FloatChunk du, dv, cC, cd[NGEOM];
+    // loads points idx[i0 .. i0+kChunk) (or i0.. directly when idx is null), zero-padded
+    auto load = [&](const int* idx, int i0, int cnt) {
+        for (int j = 0; j < kChunk; j++)
+        {
+            const int i = j < cnt ? (idx ? idx[i0 + j] : i0 + j) : -1;
+            du[j] = i >= 0 ? u[i] - x0 : 0.f;
+            dv[j] = i >= 0 ? v[i] - y0 : 0.f;
+        }
+    };
+    auto store = [&](const int* idx, int i0, int cnt) {
+        for (int j = 0; j < cnt; j++)
+        {
+            const int i = idx ? idx[i0 + j] : i0 + j;
+            C[i] = cC[j];
+            for (int q = 0; q < NGEOM; q++) dC[q][i] = cd[q][j];
+        }
+    };
+    if (f.model == CORNER_MODEL_TANH)
+    {
+        for (int i0 = 0; i0 < n; i0 += kChunk)
+        {
+            const int cnt = std::min(kChunk, n - i0);
+            load(0, i0, cnt);
+            cC = tanhTerm(f, du, dv, cd);
+            store(0, i0, cnt);
+            for (int j = 0; j < cnt; j++) tier[i0 + j] = 1;
+        }
+        return;
+    }
+    // classify: far from both edges (step), near one edge, near the apex
+    const float sa = (float)f.sa, ca = (float)f.ca, sb = (float)f.sb, cb = (float)f.cb, is = (float)f.invSigma;
+    ws.idx1.clear(); ws.idx2.clear();
+    for (int i = 0; i < n; i++)
+    {
+        const float a = u[i] - x0, b = v[i] - y0;
+        const float h = (a * sa - b * ca) * is, k = (a * sb - b * cb) * is;
+        const int t = CornerFrame::tierOf(h, k);
+        tier[i] = (unsigned char)t;
+        if (t == 0)
+        {
+            C[i] = (h > 0) == (k > 0) ? 1.f : -1.f;
+            for (int q = 0; q < NGEOM; q++) dC[q][i] = 0.f;
+        }
+        else (t == 1 ? ws.idx1 : ws.idx2).push_back(i);
+    }
+    const FloatChunk zero = FloatChunk::Zero();
+    for (int pass = 1; pass <= 2; pass++)
+    {
+        const std::vector<int>& idx = pass == 1 ? ws.idx1 : ws.idx2;
+        const int m = (int)idx.size();
+        for (int i0 = 0; i0 < m; i0 += kChunk)
+        {
+            const int cnt = std::min(kChunk, m - i0);
+            load(idx.data(), i0, cnt);
+            const FloatChunk h = (du * sa - dv * ca) * is, k = (du * sb - dv * cb) * is;
+            FloatChunk Ch, Ck, Cr;
+            if (pass == 1)
+            {
+                // one blurred edge: the one the point is near, signed by the side of the other
+                const auto nearH = h.abs() < (float)CornerFrame::kTail;
+                const FloatChunk x = nearH.select(h, k);
+                const FloatChunk s = nearH.select(k, h).sign();
+                FloatChunk Ce, De;
+                edgeTerm(x, Ce, De);
+                cC = s * Ce;
+                Ch = nearH.select(s * De, zero);
+                Ck = nearH.select(zero, s * De);
+                Cr = zero;
+            }
+            else
+                apexTerm(f, h, k, cC, Ch, Ck, Cr);
+            chainRule(f, du, dv, h, k, Ch, Ck, Cr, cd);
+            store(idx.data(), i0, cnt);
+        }
+    }
+}
 
 }} // namespace cv::subpix
 

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include "opencv2/core.hpp"
+#include "model_math.hpp"
 
 namespace cv { namespace subpix {
 
@@ -19,19 +20,6 @@ static const double kPi         = 3.14159265358979323846;
 inline double normPdf(double x) { return kInvSqrt2Pi * std::exp(-0.5 * x * x); }
 //! standard normal CDF (libm, full precision)
 inline double normCdf(double x) { return 0.5 * std::erfc(-x * kInvSqrt2); }
-
-/** Standard normal CDF and density with one exponential: Abramowitz & Stegun 7.1.26 for erf
-(absolute error below 1.5e-7, i.e. 3e-7 of the corner's contrast), sharing exp(-x^2/2) with the
-density. Used in the fit's inner loop; the tests hold it against normCdf. */
-inline double normCdfPdf(double x, double& pdf)
-{
-    const double e = std::exp(-0.5 * x * x);
-    pdf = kInvSqrt2Pi * e;
-    const double t = 1 / (1 + 0.3275911 * kInvSqrt2 * std::abs(x));
-    const double tail = 0.5 * e * t * (0.254829592 + t * (-0.284496736 + t * (1.421413741 +
-                        t * (-1.453152027 + t * 1.061405429))));  // Phi(-|x|)
-    return x >= 0 ? 1 - tail : tail;
-}
 
 /** Upper orthant probability L(h, k; rho) = P(X > h, Y > k) of the standard bivariate normal with
 correlation rho, for |rho| <= kMaxRho. Drezner–Wesolowsky as refined by Genz (2004):
@@ -49,15 +37,17 @@ public:
     void setRho(double rho);
     double rho() const { return rho_; }
 
-    //! L(h, k; rho), given Phi(-h) Phi(-k) already computed by the caller
-    inline double upper(double h, double k, double phPk) const
+    //! L(h, k; rho), given Phi(-h) Phi(-k) already computed by the caller (T = double or FloatChunk)
+    template<typename T> inline T upperT(const T& h, const T& k, const T& phPk) const
     {
-        const double hk = h * k, hs = 0.5 * (h * h + k * k);
-        double s = 0;
+        typedef typename MathScalar<T>::type S;
+        const T hk = h * k, hs = S(0.5) * (h * h + k * k);
+        T s = phPk;
         for (int i = 0; i < n_; i++)
-            s += a_[i] * std::exp((sn_[i] * hk - hs) * inv_[i]);
-        return phPk + s;
+            s += S(a_[i]) * mathExp(T((S(sn_[i]) * hk - hs) * S(inv_[i])));
+        return s;
     }
+    inline double upper(double h, double k, double phPk) const { return upperT<double>(h, k, phPk); }
 
 private:
     double rho_ = 0;

@@ -40,7 +40,7 @@ TEST(Subpix_Model, fast_normal_cdf_accuracy)
     for (double x = -8; x <= 8; x += 0.01)
     {
         double pdf;
-        EXPECT_NEAR(normCdf(x), normCdfPdf(x, pdf), 1e-7) << x;
+        EXPECT_NEAR(normCdf(x), mathCdfPdf(x, pdf), 1e-7) << x;
         EXPECT_NEAR(normPdf(x), pdf, 1e-15);
     }
 }
@@ -150,7 +150,7 @@ TEST(Subpix_Model, zero_residual_at_ground_truth)
         EXPECT_LT(res.at<double>(0, CORNER_COL_STATUS), CORNER_FAILED);
         EXPECT_NEAR(20.37, c[0].x, 1e-6);
         EXPECT_NEAR(19.79, c[0].y, 1e-6);
-        EXPECT_LT(res.at<double>(0, CORNER_COL_RMSE), 1e-6);
+        EXPECT_LT(res.at<double>(0, CORNER_COL_RMSE), 3e-5);  // float arithmetic in the fit: 1e-7 of ~200 gray levels
         EXPECT_NEAR(1.4, res.at<double>(0, CORNER_COL_SIGMA), 1e-6);
         EXPECT_NEAR(80, res.at<double>(0, CORNER_COL_GAIN), 1e-5);
         EXPECT_NEAR(120, res.at<double>(0, CORNER_COL_OFFSET), 1e-5);
