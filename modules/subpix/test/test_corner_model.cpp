@@ -158,3 +158,40 @@ TEST(Subpix_Model, zero_residual_at_ground_truth)
 }
 
 }} // namespace
+
+namespace opencv_test { namespace {
+using namespace cv::subpix;
+
+// the fit's vectorised float path evaluates the same formulas as the double reference
+TEST(Subpix_Model, batch_float_path_matches_reference)
+{
+    RNG rng(99);
+    for (int model : {CORNER_MODEL_EXACT, CORNER_MODEL_TANH})
+        for (int trial = 0; trial < 20; trial++)
+        {
+            const double alpha = rng.uniform(0.0, CV_PI), shear = rng.uniform(CV_PI / 6, 5 * CV_PI / 6);
+            const double p[NPARAMS] = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), alpha, alpha + shear,
+                                       rng.uniform(0.6, 2.5), 80, 120};
+            CornerFrame f;
+            ASSERT_TRUE(f.set(model, p, 1.203));
+            const int n = 203;  // not a multiple of the chunk size
+            std::vector<float> u(n), v(n), C(n), d[NGEOM];
+            float* dp[NGEOM];
+            for (int i = 0; i < NGEOM; i++) { d[i].resize(n); dp[i] = d[i].data(); }
+            for (int i = 0; i < n; i++) { u[i] = rng.uniform(-8.f, 8.f); v[i] = rng.uniform(-8.f, 8.f); }
+            std::vector<unsigned char> tier(n);
+            BatchWorkspace ws;
+            evalBatch(f, u.data(), v.data(), n, C.data(), dp, tier.data(), ws);
+            for (int i = 0; i < n; i++)
+            {
+                double dC[NGEOM]; int t;
+                const double Cref = f.eval(u[i], v[i], dC, &t);
+                EXPECT_EQ(t, model == CORNER_MODEL_EXACT ? (int)tier[i] : 1);
+                EXPECT_NEAR(Cref, C[i], 2e-5);
+                for (int q = 0; q < NGEOM; q++)
+                    EXPECT_NEAR(dC[q], d[q][i], 2e-5 + 1e-4 * std::abs(dC[q])) << "model " << model << " q " << q;
+            }
+        }
+}
+
+}} // namespace

@@ -160,6 +160,68 @@ CV_EXPORTS_W void cornerSubPixModelEx(InputArray image, InputOutputArray corners
                                       Size zeroZone, TermCriteria criteria, OutputArray results,
                                       const CornerModelParams& params = CornerModelParams());
 
+//! How cornerWeights() turns per-corner fit results into weights.
+enum CornerWeightMethod
+{
+    CORNER_WEIGHTS_BOXPLOT     = 0, //!< paper Eq. 12: 1 when the fit RMSE lies inside the boxplot fences, else 0
+    CORNER_WEIGHTS_INFORMATION = 1  //!< boxplot, times \f$1/\hat\sigma_i\f$ with \f$\hat\sigma_i^2\f$ = half the trace of the position covariance, normalised to median 1
+};
+
+/** @brief Self-check of the corner fits (paper Eq. 11–12): one weight per corner for solvePnPWeighted().
+
+With the quartiles \f$Q_1, Q_3\f$ of the fit RMSE \f$E_i\f$ over the corners of one view,
+\f[
+w_i = \begin{cases} 1 & E_i \in [Q_1 - k\,(Q_3 - Q_1),\; Q_3 + k\,(Q_3 - Q_1)] \\ 0 & \text{otherwise} \end{cases}
+\f]
+(k = whisker; k = 1.5 gives the paper's \f$[2.5Q_1 - 1.5Q_3, 2.5Q_3 - 1.5Q_1]\f$). Quartiles are
+computed by linear interpolation between order statistics (Hyndman–Fan type 7, numpy's default)
+over the corners that were refined. Corners whose status is \f$\ge\f$ #CORNER_FAILED get 0.
+
+@param results Either the N×#CORNER_RESULT_COLS matrix of cornerSubPixModelEx() (status, RMSE and
+covariance are used) or N fit RMSE values (a vector or an N×1 / 1×N matrix, all treated as refined).
+@param weights Output N×1 CV_64F weights.
+@param method #CornerWeightMethod (#CORNER_WEIGHTS_INFORMATION needs the full result matrix).
+@param whisker Fence factor k (> 0).
+ */
+CV_EXPORTS_W void cornerWeights(InputArray results, OutputArray weights, int method = CORNER_WEIGHTS_BOXPLOT,
+                                double whisker = 1.5);
+
+/** @brief Pose from weighted 3D–2D correspondences minimising the object-space collinearity error
+(paper Eq. 13–15, Lu–Hager–Mjolsness @cite Lu2000).
+
+Minimises, over the rotation (Rodrigues vector r) and translation t,
+\f[
+\sum_i \left\| w_i \left(V_i - I\right)\left(R(r)\, q_i + t\right) \right\|^2, \qquad
+V_i = \frac{n_i n_i^T}{n_i^T n_i}, \quad n_i = (x_i, y_i, 1)^T,
+\f]
+where \f$(x_i, y_i)\f$ are the image points undistorted and normalised by cv::undistortPoints (as
+the paper requires): the weight multiplies the residual, so the cost weighs by \f$w_i^2\f$. When
+weights are 2×2 image-point covariances \f$\Sigma_i\f$ (pixels²), the residual is expressed in
+a basis of the plane orthogonal to \f$n_i\f$ and whitened by its predicted covariance
+\f$s_i^2 B_i M \Sigma^{n}_i M^T B_i^T\f$ (\f$s_i\f$ the point's distance along the ray,
+\f$\Sigma^{n}_i\f$ the covariance in normalised coordinates), a maximum-likelihood form beyond
+the paper. Without useExtrinsicGuess the initial pose comes from cv::solvePnP on the points of
+non-zero weight (SOLVEPNP_IPPE for a planar target, SOLVEPNP_SQPNP otherwise), then
+Levenberg–Marquardt refines it.
+
+@param objectPoints N 3D points (vector<Point3f/3d>, N×3 or N×1 3-channel, float or double).
+@param imagePoints N image points (vector<Point2f/2d>, N×2 or N×1 2-channel, float or double).
+@param cameraMatrix 3×3 camera matrix.
+@param distCoeffs Distortion coefficients as in cv::undistortPoints, or empty.
+@param weights Empty (all 1), N non-negative scalars, or N 2×2 covariances (an N×4 matrix, row-major
+entries, or N×2×2 as N×1 4-channel), all finite.
+@param rvec Output (and, with useExtrinsicGuess, input) Rodrigues rotation vector.
+@param tvec Output (and input) translation vector.
+@param useExtrinsicGuess Start from rvec, tvec.
+@param criteria Stop after criteria.maxCount iterations or when the parameter step is below criteria.epsilon.
+@return false, with rvec/tvec untouched, when fewer than 4 points (3 for a non-planar target) have
+non-zero weight, the object points are degenerate (collinear), or no finite pose was found.
+ */
+CV_EXPORTS_W bool solvePnPWeighted(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
+                                   InputArray distCoeffs, InputArray weights, OutputArray rvec, OutputArray tvec,
+                                   bool useExtrinsicGuess = false,
+                                   TermCriteria criteria = TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-12));
+
 /** @brief Renders a chessboard seen by a pinhole camera with lens distortion: the exact synthetic
 images used by the module's tests, benchmarks and samples.
 

@@ -1,0 +1,274 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// solvePnPWeighted: minimises sum_i || w_i (V_i - I)(R q_i + t) ||^2 (object-space collinearity,
+// paper Eq. 15), or its whitened form for 2x2 image covariances.
+#include "precomp.hpp"
+#include "opencv2/opencv_modules.hpp"
+#if defined(HAVE_OPENCV_3D)
+#  include "opencv2/3d.hpp"
+#elif defined(HAVE_OPENCV_CALIB3D)
+#  include "opencv2/calib3d.hpp"
+#endif
+
+namespace cv {
+
+#if defined(HAVE_OPENCV_3D) || defined(HAVE_OPENCV_CALIB3D)
+
+namespace {
+
+typedef Eigen::Matrix<double, 6, 6> Mat6;
+typedef Eigen::Matrix<double, 6, 1> Vec6;
+
+std::vector<Point3d> readObject(InputArray a, int& n)
+{
+    Mat m = a.getMat();
+    n = m.checkVector(3, CV_32F);
+    if (n < 0) n = m.checkVector(3, CV_64F);
+    CV_Check(n, n >= 0, "solvePnPWeighted: objectPoints must be N 3D points (vector<Point3f/3d>, Nx3 or Nx1 3-channel, float or double)");
+    std::vector<Point3d> out;
+    Mat(m.reshape(3, n)).convertTo(out, CV_64F);
+    return out;
+}
+
+std::vector<Point2d> readImage(InputArray a, int& n)
+{
+    Mat m = a.getMat();
+    n = m.checkVector(2, CV_32F);
+    if (n < 0) n = m.checkVector(2, CV_64F);
+    CV_Check(n, n >= 0, "solvePnPWeighted: imagePoints must be N 2D points (vector<Point2f/2d>, Nx2 or Nx1 2-channel, float or double)");
+    std::vector<Point2d> out;
+    Mat(m.reshape(2, n)).convertTo(out, CV_64F);
+    return out;
+}
+
+Matx33d expSO3(const Vec3d& w)
+{
+    Mat R;
+    Rodrigues(Mat(w), R);
+    return Matx33d(R);
+}
+
+Matx33d skew(const Vec3d& v) { return Matx33d(0, -v[2], v[1], v[2], 0, -v[0], -v[1], v[0], 0); }
+
+//! per-point data of the refinement
+struct PnPPoint
+{
+    Vec3d q, n;        // object point, ray (x, y, 1)
+    Matx33d P;         // I - n n^T / n^T n
+    double w = 1;      // scalar weight (multiplies the residual)
+    bool cov = false;  // whitened with an image covariance
+    Matx22d Sn;        // covariance in normalised image coordinates
+    Matx23d B;         // orthonormal basis of the plane orthogonal to n
+};
+
+//! cost and normal equations at (R, t)
+double normalEquations(const std::vector<PnPPoint>& pts, const Matx33d& R, const Vec3d& t, Mat6* A, Vec6* g)
+{
+    double cost = 0;
+    if (A) { A->setZero(); g->setZero(); }
+    for (const PnPPoint& p : pts)
+    {
+        const Vec3d Rq = R * p.q, X = Rq + t;
+        const Vec3d e = p.P * X;
+        // de/d(omega, t) for R <- exp(omega) R: dX/domega = -[Rq]x, dX/dt = I
+        const Matx33d Jw = p.P * (-skew(Rq));
+        Eigen::Matrix<double, 3, 6> J;
+        for (int r = 0; r < 3; r++)
+            for (int c = 0; c < 3; c++) { J(r, c) = Jw(r, c); J(r, 3 + c) = p.P(r, c); }
+        if (!p.cov)
+        {
+            const double w2 = p.w * p.w;
+            cost += w2 * e.dot(e);
+            if (A)
+            {
+                const Eigen::Vector3d ee(e[0], e[1], e[2]);
+                *A += w2 * J.transpose() * J;
+                *g += w2 * J.transpose() * ee;
+            }
+        }
+        else
+        {
+            // residual in the plane orthogonal to the ray, whitened by its predicted covariance
+            // s^2 B M Sn M^T B^T, s = distance along the ray at the current pose
+            const double s = p.n.dot(X) / p.n.dot(p.n);
+            const Matx23d BM = p.B;  // B * M with M = [I2; 0] is the first two columns of B
+            const Matx22d Bm(BM(0, 0), BM(0, 1), BM(1, 0), BM(1, 1));
+            const Matx22d C = (s * s) * (Bm * p.Sn * Bm.t());
+            Matx22d Om = C.inv(DECOMP_CHOLESKY);
+            const Vec2d eb = p.B * e;
+            cost += eb.dot(Om * eb);
+            if (A)
+            {
+                Eigen::Matrix<double, 2, 3> Be;
+                for (int r = 0; r < 2; r++) for (int c = 0; c < 3; c++) Be(r, c) = p.B(r, c);
+                Eigen::Matrix2d O; O << Om(0, 0), Om(0, 1), Om(1, 0), Om(1, 1);
+                const Eigen::Matrix<double, 2, 6> Jb = Be * J;
+                const Eigen::Vector2d ebe(eb[0], eb[1]);
+                *A += Jb.transpose() * O * Jb;
+                *g += Jb.transpose() * O * ebe;
+            }
+        }
+    }
+    return cost;
+}
+
+} // namespace
+
+bool solvePnPWeighted(InputArray _obj, InputArray _img, InputArray _K, InputArray _dist, InputArray _w,
+                      OutputArray _rvec, OutputArray _tvec, bool useExtrinsicGuess, TermCriteria criteria)
+{
+    CV_INSTRUMENT_REGION();
+    // validate once, up front
+    int n = 0, ni = 0;
+    const std::vector<Point3d> obj = readObject(_obj, n);
+    const std::vector<Point2d> img = readImage(_img, ni);
+    CV_CheckEQ(n, ni, "solvePnPWeighted: objectPoints and imagePoints must have the same number of points");
+    for (int i = 0; i < n; i++)
+        CV_Check(i, std::isfinite(obj[i].x) && std::isfinite(obj[i].y) && std::isfinite(obj[i].z) &&
+                    std::isfinite(img[i].x) && std::isfinite(img[i].y), "solvePnPWeighted: points must be finite");
+    Mat K;
+    _K.getMat().convertTo(K, CV_64F);
+    CV_Check(K.total(), K.rows == 3 && K.cols == 3, "solvePnPWeighted: cameraMatrix must be 3x3");
+    CV_Check(K.at<double>(0, 0), checkRange(K) && std::abs(determinant(K)) > 1e-12 && K.at<double>(0, 0) != 0 && K.at<double>(1, 1) != 0,
+             "solvePnPWeighted: cameraMatrix must be finite and non-singular");
+    std::vector<PnPPoint> all(n);
+    Mat W = _w.getMat();
+    if (!W.empty())
+    {
+        Mat Wd;
+        W.convertTo(Wd, CV_64F);
+        CV_Check(W.total(), checkRange(Wd), "solvePnPWeighted: weights must be finite");
+        if ((int)(Wd.total() * Wd.channels()) == n)
+        {
+            Wd = Wd.reshape(1, n);
+            for (int i = 0; i < n; i++)
+            {
+                CV_Check(Wd.at<double>(i), Wd.at<double>(i) >= 0, "solvePnPWeighted: weights must be non-negative");
+                all[i].w = Wd.at<double>(i);
+            }
+        }
+        else if ((int)(Wd.total() * Wd.channels()) == 4 * n)
+        {
+            Wd = Wd.reshape(1, n);
+            const double fx = K.at<double>(0, 0), fy = K.at<double>(1, 1), sk = K.at<double>(0, 1);
+            const Matx22d S(1 / fx, -sk / (fx * fy), 0, 1 / fy);  // pixel -> normalised (linear part)
+            for (int i = 0; i < n; i++)
+            {
+                const Matx22d C(Wd.at<double>(i, 0), Wd.at<double>(i, 1), Wd.at<double>(i, 2), Wd.at<double>(i, 3));
+                const bool zero = C(0, 0) == 0 && C(0, 1) == 0 && C(1, 0) == 0 && C(1, 1) == 0;
+                CV_Check(i, zero || (std::abs(C(0, 1) - C(1, 0)) <= 1e-9 * (std::abs(C(0, 0)) + std::abs(C(1, 1))) &&
+                                      C(0, 0) > 0 && determinant(C) > 0),
+                         "solvePnPWeighted: covariances must be symmetric positive definite (or all zero for an unused point)");
+                all[i].cov = !zero;
+                all[i].w = zero ? 0.0 : 1.0;
+                all[i].Sn = S * C * S.t();
+            }
+        }
+        else
+            CV_Error(Error::StsBadSize, "solvePnPWeighted: weights must be empty, N scalars or N 2x2 covariances (Nx4)");
+    }
+    int iters = (criteria.type & TermCriteria::COUNT) ? std::max(0, criteria.maxCount) : 100;
+    const double eps = (criteria.type & TermCriteria::EPS) ? std::max(0.0, criteria.epsilon) : 0.0;
+
+    // normalised, undistorted image points (paper: correct the distortion first)
+    std::vector<Point2d> und;
+    if (n > 0) undistortPoints(img, und, K, _dist);
+    std::vector<PnPPoint> pts;
+    std::vector<Point3d> objA;
+    std::vector<Point2d> undA;
+    for (int i = 0; i < n; i++)
+    {
+        if (!(all[i].w > 0)) continue;
+        PnPPoint p = all[i];
+        p.q = Vec3d(obj[i].x, obj[i].y, obj[i].z);
+        p.n = Vec3d(und[i].x, und[i].y, 1.0);
+        p.P = Matx33d::eye() - (1.0 / p.n.dot(p.n)) * (p.n * p.n.t());
+        const Vec3d nn = p.n * (1.0 / norm(p.n));
+        Vec3d b1 = nn.cross(Vec3d(0, 1, 0));
+        b1 *= 1.0 / norm(b1);
+        const Vec3d b2 = nn.cross(b1);
+        p.B = Matx23d(b1[0], b1[1], b1[2], b2[0], b2[1], b2[2]);
+        pts.push_back(p);
+        objA.push_back(obj[i]); undA.push_back(und[i]);
+    }
+    const int m = (int)pts.size();
+    if (m < 3) return false;
+    // geometry of the target: collinear (degenerate), planar or not
+    Point3d c(0, 0, 0);
+    for (const Point3d& q : objA) c += q;
+    c *= 1.0 / m;
+    Matx33d Cq = Matx33d::zeros();
+    for (const Point3d& q : objA) { const Vec3d d(q.x - c.x, q.y - c.y, q.z - c.z); Cq += d * d.t(); }
+    Vec3d ev;
+    eigen(Cq, ev);  // descending
+    if (!(ev[0] > 0) || ev[1] <= 1e-12 * ev[0]) return false;  // all points on a line
+    const bool planar = ev[2] <= 1e-10 * ev[0];
+    if (planar && m < 4) return false;
+
+    Vec3d rv, tv;
+    if (useExtrinsicGuess)
+    {
+        Mat r = _rvec.getMat(), t = _tvec.getMat();
+        CV_Check(r.total(), r.total() == 3 && t.total() == 3, "solvePnPWeighted: useExtrinsicGuess needs 3-element rvec and tvec");
+        Mat rd, td; r.convertTo(rd, CV_64F); t.convertTo(td, CV_64F);
+        rv = Vec3d(rd.ptr<double>()); tv = Vec3d(td.ptr<double>());
+        CV_Check(rv[0], std::isfinite(rv[0] + rv[1] + rv[2] + tv[0] + tv[1] + tv[2]), "solvePnPWeighted: the extrinsic guess must be finite");
+    }
+    else
+    {
+        Mat r0, t0;
+        const bool ok = solvePnP(objA, undA, Matx33d::eye(), noArray(), r0, t0, false, planar ? SOLVEPNP_IPPE : SOLVEPNP_SQPNP);
+        if (!ok || r0.empty()) return false;
+        rv = Vec3d(r0.ptr<double>()); tv = Vec3d(t0.ptr<double>());
+    }
+    // Levenberg–Marquardt on (omega, t), R <- exp(omega) R
+    Matx33d R = expSO3(rv);
+    Vec3d t = tv;
+    Mat6 A; Vec6 g;
+    double cost = normalEquations(pts, R, t, &A, &g), mu = 1e-6;
+    for (int it = 0; it < iters && std::isfinite(cost); it++)
+    {
+        Mat6 M = A;
+        for (int i = 0; i < 6; i++) M(i, i) += mu * std::max(A(i, i), 1e-15);
+        const Vec6 d = M.ldlt().solve(-g);
+        if (!d.allFinite()) break;
+        const Matx33d Rn = expSO3(Vec3d(d[0], d[1], d[2])) * R;
+        const Vec3d tn = t + Vec3d(d[3], d[4], d[5]);
+        Mat6 An; Vec6 gn;
+        const double cn = normalEquations(pts, Rn, tn, &An, &gn);
+        if (std::isfinite(cn) && cn <= cost)
+        {
+            R = Rn; t = tn; A = An; g = gn;
+            const bool small = d.norm() <= eps * (1 + norm(t));
+            cost = cn;
+            mu = std::max(mu * 0.1, 1e-12);
+            if (small) break;
+        }
+        else
+        {
+            mu *= 10;
+            if (mu > 1e8) break;  // at the minimum
+        }
+    }
+    Mat rOut;
+    Rodrigues(Mat(R), rOut);
+    const Vec3d rr(rOut.ptr<double>());
+    if (!(std::isfinite(rr[0] + rr[1] + rr[2] + t[0] + t[1] + t[2]) && std::isfinite(cost)))
+        return false;
+    Mat(rr).copyTo(_rvec);
+    Mat(t).copyTo(_tvec);
+    return true;
+}
+
+#else
+
+bool solvePnPWeighted(InputArray, InputArray, InputArray, InputArray, InputArray, OutputArray, OutputArray, bool, TermCriteria)
+{
+    CV_Error(Error::StsNotImplemented, "solvePnPWeighted needs OpenCV's calib3d (4.x) or 3d (5.x) module");
+}
+
+#endif
+
+} // namespace cv
