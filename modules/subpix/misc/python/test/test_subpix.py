@@ -49,5 +49,22 @@ class subpix_test(NewOpenCVTests):
             cv.cornerSubPixModel(img, init.copy(), (1, 1), (-1, -1), crit)
 
 
+    def test_weights_and_weighted_pnp(self):
+        K = np.array([[800, 0, 320], [0, 800, 240], [0, 0, 1]], np.float64)
+        obj = np.array([[(i % 9) * 0.03, (i // 9) * 0.03, 0] for i in range(54)], np.float64)
+        rvec, tvec = np.array([0.2, -0.3, 0.1]), np.array([0.05, -0.02, 1.2])
+        img, _ = cv.projectPoints(obj, rvec, tvec, K, None)
+        img[5] += 30.0  # an outlier
+        rmse = np.ones(54)
+        rmse[5] = 10.0  # its fit is poor
+        w = cv.cornerWeights(rmse)
+        self.assertEqual(w[5, 0], 0.0)
+        self.assertEqual(w.sum(), 53)
+        ok, r, t = cv.solvePnPWeighted(obj, img, K, None, w)
+        self.assertTrue(ok)
+        self.assertLess(np.linalg.norm(r.reshape(3) - rvec), 1e-8)
+        self.assertLess(np.linalg.norm(t.reshape(3) - tvec), 1e-8)
+
+
 if __name__ == '__main__':
     NewOpenCVTests.bootstrap()
