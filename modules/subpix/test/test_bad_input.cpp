@@ -119,7 +119,9 @@ TEST(Subpix_BadInput, neighbouring_corner_in_the_window)
     Point2f out;
     const int st = refineOne(sc.render(), Point2f((float)truth.x + 0.7f, (float)truth.y - 0.5f), Size(15, 15), &out);
     if (st < CORNER_FAILED)
+    {
         EXPECT_LT(dist(Point2d(out), truth), 0.1);
+    }
 }
 
 TEST(Subpix_BadInput, nan_pixels_are_left_out)

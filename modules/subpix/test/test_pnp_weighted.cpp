@@ -31,7 +31,7 @@ static double rotErrDeg(const Vec3d& a, const Vec3d& b)
 {
     Mat Ra, Rb; Rodrigues(Mat(a), Ra); Rodrigues(Mat(b), Rb);
     Mat dR = Ra.t() * Rb, r; Rodrigues(dR, r);
-    return norm(r) * 180 / CV_PI;
+    return cv::norm(r) * 180 / CV_PI;
 }
 
 TEST(Subpix_PnPWeighted, exact_pose_at_zero_noise)
@@ -44,7 +44,7 @@ TEST(Subpix_PnPWeighted, exact_pose_at_zero_noise)
             Vec3d r, t;
             ASSERT_TRUE(solvePnPWeighted(sc.obj, sc.img, kK, d, noArray(), r, t));
             EXPECT_LT(rotErrDeg(r, sc.rvec), 1e-7) << planar;
-            EXPECT_LT(norm(t - sc.tvec), 1e-9) << planar;
+            EXPECT_LT(cv::norm(t - sc.tvec), 1e-9) << planar;
         }
 }
 
@@ -68,7 +68,7 @@ TEST(Subpix_PnPWeighted, unit_weights_agree_with_solvePnP_iterative)
         ASSERT_TRUE(solvePnPWeighted(sc.obj, sc.img, kK, noArray(), noArray(), r, t));
         ASSERT_TRUE(solvePnP(sc.obj, sc.img, kK, noArray(), r0, t0, false, SOLVEPNP_ITERATIVE));
         eW += std::pow(rotErrDeg(r, sc.rvec), 2); eI += std::pow(rotErrDeg(r0, sc.rvec), 2); eD += std::pow(rotErrDeg(r, r0), 2);
-        tW += std::pow(norm(t - sc.tvec), 2); tI += std::pow(norm(t0 - sc.tvec), 2); tD += std::pow(norm(t - t0), 2);
+        tW += std::pow(cv::norm(t - sc.tvec), 2); tI += std::pow(cv::norm(t0 - sc.tvec), 2); tD += std::pow(cv::norm(t - t0), 2);
     }
     EXPECT_LT(eW, 1.5 * 1.5 * eI); EXPECT_LT(tW, 1.5 * 1.5 * tI);
     EXPECT_LT(eD, eI); EXPECT_LT(tD, tI);
@@ -85,8 +85,8 @@ TEST(Subpix_PnPWeighted, zero_weight_outlier_equals_removing_it)
     std::vector<Point3d> o = sc.obj; std::vector<Point2d> im = sc.img;
     o.erase(o.begin() + 10); im.erase(im.begin() + 10);
     ASSERT_TRUE(solvePnPWeighted(o, im, kK, noArray(), noArray(), r2, t2));
-    EXPECT_LT(norm(r - r2), 1e-9);
-    EXPECT_LT(norm(t - t2), 1e-9);
+    EXPECT_LT(cv::norm(r - r2), 1e-9);
+    EXPECT_LT(cv::norm(t - t2), 1e-9);
     ASSERT_TRUE(solvePnPWeighted(sc.obj, sc.img, kK, noArray(), noArray(), rb, tb));
     EXPECT_GT(rotErrDeg(rb, sc.rvec), 5 * rotErrDeg(r, sc.rvec));  // the outlier does hurt unweighted
 }
@@ -100,8 +100,8 @@ TEST(Subpix_PnPWeighted, scaling_weights_changes_nothing)
     Vec3d r, t, r7, t7;
     ASSERT_TRUE(solvePnPWeighted(sc.obj, sc.img, kK, noArray(), w, r, t));
     ASSERT_TRUE(solvePnPWeighted(sc.obj, sc.img, kK, noArray(), w7, r7, t7));
-    EXPECT_LT(norm(r - r7), 1e-9);
-    EXPECT_LT(norm(t - t7), 1e-9);
+    EXPECT_LT(cv::norm(r - r7), 1e-9);
+    EXPECT_LT(cv::norm(t - t7), 1e-9);
 }
 
 TEST(Subpix_PnPWeighted, covariance_weights)
