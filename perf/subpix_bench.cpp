@@ -91,8 +91,9 @@ Trial makeTrial(RNG& rng, double psf, double noise, const Mat& dist, const Vec3d
         tr.origin = Point(cvRound(c[0]) - half, cvRound(c[1]) - half);
         if (tr.origin.x < 0 || tr.origin.y < 0 || tr.origin.x + 2 * half + 1 > 2592 || tr.origin.y + 2 * half + 1 > 1944) continue;
         Mat f;
+        const char* ss = std::getenv("SUBPIX_BENCH_SUPERSAMPLE");  // diagnostic switch
         renderChessboard(f, Rect(tr.origin, Size(2 * half + 1, 2 * half + 1)), cameraMatrix(), dist, rvec, tvec,
-                         kBoardSquares, kSquare, tr.gMin, tr.gMax, psf, 8);
+                         kBoardSquares, kSquare, tr.gMin, tr.gMax, psf, ss ? std::atoi(ss) : 16);
         Mat n(f.size(), CV_32F);
         rng.fill(n, RNG::NORMAL, 0, noise);
         f += n;
@@ -143,6 +144,7 @@ bool refine(Method m, const Trial& tr, Point2d& out, bool threads = false)
         CornerModelParams prm;
         prm.model = m == M_EXACT ? CORNER_MODEL_EXACT : CORNER_MODEL_TANH;
         prm.useThreads = threads;
+        if (const char* q = std::getenv("SUBPIX_BENCH_QUADRATURE")) prm.pixelQuadrature = std::atoi(q);  // diagnostic switch
         Mat res;
         cornerSubPixModelEx(tr.image, c, Size(kWin, kWin), Size(-1, -1), kCrit, res, prm);
         ok = res.at<double>(0, CORNER_COL_STATUS) < CORNER_FAILED;
@@ -201,7 +203,7 @@ std::string accuracy(int trials)
     std::ostringstream o;
     o << header("Accuracy vs the Cramér–Rao bound (paper Sec. 4.1 protocol)", "subpix_bench accuracy --trials " + std::to_string(trials));
     o << "Pinhole f = 7000 px, principal point (1296, 972), 2592×1944, 10×8 board of 20 mm squares, poses and gray levels "
-         "from Table 1 (shear limited to 30°..150°), rendered exactly (8×8 supersampling, Gaussian PSF σ_f, pixel "
+         "from Table 1 (shear limited to 30°..150°), rendered exactly (16×16 supersampling, Gaussian PSF σ_f, pixel "
          "integration), Gaussian noise σ_n in gray levels (the paper's \"σ_n = 0.2\" has no unit), 8-bit quantisation; "
          "window 31×31, initial corner = truth + U(−1, 1) px, " << trials << " trials per cell, the same images for every method; "
          "cornerSubPix with eps 1e-4 and 100 iterations. RMS and p95 of the radial error in px (failures, error > 0.5 px or "

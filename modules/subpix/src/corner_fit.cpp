@@ -13,27 +13,6 @@ namespace {
 typedef Eigen::Matrix<double, NPARAMS, NPARAMS> Mat7;
 typedef Eigen::Matrix<double, NPARAMS, 1> Vec7;
 
-template<typename T> inline double grayAt(const uchar* row, int x, int cn)
-{
-    const T* p = reinterpret_cast<const T*>(row) + x * cn;
-    if (cn == 1) return (double)p[0];
-    // BGR(A) to gray with the weights of cv::COLOR_BGR2GRAY
-    return 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2];
-}
-
-double grayPixel(const Mat& img, int x, int y)
-{
-    const uchar* row = img.ptr(y);
-    const int cn = img.channels();
-    switch (img.depth())
-    {
-    case CV_8U:  return grayAt<uchar>(row, x, cn);
-    case CV_16U: return grayAt<ushort>(row, x, cn);
-    case CV_32F: return grayAt<float>(row, x, cn);
-    default:     return grayAt<double>(row, x, cn);
-    }
-}
-
 //! Accumulated normal equations of one model evaluation over the window.
 struct Normal
 {
@@ -41,6 +20,37 @@ struct Normal
     Vec7 g;       // J^T r, r = model - data
     double cost;  // sum r^2
 };
+
+//! atan2 to about 1.5e-3 rad (a degree-7 odd polynomial on [0, 1] and octant folding)
+inline double atan2Approx(double y, double x)
+{
+    const double ax = std::abs(x), ay = std::abs(y);
+    const double a = std::min(ax, ay) / std::max(std::max(ax, ay), 1e-300), s2 = a * a;
+    double r = ((-0.0464964749 * s2 + 0.15931422) * s2 - 0.327622764) * s2 * a + a;
+    if (ay > ax) r = 0.5 * kPi - r;
+    if (x < 0) r = kPi - r;
+    return y < 0 ? -r : r;
+}
+
+//! fills buf with the gray values of the rows/columns that are inside the image
+template<typename T> void fillGray(const Mat& img, Point c, int halfW, int halfH, int stride, double* buf)
+{
+    const int cn = img.channels();
+    for (int j = -halfH - 1; j <= halfH + 1; j++)
+    {
+        const int y = c.y + j;
+        if (y < 0 || y >= img.rows) continue;
+        const T* row = img.ptr<T>(y);
+        double* out = buf + (size_t)(j + halfH + 1) * stride;
+        const int i0 = std::max(-halfW - 1, -c.x), i1 = std::min(halfW + 1, img.cols - 1 - c.x);
+        for (int i = i0; i <= i1; i++)
+        {
+            const T* p = row + (c.x + i) * cn;
+            // BGR(A) to gray with the weights of cv::COLOR_BGR2GRAY
+            out[i + halfW + 1] = cn == 1 ? (double)p[0] : 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2];
+        }
+    }
+}
 
 } // namespace
 
@@ -53,16 +63,12 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
     buf.assign((size_t)stride * (2 * halfH + 3), std::numeric_limits<double>::quiet_NaN());
     u.clear(); v.clear(); val.clear(); coarse.clear();
     int expected = 0;
-    for (int j = -halfH - 1; j <= halfH + 1; j++)
+    switch (img.depth())
     {
-        const int y = center.y + j;
-        if (y < 0 || y >= img.rows) continue;
-        for (int i = -halfW - 1; i <= halfW + 1; i++)
-        {
-            const int x = center.x + i;
-            if (x < 0 || x >= img.cols) continue;
-            buf[(size_t)(j + halfH + 1) * stride + (i + halfW + 1)] = grayPixel(img, x, y);
-        }
+    case CV_8U:  fillGray<uchar>(img, center, halfW, halfH, stride, buf.data()); break;
+    case CV_16U: fillGray<ushort>(img, center, halfW, halfH, stride, buf.data()); break;
+    case CV_32F: fillGray<float>(img, center, halfW, halfH, stride, buf.data()); break;
+    default:     fillGray<double>(img, center, halfW, halfH, stride, buf.data()); break;
     }
     for (int j = -halfH; j <= halfH; j++)
         for (int i = -halfW; i <= halfW; i++)
@@ -88,8 +94,12 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     std::vector<Orient> ori;
     ori.reserve(w.val.size());
     const double R2 = w.halfW * w.halfW + w.halfH * w.halfH;
-    for (size_t n = 0; n < w.val.size(); n++)
+    // on the coarse grid (every other pixel) when it is large enough: the histogram needs no more
+    const bool sparse = w.coarse.size() >= 60;
+    const size_t count = sparse ? w.coarse.size() : w.val.size();
+    for (size_t m = 0; m < count; m++)
     {
+        const size_t n = sparse ? (size_t)w.coarse[m] : m;
         const int i = (int)w.u[n], j = (int)w.v[n];
         // Sobel gradient (smooths across the derivative, robust to noise)
         const double gx = (w.at(i + 1, j - 1) + 2 * w.at(i + 1, j) + w.at(i + 1, j + 1)) -
@@ -105,9 +115,9 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
         const double taper = std::max(0.0, 1 - (dx * dx + dy * dy) / R2);
         const double weight = mag2 * taper * taper;
         if (weight <= 0) continue;
-        float deg = fastAtan2((float)gy, (float)gx);  // 0..360, ~0.3 degree accuracy: enough for binning
-        if (deg >= 180.f) deg -= 180.f;
-        const int bin = std::min(NB - 1, (int)(deg * (NB / 180.f)));
+        double a = atan2Approx(gy, gx);  // 0.1 degree accuracy: enough for 5-degree bins
+        if (a < 0) a += kPi;
+        const int bin = std::min(NB - 1, std::max(0, (int)(a * (NB / kPi))));
         Orient o = {bin, (float)weight, (float)((gx * gx - gy * gy) / mag2), (float)(2 * gx * gy / mag2)};
         ori.push_back(o);
         hist[bin] += weight;
@@ -116,12 +126,14 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     for (int b = 0; b < NB; b++)
         smooth[b] = hist[(b + NB - 1) % NB] + 2 * hist[b] + hist[(b + 1) % NB];
     int b1 = (int)(std::max_element(smooth, smooth + NB) - smooth);
-    // second peak at least 20 degrees away from the first
+    // second peak: the highest local maximum at least 25 degrees from the first (a shoulder of
+    // the first peak is no second edge)
     int b2 = -1;
     for (int b = 0; b < NB; b++)
     {
         int d = std::abs(b - b1); d = std::min(d, NB - d);
-        if (d < 4) continue;
+        if (d < 5) continue;
+        if (smooth[b] < smooth[(b + NB - 1) % NB] || smooth[b] < smooth[(b + 1) % NB]) continue;
         if (b2 < 0 || smooth[b] > smooth[b2]) b2 = b;
     }
     if (!(smooth[b1] > 0) || b2 < 0 || smooth[b2] < 0.08 * smooth[b1])
@@ -400,6 +412,15 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
     {
         out.status = CORNER_DEGENERATE;
         return;
+    }
+    {
+        // noisy orientations can start the edges closer than the model allows (|cos| > 0.925):
+        // open them symmetrically to |cos| = 0.9 and let the fit find the angle
+        const double mid = 0.5 * (p[P_ALPHA] + p[P_BETA]);
+        double d = p[P_BETA] - p[P_ALPHA];
+        if (std::cos(d) > 0.9) d = std::acos(0.9);
+        else if (std::cos(d) < -0.9) d = kPi - std::acos(0.9);
+        p[P_ALPHA] = mid - 0.5 * d; p[P_BETA] = mid + 0.5 * d;
     }
     PixelQuadrature quad;
     quad.set(s.params.pixelQuadrature);
