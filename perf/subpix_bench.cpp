@@ -110,16 +110,20 @@ double crlb(const Trial& tr, double psf, double noise)
 {
     const Point c(cvRound(tr.init.x), cvRound(tr.init.y));
     subpix::CornerFrame f;
-    double p[subpix::NPARAMS] = {tr.truth.x - c.x, tr.truth.y - c.y, tr.alpha, tr.beta, std::max(psf, 0.05),
+    double p[subpix::NPARAMS] = {tr.truth.x - c.x, tr.truth.y - c.y, tr.alpha, tr.beta, std::max(psf, 0.05), 0, 0,
                                  0.5 * (tr.gMax - tr.gMin), 0.5 * (tr.gMax + tr.gMin)};
     if (!f.set(CORNER_MODEL_EXACT, p, 1.203)) return 0;
     subpix::PixelQuadrature q; q.set(4);
+    // the paper's 7 parameters (straight edges): x, y, alpha, beta, sigma, gain, offset
+    const int idx[7] = {subpix::P_X, subpix::P_Y, subpix::P_ALPHA, subpix::P_BETA, subpix::P_SIGMA, subpix::P_GAIN, subpix::P_OFFSET};
     Eigen::Matrix<double, 7, 7> F = Eigen::Matrix<double, 7, 7>::Zero();
     Eigen::Matrix<double, 7, 1> J;
+    double Jall[subpix::NPARAMS];
     for (int v = -kWin; v <= kWin; v++)
         for (int u = -kWin; u <= kWin; u++)
         {
-            subpix::modelAt(f, q, u, v, J.data());
+            subpix::modelAt(f, q, u, v, Jall);
+            for (int i = 0; i < 7; i++) J[i] = Jall[idx[i]];
             F += J * J.transpose();
         }
     F /= noise * noise + 1.0 / 12;
@@ -127,8 +131,9 @@ double crlb(const Trial& tr, double psf, double noise)
     return std::sqrt(Fi(0, 0) + Fi(1, 1));
 }
 
-enum Method { M_CORNERSUBPIX = 0, M_EXACT, M_TANH, M_COUNT };
-const char* kMethodName[M_COUNT] = {"cv::cornerSubPix", "cornerSubPixModel EXACT", "cornerSubPixModel TANH"};
+enum Method { M_CORNERSUBPIX = 0, M_EXACT, M_TANH, M_CURVED, M_COUNT };
+const char* kMethodName[M_COUNT] = {"cv::cornerSubPix", "cornerSubPixModel EXACT", "cornerSubPixModel TANH",
+                                    "EXACT + curvedEdges"};
 
 const TermCriteria kCrit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
 
@@ -142,7 +147,8 @@ bool refine(Method m, const Trial& tr, Point2d& out, bool threads = false)
     else
     {
         CornerModelParams prm;
-        prm.model = m == M_EXACT ? CORNER_MODEL_EXACT : CORNER_MODEL_TANH;
+        prm.model = m == M_TANH ? CORNER_MODEL_TANH : CORNER_MODEL_EXACT;
+        prm.curvedEdges = m == M_CURVED;
         prm.useThreads = threads;
         if (const char* q = std::getenv("SUBPIX_BENCH_QUADRATURE")) prm.pixelQuadrature = std::atoi(q);  // diagnostic switch
         Mat res;

@@ -56,7 +56,7 @@ std::vector<std::string> defaultImages()
     return std::vector<std::string>();
 }
 
-struct Method { const char* name; int kind; };  // kind: 0 none, 1 cornerSubPix, 2 exact, 3 tanh
+struct Method { const char* name; int kind; };  // kind: 0 none, 1 cornerSubPix, 2 exact, 3 tanh, 4 exact + curved edges
 
 } // namespace
 
@@ -144,7 +144,8 @@ int main(int argc, char** argv)
     for (int j = 0; j < board.height; j++)
         for (int i = 0; i < board.width; i++) obj.push_back(Point3f((float)(i * square), (float)(j * square), 0));
     const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
-    const Method methods[] = {{"none", 0}, {"cv::cornerSubPix", 1}, {"cornerSubPixModel EXACT", 2}, {"cornerSubPixModel TANH", 3}};
+    const Method methods[] = {{"none", 0}, {"cv::cornerSubPix", 1}, {"cornerSubPixModel EXACT", 2}, {"cornerSubPixModel TANH", 3},
+                              {"cornerSubPixModel EXACT curved", 4}};
     std::printf("| method | RMS reproj. px | fx | fy | cx | cy | k1 | k2 | rejected | refine ms |\n|---|---|---|---|---|---|---|---|---|---|\n");
     Mat bestK, bestD; double bestRms = 1e9; std::string bestName;
     for (const Method& m : methods)
@@ -158,7 +159,8 @@ int main(int argc, char** argv)
             else if (m.kind >= 2)
             {
                 CornerModelParams prm;
-                prm.model = m.kind == 2 ? CORNER_MODEL_EXACT : CORNER_MODEL_TANH;
+                prm.model = m.kind == 3 ? CORNER_MODEL_TANH : CORNER_MODEL_EXACT;
+                prm.curvedEdges = m.kind == 4;
                 Mat res;
                 cornerSubPixModelEx(images[v], pts[v], Size(win, win), Size(-1, -1), crit, res, prm);
                 for (int i = 0; i < res.rows; i++) rejected += res.at<double>(i, CORNER_COL_STATUS) >= CORNER_FAILED;

@@ -12,11 +12,11 @@ CAL="$BUILD/samples/subpix_calibrate"
 SUBPIX_DATA="$SRC/samples/data" "$CAL" --out "$work/cal.yml" > "$work/main.txt" 2>&1; rc=$?
 cat "$work/main.txt"
 check "main job exits 0 on the default data" "[ $rc -eq 0 ]"
-check "table has the four methods" "[ \$(grep -c '^| \\(none\\|cv::cornerSubPix\\|cornerSubPixModel\\)' '$work/main.txt') -eq 4 ]"
+check "table has the five methods" "[ \$(grep -c '^| \\(none\\|cv::cornerSubPix\\|cornerSubPixModel\\)' '$work/main.txt') -eq 5 ]"
 check "calibration YAML written" "grep -q camera_matrix '$work/cal.yml'"
 # on real photos the model fit must beat cornerSubPix's reprojection RMS
 csp=$(awk -F'|' '/^\| cv::cornerSubPix/ {print $3}' "$work/main.txt")
-exact=$(awk -F'|' '/^\| cornerSubPixModel EXACT/ {print $3}' "$work/main.txt")
+exact=$(awk -F'|' '/^\| cornerSubPixModel EXACT \|/ {print $3}' "$work/main.txt")
 check "EXACT RMS ($exact) below cornerSubPix RMS ($csp)" "awk 'BEGIN{exit !($exact < $csp)}'"
 "$CAL" /nonexistent/a.jpg /nonexistent/b.jpg > "$work/bad.txt" 2>&1; rc=$?
 check "unreadable files: non-zero exit" "[ $rc -ne 0 ]"

@@ -185,6 +185,7 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     p[P_ALPHA] = alpha; p[P_BETA] = beta;
     p[P_SIGMA] = initialSigma;
     p[P_GAIN] = lambda; p[P_OFFSET] = kappa;
+    p[P_CURV_A] = p[P_CURV_B] = 0;
     return true;
 }
 
@@ -225,7 +226,8 @@ struct StageData
         for (size_t i = 0; i < w.val.size(); i++)
         {
             const double du = w.u[i] - f.p[P_X], dv = w.v[i] - f.p[P_Y];
-            const double h = (du * f.sa - dv * f.ca) * f.invSigma, k = (du * f.sb - dv * f.cb) * f.invSigma;
+            const double h = edgeDistance(du, dv, f.sa, f.ca, f.p[P_CURV_A]) * f.invSigma;
+            const double k = edgeDistance(du, dv, f.sb, f.cb, f.p[P_CURV_B]) * f.invSigma;
             const double m = std::min(std::abs(h), std::abs(k));
             if (m < kNear)
             {
@@ -243,7 +245,7 @@ struct StageData
 namespace {
 
 //! normal equations of the model at f over the stage's pixels
-void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd, Normal& ne)
+void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd, Normal& ne, bool curved)
 {
     const int n = (int)sd.val.size();
     sd.C.resize(n); sd.tier.resize(n);
@@ -282,11 +284,14 @@ void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd
     Eigen::Map<Eigen::VectorXf> r(sd.r.data(), n);
     const Col C(sd.C.data(), n), val(sd.val.data(), n);
     r = (kappa + lambda * C.array() - val.array()).matrix();
-    const Col d[NGEOM] = {Col(dC[0], n), Col(dC[1], n), Col(dC[2], n), Col(dC[3], n), Col(dC[4], n)};
+    const Col d[NGEOM] = {Col(dC[0], n), Col(dC[1], n), Col(dC[2], n), Col(dC[3], n), Col(dC[4], n), Col(dC[5], n), Col(dC[6], n)};
     const double l = lambda;
-    for (int i = 0; i < NGEOM; i++)
+    ne.A.setZero(); ne.g.setZero();
+    // with straight edges the curvature columns are not needed (those parameters are held at 0)
+    const int ng = curved ? (int)NGEOM : (int)P_CURV_A;
+    for (int i = 0; i < ng; i++)
     {
-        for (int j = i; j < NGEOM; j++) ne.A(i, j) = ne.A(j, i) = l * l * d[i].dot(d[j]);
+        for (int j = i; j < ng; j++) ne.A(i, j) = ne.A(j, i) = l * l * d[i].dot(d[j]);
         ne.A(i, P_GAIN) = ne.A(P_GAIN, i) = l * d[i].dot(C);
         ne.A(i, P_OFFSET) = ne.A(P_OFFSET, i) = l * d[i].sum();
         ne.g[i] = l * d[i].dot(r);
@@ -309,6 +314,15 @@ void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd
     }
 }
 
+//! holds the curvature parameters at their value: identity rows and columns, zero right-hand side
+void holdCurvature(Mat7& M, Vec7& rhs)
+{
+    for (int i = P_CURV_A; i <= P_CURV_B; i++)
+    {
+        M.row(i).setZero(); M.col(i).setZero(); M(i, i) = 1; rhs[i] = 0;
+    }
+}
+
 struct Stage
 {
     int status = CORNER_MAX_ITER;
@@ -318,12 +332,12 @@ struct Stage
 /** Levenberg–Marquardt on the pixels idx, from p (updated in place) for at most maxIters steps,
 stopping when the corner moves by less than eps. ne receives the normal equations at the final p. */
 Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, const PixelQuadrature& quad,
-              Point2d offset, int maxIters, double eps, double* p, Normal& ne)
+              Point2d offset, int maxIters, double eps, double* p, Normal& ne, bool curved = false)
 {
     Stage st;
     CornerFrame f;
     if (!f.set(s.params.model, p, s.params.tanhRho)) { st.status = CORNER_DEGENERATE; return st; }
-    accumulate(f, quad, sd, ne);
+    accumulate(f, quad, sd, ne, curved);
     st.iterations = 1;
     const double maxSigma = std::max(w.halfW, w.halfH);
     double mu = s.params.lmDamping;
@@ -334,7 +348,10 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, const Pi
         // damped Gauss–Newton step: (A + mu diag(A)) delta = -g
         Mat7 M = ne.A;
         for (int i = 0; i < NPARAMS; i++) M(i, i) += mu * std::max(ne.A(i, i), 1e-12);
-        const Vec7 delta = M.ldlt().solve(-ne.g);
+        Vec7 rhs = -ne.g;
+        if (!curved)
+            holdCurvature(M, rhs);
+        const Vec7 delta = M.ldlt().solve(rhs);
         double pn[NPARAMS];
         for (int i = 0; i < NPARAMS; i++) pn[i] = p[i] + delta[i];
         const double step2 = delta[P_X] * delta[P_X] + delta[P_Y] * delta[P_Y];
@@ -352,7 +369,7 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, const Pi
         if (delta.allFinite() && inBound && pn[P_SIGMA] > 0.1 && pn[P_SIGMA] < maxSigma &&
             f.set(s.params.model, pn, s.params.tanhRho))
         {
-            accumulate(f, quad, sd, trial);
+            accumulate(f, quad, sd, trial, curved);
             st.iterations++;
             // the cost is summed from float residuals: changes below 1e-6 of it are rounding
             accepted = std::isfinite(trial.cost) && trial.cost <= ne.cost * (1 + 1e-6);
@@ -388,15 +405,15 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, const Pi
 }
 
 //! Reduces alpha to [0, pi) and beta to [alpha, alpha + pi); each half-turn of one edge flips
-//! the sign of sgn(chi_a) sgn(chi_b), which the sign of lambda absorbs.
-void canonicalAngles(double& alpha, double& beta, double& lambda)
+//! the sign of sgn(chi_a) sgn(chi_b), which the sign of lambda absorbs, and of that edge's curvature.
+void canonicalAngles(double& alpha, double& beta, double& lambda, double& ca, double& cb)
 {
     const double m = std::floor(alpha / kPi);
     alpha -= m * kPi;
-    if (std::fmod(std::abs(m), 2.0) == 1.0) lambda = -lambda;
+    if (std::fmod(std::abs(m), 2.0) == 1.0) { lambda = -lambda; ca = -ca; }
     const double n = std::floor((beta - alpha) / kPi);
     beta -= n * kPi;
-    if (std::fmod(std::abs(n), 2.0) == 1.0) lambda = -lambda;
+    if (std::fmod(std::abs(n), 2.0) == 1.0) { lambda = -lambda; cb = -cb; }
 }
 
 } // namespace
@@ -451,6 +468,24 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
     const Stage fine = lmStage(w, sd, s, quad, offset, fineIters, s.eps, p, ne);
     status = fine.status;
     out.iterations = coarse.iterations + fine.iterations;
+    const int nFit = (int)sd.val.size() + (int)sd.nFar;  // pixels in the cost
+    bool curved = false;
+    if (s.params.curvedEdges && status != CORNER_DIVERGED && status != CORNER_DEGENERATE)
+    {
+        // curved edges from the straight solution, kept when the two curvatures lower the cost
+        // significantly: chi^2(2) at p = 0.001 (13.8) in units of the residual variance
+        double pc[NPARAMS];
+        std::copy(p, p + NPARAMS, pc);
+        Normal nc;
+        const Stage cs = lmStage(w, sd, s, quad, offset, fineIters, s.eps, pc, nc, true);
+        out.iterations += cs.iterations;
+        const double var = ne.cost / std::max(1, nFit - NPARAMS);
+        if ((cs.status == CORNER_CONVERGED || cs.status == CORNER_MAX_ITER) && ne.cost - nc.cost > 13.8 * var)
+        {
+            std::copy(pc, pc + NPARAMS, p);
+            ne = nc; status = cs.status; curved = true;
+        }
+    }
     CornerFrame f;
     if (status == CORNER_DEGENERATE || !f.set(s.params.model, p, s.params.tanhRho))
     {
@@ -458,8 +493,8 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
         return;
     }
 
-    const int N = (int)w.val.size();
-    const double sigma2 = ne.cost / std::max(1, N - NPARAMS);
+    const int N = nFit;
+    const double sigma2 = ne.cost / std::max(1, N - (curved ? NPARAMS : NPARAMS - 2));
     if (status == CORNER_DIVERGED)
     {
         out.status = status;
@@ -476,20 +511,24 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
         out.status = CORNER_LOW_CONTRAST;
         return;
     }
-    Mat7 cov = ne.A.ldlt().solve(Mat7::Identity()) * sigma2;
+    Mat7 Ainf = ne.A;
+    Vec7 unused = Vec7::Zero();
+    if (!curved)
+        holdCurvature(Ainf, unused);
+    Mat7 cov = Ainf.ldlt().solve(Mat7::Identity()) * sigma2;
     if (!cov.allFinite() || !(cov(0, 0) >= 0) || !(cov(1, 1) >= 0))
     {
         out.status = CORNER_DEGENERATE;
         return;
     }
     // canonical form: lambda > 0, 0 <= alpha < pi, alpha < beta < alpha + pi
-    double alpha = p[P_ALPHA], beta = p[P_BETA], lambda = p[P_GAIN];
-    canonicalAngles(alpha, beta, lambda);
+    double alpha = p[P_ALPHA], beta = p[P_BETA], lambda = p[P_GAIN], ca = p[P_CURV_A], cb = p[P_CURV_B];
+    canonicalAngles(alpha, beta, lambda, ca, cb);
     if (lambda < 0)
     {
         // the other quadrant is the bright one: the same corner with the roles of the edges swapped
-        std::swap(alpha, beta);
-        canonicalAngles(alpha, beta, lambda);
+        std::swap(alpha, beta); std::swap(ca, cb);
+        canonicalAngles(alpha, beta, lambda, ca, cb);
     }
     out.status = (status == CORNER_CONVERGED && w.clipped) ? CORNER_CLIPPED : status;
     out.x = p[P_X]; out.y = p[P_Y];
@@ -497,6 +536,7 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
     out.sigma = p[P_SIGMA];
     out.alpha = alpha; out.beta = beta;
     out.gain = lambda; out.offset = p[P_OFFSET];
+    out.curvA = ca; out.curvB = cb;
     out.covXX = cov(0, 0); out.covXY = cov(0, 1); out.covYY = cov(1, 1);
 }
 
@@ -544,6 +584,8 @@ public:
             row[CORNER_COL_BETA] = fit.beta;
             row[CORNER_COL_GAIN] = fit.gain;
             row[CORNER_COL_OFFSET] = fit.offset;
+            row[CORNER_COL_CURV_A] = fit.curvA;
+            row[CORNER_COL_CURV_B] = fit.curvB;
             row[CORNER_COL_COV_XX] = fit.covXX;
             row[CORNER_COL_COV_XY] = fit.covXY;
             row[CORNER_COL_COV_YY] = fit.covYY;
@@ -581,6 +623,8 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
     CV_CheckLT(zeroZone.height, winSize.height, "cornerSubPixModel: zeroZone must be smaller than winSize");
     CV_Check(params.model, params.model == CORNER_MODEL_EXACT || params.model == CORNER_MODEL_TANH,
              "cornerSubPixModel: unknown CornerModelParams::model");
+    CV_Check(params.model, !params.curvedEdges || params.model == CORNER_MODEL_EXACT,
+             "cornerSubPixModel: CornerModelParams::curvedEdges needs CORNER_MODEL_EXACT");
     CV_Check(params.pixelQuadrature, params.pixelQuadrature >= 1 && params.pixelQuadrature <= 4,
              "cornerSubPixModel: CornerModelParams::pixelQuadrature must be 1..4");
     CV_Check(params.initialSigma, params.initialSigma > 0.1 && params.initialSigma < std::max(winSize.width, winSize.height),

@@ -50,6 +50,7 @@ struct CornerFit
     double x = 0, y = 0;  // refined corner, window coordinates
     double rmse = -1, sigma = 0, alpha = 0, beta = 0, gain = 0, offset = 0;
     double covXX = 0, covXY = 0, covYY = 0;
+    double curvA = 0, curvB = 0;
 };
 
 //! model value kappa + lambda * C_f at pixel (u, v) and its Jacobian J[0..6] (parameter order P_*)

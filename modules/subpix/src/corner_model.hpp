@@ -13,15 +13,18 @@
 
 namespace cv { namespace subpix {
 
-//! parameter order of the 7-parameter corner model
-enum { P_X = 0, P_Y, P_ALPHA, P_BETA, P_SIGMA, P_GAIN, P_OFFSET, NPARAMS };
-//! number of parameters of the geometric part C_f (x0, y0, alpha, beta, sigma)
-enum { NGEOM = 5 };
+//! parameter order: the paper's 7 (corner, edge angles, blur, gain, offset) and the curvatures of
+//! the two edges (held at 0 unless CornerModelParams::curvedEdges)
+enum { P_X = 0, P_Y, P_ALPHA, P_BETA, P_SIGMA, P_CURV_A, P_CURV_B, P_GAIN, P_OFFSET, NPARAMS };
+//! number of parameters of the geometric part C_f (x0, y0, alpha, beta, sigma, curvatures)
+enum { NGEOM = 7 };
 
 /** Quantities of the model that depend on the parameters only (not on the pixel): set once per
 Gauss–Newton iteration, shared by all pixels of the window.
 Model: I(u, v) = kappa + lambda * C_f(u, v), C_f = G_sigma * (sgn chi(alpha) sgn chi(beta)),
-chi(w) = (u - x0) sin w - (v - y0) cos w. */
+chi(w) = (u - x0) sin w - (v - y0) cos w, or with curved edges (exact model)
+chi_c(w) = chi(w) + c_w t(w)^2, t(w) = (u - x0) cos w + (v - y0) sin w the position along the edge:
+a parabola through the corner, whose blurred step is taken as erf(chi_c / (sqrt2 sigma)). */
 struct CornerFrame
 {
     //! beyond kTail standard deviations from an edge, Phi(-kTail) = 3.2e-5: the edge is a step
@@ -93,6 +96,13 @@ struct CornerFrame
     }
 };
 
+//! signed distance chi_c to an edge with inclination w (sin, cos given) and curvature c
+template<typename T, typename S> inline T edgeDistance(const T& du, const T& dv, S sw, S cw, S c)
+{
+    const T t = du * cw + dv * sw;
+    return du * sw - dv * cw + c * t * t;
+}
+
 // ---- the model's formulas, written once for T = double (tests, Fisher information) and
 // ---- T = FloatChunk (the fit's inner loop, vectorised by Eigen)
 
@@ -122,19 +132,26 @@ template<typename T> inline void apexTerm(const CornerFrame& f, const T& h, cons
     Cr = (S(4) * is) * fh * fzh;
 }
 
-//! chain rule from (h, k, rho) to (x0, y0, alpha, beta, sigma):
-//! h = chi(alpha)/sigma, k = chi(beta)/sigma, rho = cos(alpha - beta)
+//! chain rule from (h, k, rho) to (x0, y0, alpha, beta, sigma, c_alpha, c_beta):
+//! h = chi_c(alpha)/sigma, k = chi_c(beta)/sigma, rho = cos(alpha - beta)
 template<typename T, typename Out>
 inline void chainRule(const CornerFrame& f, const T& du, const T& dv, const T& h, const T& k,
                       const T& Ch, const T& Ck, const T& Cr, Out* dC)
 {
     typedef typename MathScalar<T>::type S;
     const S sa = (S)f.sa, ca = (S)f.ca, sb = (S)f.sb, cb = (S)f.cb, is = (S)f.invSigma, sab = (S)f.sab;
-    dC[P_X] = -(Ch * sa + Ck * sb) * is;
-    dC[P_Y] = (Ch * ca + Ck * cb) * is;
-    dC[P_ALPHA] = Ch * (du * ca + dv * sa) * is - Cr * sab;
-    dC[P_BETA] = Ck * (du * cb + dv * sb) * is + Cr * sab;
-    dC[P_SIGMA] = -(Ch * h + Ck * k) * is;
+    const S qa = (S)f.p[P_CURV_A], qb = (S)f.p[P_CURV_B];
+    const T a = du * sa - dv * ca, ta = du * ca + dv * sa;  // across and along edge alpha
+    const T b = du * sb - dv * cb, tb = du * cb + dv * sb;
+    const T Chs = Ch * is, Cks = Ck * is;
+    // d chi_c / d(x0, y0) = (-sin w, cos w) - 2 c t (cos w, sin w); d chi_c / dw = t (1 - 2 c chi)
+    dC[P_X] = -(Chs * (sa + S(2) * qa * ta * ca) + Cks * (sb + S(2) * qb * tb * cb));
+    dC[P_Y] = Chs * (ca - S(2) * qa * ta * sa) + Cks * (cb - S(2) * qb * tb * sb);
+    dC[P_ALPHA] = Chs * ta * (S(1) - S(2) * qa * a) - Cr * sab;
+    dC[P_BETA] = Cks * tb * (S(1) - S(2) * qb * b) + Cr * sab;
+    dC[P_SIGMA] = -(Chs * h + Cks * k);
+    dC[P_CURV_A] = Chs * ta * ta;
+    dC[P_CURV_B] = Cks * tb * tb;
 }
 
 //! the paper's model (Eq. 8-9) with erf(x/sqrt2) ~ tanh(c x/sqrt2): value and dC[0..4]
@@ -173,6 +190,8 @@ inline T tanhTerm(const CornerFrame& f, const T& du, const T& dv, Out* dC)
     dC[P_BETA] = Ck * (du * cb + dv * sb) * is + S(0.5) * (dDelta_t2 + dDelta_t1);
     // d/dsigma at fixed Q: dq/dsigma = -q/sigma, hence dD/dsigma = -2 Q dDdQ / sigma
     dC[P_SIGMA] = -(Ch * h + Ck * k) * is - (S(2) * g * is) * dDdQ * Q;
+    dC[P_CURV_A] = h * S(0);  // straight edges only
+    dC[P_CURV_B] = h * S(0);
     return ea * eb + g * D;
 }
 
@@ -185,7 +204,8 @@ inline double CornerFrame::eval(double u, double v, double* dC, int* tier) const
         if (tier) *tier = 1;
         return tanhTerm(*this, du, dv, dC);
     }
-    const double h = (du * sa - dv * ca) * invSigma, k = (du * sb - dv * cb) * invSigma;
+    const double h = edgeDistance(du, dv, sa, ca, p[P_CURV_A]) * invSigma;
+    const double k = edgeDistance(du, dv, sb, cb, p[P_CURV_B]) * invSigma;
     const int t = tierOf(h, k);
     if (tier) *tier = t;
     if (t == 0)
@@ -247,11 +267,12 @@ inline void evalBatch(const CornerFrame& f, const float* u, const float* v, int 
     }
     // classify: far from both edges (step), near one edge, near the apex
     const float sa = (float)f.sa, ca = (float)f.ca, sb = (float)f.sb, cb = (float)f.cb, is = (float)f.invSigma;
+    const float qa = (float)f.p[P_CURV_A], qb = (float)f.p[P_CURV_B];
     ws.idx1.clear(); ws.idx2.clear();
     for (int i = 0; i < n; i++)
     {
         const float a = u[i] - x0, b = v[i] - y0;
-        const float h = (a * sa - b * ca) * is, k = (a * sb - b * cb) * is;
+        const float h = edgeDistance(a, b, sa, ca, qa) * is, k = edgeDistance(a, b, sb, cb, qb) * is;
         const int t = CornerFrame::tierOf(h, k);
         tier[i] = (unsigned char)t;
         if (t == 0)
@@ -270,7 +291,7 @@ inline void evalBatch(const CornerFrame& f, const float* u, const float* v, int 
         {
             const int cnt = std::min(kChunk, m - i0);
             load(idx.data(), i0, cnt);
-            const FloatChunk h = (du * sa - dv * ca) * is, k = (du * sb - dv * cb) * is;
+            const FloatChunk h = edgeDistance(du, dv, sa, ca, qa) * is, k = edgeDistance(du, dv, sb, cb, qb) * is;
             FloatChunk Ch, Ck, Cr;
             if (pass == 1)
             {

@@ -48,7 +48,7 @@ TEST(Subpix_Model, fast_normal_cdf_accuracy)
 // exact model against a direct numerical Gaussian convolution of the ideal corner
 TEST(Subpix_Model, exact_model_equals_blurred_ideal_corner)
 {
-    const double params[NPARAMS] = {0.3, -0.2, 0.4, 1.5, 1.3, 1, 0};
+    const double params[NPARAMS] = {0.3, -0.2, 0.4, 1.5, 1.3, 0, 0, 1, 0};
     CornerFrame f;
     ASSERT_TRUE(f.set(CORNER_MODEL_EXACT, params, 1.203));
     const double sa = std::sin(0.4), ca = std::cos(0.4), sb = std::sin(1.5), cb = std::cos(1.5);
@@ -76,7 +76,7 @@ TEST(Subpix_Model, exact_model_equals_blurred_ideal_corner)
 // with erf and no remainder: Delta vanishes at theta1 = pi/4)
 TEST(Subpix_Model, orthogonal_corner_factorises)
 {
-    const double params[NPARAMS] = {0.1, 0.2, 0.3, 0.3 + CV_PI / 2, 0.9, 1, 0};
+    const double params[NPARAMS] = {0.1, 0.2, 0.3, 0.3 + CV_PI / 2, 0.9, 0, 0, 1, 0};
     CornerFrame f;
     ASSERT_TRUE(f.set(CORNER_MODEL_EXACT, params, 1.203));
     for (double u = -4; u <= 4; u += 0.7)
@@ -103,8 +103,11 @@ TEST(Subpix_Model, jacobian_matches_finite_differences)
             {
                 const double alpha = rng.uniform(0.0, CV_PI);
                 const double shear = rng.uniform(CV_PI / 6, 5 * CV_PI / 6);
+                // curvatures only in the exact model (the tanh model has straight edges)
+                const double cA = model == CORNER_MODEL_EXACT ? rng.uniform(-0.02, 0.02) : 0.0;
+                const double cB = model == CORNER_MODEL_EXACT ? rng.uniform(-0.02, 0.02) : 0.0;
                 double p[NPARAMS] = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), alpha, alpha + shear,
-                                     rng.uniform(0.6, 2.5), rng.uniform(20.0, 100.0), rng.uniform(50.0, 150.0)};
+                                     rng.uniform(0.6, 2.5), cA, cB, rng.uniform(20.0, 100.0), rng.uniform(50.0, 150.0)};
                 PixelQuadrature q; q.set(quadN);
                 CornerFrame f;
                 ASSERT_TRUE(f.set(model, p, 1.203));
@@ -134,7 +137,7 @@ TEST(Subpix_Model, zero_residual_at_ground_truth)
 {
     for (int model : {CORNER_MODEL_EXACT, CORNER_MODEL_TANH})
     {
-        const double p[NPARAMS] = {0.37, -0.21, 0.5, 2.1, 1.4, 80, 120};
+        const double p[NPARAMS] = {0.37, -0.21, 0.5, 2.1, 1.4, 0, 0, 80, 120};
         CornerFrame f;
         ASSERT_TRUE(f.set(model, p, 1.203));
         PixelQuadrature q; q.set(1);
@@ -157,6 +160,37 @@ TEST(Subpix_Model, zero_residual_at_ground_truth)
     }
 }
 
+// curved edges (CornerModelParams::curvedEdges): a window drawn with curvatures is fitted exactly,
+// and the straight model on it is biased
+TEST(Subpix_Model, curved_edges_recovered)
+{
+    const double p[NPARAMS] = {0.37, -0.21, 0.5, 2.1, 1.4, 0.012, -0.008, 80, 120};
+    CornerFrame f;
+    ASSERT_TRUE(f.set(CORNER_MODEL_EXACT, p, 1.203));
+    PixelQuadrature q; q.set(1);
+    Mat img(41, 41, CV_64F);
+    double J[NPARAMS];
+    for (int y = 0; y < 41; y++)
+        for (int x = 0; x < 41; x++)
+            img.at<double>(y, x) = modelAt(f, q, x - 20, y - 20, J);
+    const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-9);
+    std::vector<Point2d> c(1, Point2d(20 + 0.37 + 0.6, 20 - 0.21 - 0.5)), cs = c;
+    Mat res, resStraight;
+    CornerModelParams prm; prm.curvedEdges = true;
+    cornerSubPixModelEx(img, c, Size(15, 15), Size(-1, -1), crit, res, prm);
+    EXPECT_LT(res.at<double>(0, CORNER_COL_STATUS), CORNER_FAILED);
+    EXPECT_NEAR(20.37, c[0].x, 1e-5);
+    EXPECT_NEAR(19.79, c[0].y, 1e-5);
+    EXPECT_LT(res.at<double>(0, CORNER_COL_RMSE), 1e-4);
+    // the curvatures come back up to the sign convention of the canonical angles
+    EXPECT_NEAR(0.012, std::abs(res.at<double>(0, CORNER_COL_CURV_A)) + std::abs(res.at<double>(0, CORNER_COL_CURV_B)) - 0.008, 1e-4);
+    cornerSubPixModelEx(img, cs, Size(15, 15), Size(-1, -1), crit, resStraight);
+    EXPECT_GT(resStraight.at<double>(0, CORNER_COL_RMSE), 100 * res.at<double>(0, CORNER_COL_RMSE));
+    EXPECT_EQ(0.0, resStraight.at<double>(0, CORNER_COL_CURV_A));
+    prm.model = CORNER_MODEL_TANH;
+    EXPECT_THROW(cornerSubPixModelEx(img, cs, Size(15, 15), Size(-1, -1), crit, res, prm), cv::Exception);
+}
+
 }} // namespace
 
 namespace opencv_test { namespace {
@@ -170,8 +204,9 @@ TEST(Subpix_Model, batch_float_path_matches_reference)
         for (int trial = 0; trial < 20; trial++)
         {
             const double alpha = rng.uniform(0.0, CV_PI), shear = rng.uniform(CV_PI / 6, 5 * CV_PI / 6);
+            const double cA = model == CORNER_MODEL_EXACT ? rng.uniform(-0.02, 0.02) : 0.0;
             const double p[NPARAMS] = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), alpha, alpha + shear,
-                                       rng.uniform(0.6, 2.5), 80, 120};
+                                       rng.uniform(0.6, 2.5), cA, -cA, 80, 120};
             CornerFrame f;
             ASSERT_TRUE(f.set(model, p, 1.203));
             const int n = 203;  // not a multiple of the chunk size

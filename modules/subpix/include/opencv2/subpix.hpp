@@ -96,7 +96,9 @@ enum CornerResultColumn
     CORNER_COL_COV_XY     = 9,  //!< covariance, xy (px²)
     CORNER_COL_COV_YY     = 10, //!< covariance, yy (px²)
     CORNER_COL_SHIFT      = 11, //!< distance between the input and the refined corner (px)
-    CORNER_RESULT_COLS    = 12  //!< number of columns
+    CORNER_COL_CURV_A     = 12, //!< curvature \f$c_\alpha\f$ of edge alpha (1/px; 0 unless CornerModelParams::curvedEdges)
+    CORNER_COL_CURV_B     = 13, //!< curvature \f$c_\beta\f$ of edge beta
+    CORNER_RESULT_COLS    = 14  //!< number of columns
 };
 
 /** @brief Options of cornerSubPixModelEx(). The defaults are those used by cornerSubPixModel().
@@ -106,7 +108,7 @@ struct CV_EXPORTS_W_SIMPLE CornerModelParams
     CV_WRAP CornerModelParams()
         : model(CORNER_MODEL_EXACT), initialSigma(1.0), tanhRho(1.203), pixelQuadrature(1),
           lmDamping(1e-3), lmMaxRejects(12), maxShift(0.0), minContrast(0.0), minSNR(1.0),
-          useThreads(true)
+          curvedEdges(false), useThreads(true)
     {}
     CV_PROP_RW int    model;           //!< #CornerModelType
     CV_PROP_RW double initialSigma;    //!< starting blur \f$\sigma\f$ (px), paper: 1
@@ -117,6 +119,7 @@ struct CV_EXPORTS_W_SIMPLE CornerModelParams
     CV_PROP_RW double maxShift;        //!< largest allowed distance from the input corner (px); <= 0: half the smaller side of winSize, at least 2
     CV_PROP_RW double minContrast;     //!< smallest gain λ accepted (image units); <= 0: 1% of the range of integer depths, 0 for float images
     CV_PROP_RW double minSNR;          //!< smallest ratio λ / σ̂ (gain over residual noise) accepted
+    CV_PROP_RW bool   curvedEdges;     //!< exact model only: also fit each edge as a parabola \f$\chi + c\,t^2\f$ through the corner (9 parameters, for strong lens distortion), kept when it lowers the cost significantly (\f$\chi^2_2\f$, p = 0.001)
     CV_PROP_RW bool   useThreads;      //!< refine the corners in parallel (cv::parallel_for_); results do not depend on it
 };
 
