@@ -155,6 +155,7 @@ bool refine(Method m, const Trial& tr, Point2d& out, bool threads = false)
         cornerSubPixModelEx(tr.image, c, Size(kWin, kWin), Size(-1, -1), kCrit, res, prm);
         ok = res.at<double>(0, CORNER_COL_STATUS) < CORNER_FAILED;
         if (!ok && std::getenv("SUBPIX_BENCH_VERBOSE")) std::cerr << "status " << res.row(0) << "\n";
+        if (std::getenv("SUBPIX_BENCH_ITERS")) std::cerr << "iters " << m << " " << res.at<double>(0, CORNER_COL_ITERATIONS) << "\n";
     }
     out = Point2d(c[0].x, c[0].y);
     return ok;

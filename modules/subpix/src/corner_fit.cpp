@@ -84,7 +84,7 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
     return (int)val.size() >= std::max(25, expected / 2);
 }
 
-bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, double* p)
+bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, double* p)  // offset: by value, refined below
 {
     // 1. edge directions: two peaks of the histogram of gradient orientations (mod pi),
     //    weighted by the squared gradient magnitude and by closeness to the initial corner
@@ -94,6 +94,7 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     std::vector<Orient> ori;
     ori.reserve(w.val.size());
     const double R2 = w.halfW * w.halfW + w.halfH * w.halfH;
+    double gxx = 0, gxy = 0, gyy = 0, bx = 0, by = 0;
     // on the coarse grid (every other pixel) when it is large enough: the histogram needs no more
     const bool sparse = w.coarse.size() >= 60;
     const size_t count = sparse ? w.coarse.size() : w.val.size();
@@ -121,6 +122,20 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
         Orient o = {bin, (float)weight, (float)((gx * gx - gy * gy) / mag2), (float)(2 * gx * gy / mag2)};
         ori.push_back(o);
         hist[bin] += weight;
+        // Foerstner / cornerSubPix normal equations: the corner is the point closest to all the
+        // lines through each pixel orthogonal to its gradient
+        const double t2 = taper * taper;
+        gxx += t2 * gx * gx; gxy += t2 * gx * gy; gyy += t2 * gy * gy;
+        bx += t2 * (gx * gx * i + gx * gy * j); by += t2 * (gx * gy * i + gy * gy * j);
+    }
+    // starting corner: the gradient estimate when it is well posed and near the input
+    {
+        const double det = gxx * gyy - gxy * gxy;
+        if (det > 1e-9 * (gxx + gyy) * (gxx + gyy))
+        {
+            const Point2d q((gyy * bx - gxy * by) / det, (gxx * by - gxy * bx) / det);
+            if (std::hypot(q.x - offset.x, q.y - offset.y) < 2.5) offset = q;
+        }
     }
     double smooth[NB];
     for (int b = 0; b < NB; b++)

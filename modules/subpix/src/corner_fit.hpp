@@ -56,8 +56,9 @@ struct CornerFit
 //! model value kappa + lambda * C_f at pixel (u, v) and its Jacobian J[0..6] (parameter order P_*)
 inline double modelAt(const CornerFrame& f, const PixelQuadrature& quad, double u, double v, double* J);
 
-//! initial parameters (paper Sec. 3.2): corner at offset, edge angles from the gradient
-//! orientations, sigma given, gain/offset from the gray levels; false for no two edge directions
+//! initial parameters (paper Sec. 3.2): corner from the gradients near offset (cornerSubPix's
+//! normal equations, one step), edge angles from the gradient orientations, sigma given,
+//! gain/offset from the gray levels; false for no two edge directions
 bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, double* p);
 
 struct StageData;  // scratch buffers of the fit (corner_fit.cpp)
