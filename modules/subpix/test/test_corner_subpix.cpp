@@ -185,3 +185,42 @@ TEST(Subpix_CornerSubPixModel, deterministic_across_threads)
 }
 
 }} // namespace
+
+namespace opencv_test { namespace {
+using namespace subpix_test;
+
+// concurrent calls on one shared read-only image give the sequential results, bit for bit
+TEST(Subpix_CornerSubPixModel, concurrent_calls_match_sequential)
+{
+    CornerScene sc; sc.noise = 4; sc.size = Size(200, 200); sc.squarePx = 30; sc.corner = Point2d(100.2, 99.6);
+    const Mat img = sc.render();
+    Mat truth;
+    projectChessboardCorners(truth, sc.camera(), noArray(), sc.rvec(), sc.tvec(), Size(4, 4), 1.0);
+    std::vector<Point2f> c0;
+    for (int i = 0; i < (int)truth.total(); i++)
+        c0.push_back(Point2f((float)truth.at<Vec2d>(i)[0] + 0.4f, (float)truth.at<Vec2d>(i)[1] - 0.3f));
+    const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+    std::vector<Point2f> ref = c0;
+    Mat refRes;
+    cornerSubPixModelEx(img, ref, Size(8, 8), Size(-1, -1), crit, refRes);
+    const int T = 4;
+    std::vector<std::vector<Point2f> > out(T, c0);
+    std::vector<Mat> res(T);
+    std::vector<std::thread> th;
+    for (int t = 0; t < T; t++)
+        th.emplace_back([&, t]() {
+            for (int rep = 0; rep < 5; rep++)
+            {
+                out[t] = c0;
+                cornerSubPixModelEx(img, out[t], Size(8, 8), Size(-1, -1), crit, res[t]);
+            }
+        });
+    for (std::thread& x : th) x.join();
+    for (int t = 0; t < T; t++)
+    {
+        for (size_t i = 0; i < ref.size(); i++) EXPECT_EQ(ref[i], out[t][i]) << t;
+        EXPECT_EQ(0, cv::norm(refRes, res[t], NORM_INF)) << t;
+    }
+}
+
+}} // namespace

@@ -22,6 +22,7 @@ namespace opencv_test { using namespace cv; }
 #  endif
 #endif
 
+#include <thread>
 #include "opencv2/subpix.hpp"
 #include "test_synthetic.hpp"
 
