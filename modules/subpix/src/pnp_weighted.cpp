@@ -21,25 +21,14 @@ namespace {
 typedef Eigen::Matrix<double, 6, 6> Mat6;
 typedef Eigen::Matrix<double, 6, 1> Vec6;
 
-std::vector<Point3d> readObject(InputArray a, int& n)
+//! N points of cn coordinates (float or double, any of cv::solvePnP's layouts) as double points
+template<typename P> std::vector<P> readPoints(InputArray a, int cn, int& n)
 {
     Mat m = a.getMat();
-    n = m.checkVector(3, CV_32F);
-    if (n < 0) n = m.checkVector(3, CV_64F);
-    CV_Check(n, n >= 0, "solvePnPWeighted: objectPoints must be N 3D points (vector<Point3f/3d>, Nx3 or Nx1 3-channel, float or double)");
-    std::vector<Point3d> out;
-    Mat(m.reshape(3, n)).convertTo(out, CV_64F);
-    return out;
-}
-
-std::vector<Point2d> readImage(InputArray a, int& n)
-{
-    Mat m = a.getMat();
-    n = m.checkVector(2, CV_32F);
-    if (n < 0) n = m.checkVector(2, CV_64F);
-    CV_Check(n, n >= 0, "solvePnPWeighted: imagePoints must be N 2D points (vector<Point2f/2d>, Nx2 or Nx1 2-channel, float or double)");
-    std::vector<Point2d> out;
-    Mat(m.reshape(2, n)).convertTo(out, CV_64F);
+    n = m.checkVector(cn, CV_32F);
+    if (n < 0) n = m.checkVector(cn, CV_64F);
+    std::vector<P> out;
+    if (n >= 0) Mat(m.reshape(cn, n)).convertTo(out, CV_64F);
     return out;
 }
 
@@ -122,8 +111,10 @@ bool solvePnPWeighted(InputArray _obj, InputArray _img, InputArray _K, InputArra
     CV_INSTRUMENT_REGION();
     // validate once, up front
     int n = 0, ni = 0;
-    const std::vector<Point3d> obj = readObject(_obj, n);
-    const std::vector<Point2d> img = readImage(_img, ni);
+    const std::vector<Point3d> obj = readPoints<Point3d>(_obj, 3, n);
+    CV_Check(n, n >= 0, "solvePnPWeighted: objectPoints must be N 3D points (vector<Point3f/3d>, Nx3 or Nx1 3-channel, float or double)");
+    const std::vector<Point2d> img = readPoints<Point2d>(_img, 2, ni);
+    CV_Check(ni, ni >= 0, "solvePnPWeighted: imagePoints must be N 2D points (vector<Point2f/2d>, Nx2 or Nx1 2-channel, float or double)");
     CV_CheckEQ(n, ni, "solvePnPWeighted: objectPoints and imagePoints must have the same number of points");
     for (int i = 0; i < n; i++)
         CV_Check(i, std::isfinite(obj[i].x) && std::isfinite(obj[i].y) && std::isfinite(obj[i].z) &&

@@ -132,6 +132,18 @@ TEST(Subpix_Model, jacobian_matches_finite_differences)
             }
 }
 
+//! 41x41 image of the model itself, corner frame centred on pixel (20, 20)
+static Mat drawModel(const CornerFrame& f)
+{
+    PixelQuadrature q; q.set(1);
+    Mat img(41, 41, CV_64F);
+    double J[NPARAMS];
+    for (int y = 0; y < 41; y++)
+        for (int x = 0; x < 41; x++)
+            img.at<double>(y, x) = modelAt(f, q, x - 20, y - 20, J);
+    return img;
+}
+
 // a window rendered from the model itself is fitted with zero residual at the true parameters
 TEST(Subpix_Model, zero_residual_at_ground_truth)
 {
@@ -140,12 +152,7 @@ TEST(Subpix_Model, zero_residual_at_ground_truth)
         const double p[NPARAMS] = {0.37, -0.21, 0.5, 2.1, 1.4, 0, 0, 80, 120};
         CornerFrame f;
         ASSERT_TRUE(f.set(model, p, 1.203));
-        PixelQuadrature q; q.set(1);
-        Mat img(41, 41, CV_64F);
-        double J[NPARAMS];
-        for (int y = 0; y < 41; y++)
-            for (int x = 0; x < 41; x++)
-                img.at<double>(y, x) = modelAt(f, q, x - 20, y - 20, J);
+        const Mat img = drawModel(f);
         std::vector<Point2d> c(1, Point2d(20 + 0.37 + 0.9, 20 - 0.21 - 0.7));
         Mat res;
         CornerModelParams prm; prm.model = model;
@@ -167,12 +174,7 @@ TEST(Subpix_Model, curved_edges_recovered)
     const double p[NPARAMS] = {0.37, -0.21, 0.5, 2.1, 1.4, 0.012, -0.008, 80, 120};
     CornerFrame f;
     ASSERT_TRUE(f.set(CORNER_MODEL_EXACT, p, 1.203));
-    PixelQuadrature q; q.set(1);
-    Mat img(41, 41, CV_64F);
-    double J[NPARAMS];
-    for (int y = 0; y < 41; y++)
-        for (int x = 0; x < 41; x++)
-            img.at<double>(y, x) = modelAt(f, q, x - 20, y - 20, J);
+    const Mat img = drawModel(f);
     const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-9);
     std::vector<Point2d> c(1, Point2d(20 + 0.37 + 0.6, 20 - 0.21 - 0.5)), cs = c;
     Mat res, resStraight;

@@ -163,12 +163,7 @@ TEST(Subpix_CornerSubPixModel, deterministic_across_threads)
 {
     CornerScene sc; sc.noise = 4; sc.size = Size(200, 200); sc.squarePx = 30; sc.corner = Point2d(100.2, 99.6);
     const Mat img = sc.render();
-    Mat truth;
-    projectChessboardCorners(truth, sc.camera(), noArray(), sc.rvec(), sc.tvec(), Size(4, 4), 1.0);
-    std::vector<Point2f> c0;
-    RNG rng(3);
-    for (int i = 0; i < (int)truth.total(); i++)
-        c0.push_back(Point2f((float)truth.at<Vec2d>(i)[0] + rng.uniform(-1.f, 1.f), (float)truth.at<Vec2d>(i)[1] + rng.uniform(-1.f, 1.f)));
+    const std::vector<Point2f> c0 = sc.allCorners(1.0);
     const int prev = getNumThreads();
     std::vector<Point2f> ref; Mat refRes;
     for (int threads : {1, 2, 8, -1})
@@ -194,11 +189,7 @@ TEST(Subpix_CornerSubPixModel, concurrent_calls_match_sequential)
 {
     CornerScene sc; sc.noise = 4; sc.size = Size(200, 200); sc.squarePx = 30; sc.corner = Point2d(100.2, 99.6);
     const Mat img = sc.render();
-    Mat truth;
-    projectChessboardCorners(truth, sc.camera(), noArray(), sc.rvec(), sc.tvec(), Size(4, 4), 1.0);
-    std::vector<Point2f> c0;
-    for (int i = 0; i < (int)truth.total(); i++)
-        c0.push_back(Point2f((float)truth.at<Vec2d>(i)[0] + 0.4f, (float)truth.at<Vec2d>(i)[1] - 0.3f));
+    const std::vector<Point2f> c0 = sc.allCorners(0.7, 11);
     const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
     std::vector<Point2f> ref = c0;
     Mat refRes;

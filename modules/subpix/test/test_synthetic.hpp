@@ -49,6 +49,19 @@ struct CornerScene
         return Point2d(pts.at<Vec2d>(4)[0], pts.at<Vec2d>(4)[1]);  // (2, 2) of the 3x3 inner corners
     }
 
+    //! all 9 inner corners of the board, each moved by (dx, dy) from a seeded U(-jitter, jitter)
+    std::vector<Point2f> allCorners(double jitter, uint64 seed = 3) const
+    {
+        Mat truthAll;
+        projectChessboardCorners(truthAll, camera(), noArray(), rvec(), tvec(), Size(4, 4), 1.0);
+        RNG rng(seed);
+        std::vector<Point2f> c;
+        for (int i = 0; i < (int)truthAll.total(); i++)
+            c.push_back(Point2f((float)(truthAll.at<Vec2d>(i)[0] + rng.uniform(-jitter, jitter)),
+                                (float)(truthAll.at<Vec2d>(i)[1] + rng.uniform(-jitter, jitter))));
+        return c;
+    }
+
     //! noise-free float rendering
     Mat renderFloat() const
     {
