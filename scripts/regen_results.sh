@@ -12,5 +12,5 @@ mkdir -p "$OUT"
 "$BUILD/perf/subpix_bench" pose --trials 50 --out "$OUT/pose.md" >/dev/null
 SRC=$(bash "$REPO/scripts/fetch_opencv.sh")
 { echo "### Calibration from OpenCV's samples/data/left*.jpg"; echo
-  echo "Regenerate: \`bash scripts/run_main.sh\` (subpix_calibrate on the 13 left*.jpg photos, 9×6 board)"; echo
+  echo "Regenerate: \`bash scripts/run_main.sh\` (subpix_calibrate on the 13 left*.jpg photos, 9×6 board, window 21×21 from the corner spacing)"; echo
   SUBPIX_DATA="$SRC/samples/data" "$BUILD/samples/subpix_calibrate" --out "$(mktemp -d)/cal.yml" | grep '^|'; } > "$OUT/calibration.md"
