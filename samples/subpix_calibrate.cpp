@@ -9,9 +9,13 @@
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/subpix.hpp>
 
+#if defined(__unix__) || defined(__APPLE__)
+#  include <unistd.h>
+#endif
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -56,7 +60,30 @@ std::vector<std::string> defaultImages()
     return std::vector<std::string>();
 }
 
-struct Method { const char* name; int kind; };  // kind: 0 none, 1 cornerSubPix, 2 exact, 3 tanh, 4 exact + curved edges
+struct Method { const char* name; int kind; };  // kind: 0 none, 1 cornerSubPix, 2 exact, 3 tanh, 4 exact + curved edges, 5 findChessboardCornersSB
+
+//! one panel of the residual figure (paper Fig. 11): reprojection residuals of every corner, a
+//! circle at the mean error, +-1 px full scale
+Mat residualPanel(const std::string& name, const std::vector<Point2d>& res)
+{
+    const int S = 320;
+    const double scale = S / 2.0;  // px of the panel per px of residual (+-1 px)
+    Mat panel(S + 40, S, CV_8UC3, Scalar(255, 255, 255));
+    const Point c(S / 2, S / 2 + 40);
+    line(panel, Point(0, c.y), Point(S, c.y), Scalar(200, 200, 200));
+    line(panel, Point(c.x, 40), Point(c.x, S + 40), Scalar(200, 200, 200));
+    double mean = 0;
+    for (const Point2d& r : res)
+    {
+        mean += std::hypot(r.x, r.y);
+        circle(panel, Point(cvRound(c.x + r.x * scale), cvRound(c.y + r.y * scale)), 1, Scalar(0, 0, 220), FILLED);
+    }
+    mean /= std::max<size_t>(1, res.size());
+    circle(panel, c, cvRound(mean * scale), Scalar(0, 160, 0), 2);
+    putText(panel, name, Point(6, 16), FONT_HERSHEY_SIMPLEX, 0.45, Scalar(0, 0, 0), 1, LINE_AA);
+    putText(panel, format("mean %.3f px (circle), full scale +-1 px", mean), Point(6, 34), FONT_HERSHEY_SIMPLEX, 0.4, Scalar(0, 0, 0), 1, LINE_AA);
+    return panel;
+}
 
 } // namespace
 
@@ -145,17 +172,28 @@ int main(int argc, char** argv)
         for (int i = 0; i < board.width; i++) obj.push_back(Point3f((float)(i * square), (float)(j * square), 0));
     const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
     const Method methods[] = {{"none", 0}, {"cv::cornerSubPix", 1}, {"cornerSubPixModel EXACT", 2}, {"cornerSubPixModel TANH", 3},
-                              {"cornerSubPixModel EXACT curved", 4}};
-    std::printf("| method | RMS reproj. px | fx | fy | cx | cy | k1 | k2 | rejected | refine ms |\n|---|---|---|---|---|---|---|---|---|---|\n");
+                              {"cornerSubPixModel EXACT curved", 4}, {"findChessboardCornersSB ACCURACY", 5}};
+    const std::string outDir = out.find('/') == std::string::npos ? std::string(".") : out.substr(0, out.rfind('/'));
+    std::vector<Mat> panels;
+#if defined(__unix__) || defined(__APPLE__)
+    const bool progress = isatty(2);  // a progress line on a terminal only
+#else
+    const bool progress = false;
+#endif
+    std::printf("| method | RMS reproj. px | fx | fy | cx | cy | k1 | k2 | rejected by self-check | refine ms |\n|---|---|---|---|---|---|---|---|---|---|\n");
     Mat bestK, bestD; double bestRms = 1e9; std::string bestName;
     for (const Method& m : methods)
     {
         std::vector<std::vector<Point2f> > pts = detected;
         int rejected = 0;
         const auto t0 = std::chrono::steady_clock::now();
+        std::vector<char> usable(pts.size(), 1);
         for (size_t v = 0; v < pts.size(); v++)
         {
+            if (progress) std::fprintf(stderr, "\r%-34s view %zu/%zu", m.name, v + 1, pts.size());
             if (m.kind == 1) cornerSubPix(images[v], pts[v], Size(win, win), Size(-1, -1), crit);
+            else if (m.kind == 5)
+                usable[v] = findChessboardCornersSB(images[v], board, pts[v], CALIB_CB_ACCURACY | CALIB_CB_NORMALIZE_IMAGE);
             else if (m.kind >= 2)
             {
                 CornerModelParams prm;
@@ -163,25 +201,63 @@ int main(int argc, char** argv)
                 prm.curvedEdges = m.kind == 4;
                 Mat res;
                 cornerSubPixModelEx(images[v], pts[v], Size(win, win), Size(-1, -1), crit, res, prm);
-                for (int i = 0; i < res.rows; i++) rejected += res.at<double>(i, CORNER_COL_STATUS) >= CORNER_FAILED;
+                // self-check (paper Eq. 12): corners outside the boxplot fences of the fit RMSE, or failed
+                Mat w;
+                cornerWeights(res, w);
+                rejected += countNonZero(w == 0);
+                if (m.kind == 2 && v == 0)
+                {
+                    // per-corner quality overlay on the first view: boxplot weight 1 green, 0 red, failed grey
+                    Mat overlay;
+                    cvtColor(images[0], overlay, COLOR_GRAY2BGR);
+                    for (int i = 0; i < res.rows; i++)
+                    {
+                        const bool failed = res.at<double>(i, CORNER_COL_STATUS) >= CORNER_FAILED;
+                        const Scalar col = failed ? Scalar(128, 128, 128) : w.at<double>(i) > 0 ? Scalar(0, 200, 0) : Scalar(0, 0, 255);
+                        circle(overlay, pts[0][i], 6, col, 2, LINE_AA);
+                        putText(overlay, format("%.1f", res.at<double>(i, CORNER_COL_RMSE)), pts[0][i] + Point2f(7, -7),
+                                FONT_HERSHEY_SIMPLEX, 0.35, col, 1, LINE_AA);
+                    }
+                    imwrite(outDir + "/overlay.png", overlay);
+                }
             }
         }
+        if (progress) std::fprintf(stderr, "\r%-50s\r", "");
+        // views where the method has corners (findChessboardCornersSB may miss some)
+        std::vector<std::vector<Point2f> > kept;
+        for (size_t v = 0; v < pts.size(); v++) if (usable[v]) kept.push_back(pts[v]);
+        pts.swap(kept);
+        if (pts.size() < 3) { std::printf("| %s | (board found in %zu views only) |\n", m.name, pts.size()); continue; }
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         std::vector<std::vector<Point3f> > objs(pts.size(), obj);
         Mat K, D, stdIn, stdEx, perView;
         std::vector<Mat> rv, tv;
         const double rms = calibrateCamera(objs, pts, imageSize, K, D, rv, tv, stdIn, stdEx, perView);
+        std::vector<Point2d> resid;
+        for (size_t v = 0; v < pts.size(); v++)
+        {
+            std::vector<Point2f> proj;
+            projectPoints(obj, rv[v], tv[v], K, D, proj);
+            for (size_t i = 0; i < proj.size(); i++) resid.push_back(Point2d(pts[v][i] - proj[i]));
+        }
+        panels.push_back(residualPanel(m.name, resid));
         std::printf("| %s | %.4f | %.2f±%.2f | %.2f±%.2f | %.2f±%.2f | %.2f±%.2f | %.4f±%.4f | %.4f±%.4f | %d | %.1f |\n",
                     m.name, rms, K.at<double>(0, 0), stdIn.at<double>(0), K.at<double>(1, 1), stdIn.at<double>(1),
                     K.at<double>(0, 2), stdIn.at<double>(2), K.at<double>(1, 2), stdIn.at<double>(3),
                     D.at<double>(0), stdIn.at<double>(4), D.at<double>(1), stdIn.at<double>(5), rejected, ms);
         if (m.kind >= 1 && rms < bestRms) { bestRms = rms; bestK = K; bestD = D; bestName = m.name; }
+        (void)stdEx;
     }
+    Mat figure;
+    hconcat(panels, figure);
+    imwrite(outDir + "/residuals.png", figure);
+    std::cout << "\nwrote " << outDir << "/residuals.png (per-corner reprojection residuals, one panel per method) and "
+              << outDir << "/overlay.png (fit RMSE per corner on the first view: green kept, red rejected by the self-check)\n";
     FileStorage fs(out, FileStorage::WRITE);
     if (!fs.isOpened()) { std::cerr << "error: cannot write " << out << "\n"; return 1; }
     fs << "method" << bestName << "image_width" << imageSize.width << "image_height" << imageSize.height
        << "camera_matrix" << bestK << "distortion_coefficients" << bestD << "rms" << bestRms;
-    std::cout << "\nwrote " << out << " (" << bestName << ", lowest RMS)\n";
+    std::cout << "wrote " << out << " (" << bestName << ", lowest RMS)\n";
     if (failures) std::cout << failures << " input(s) skipped, see warnings\n";
     return 0;
 }

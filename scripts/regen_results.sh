@@ -13,4 +13,4 @@ mkdir -p "$OUT"
 SRC=$(bash "$REPO/scripts/fetch_opencv.sh")
 { echo "### Calibration from OpenCV's samples/data/left*.jpg"; echo
   echo "Regenerate: \`bash scripts/run_main.sh\` (subpix_calibrate on the 13 left*.jpg photos, 9×6 board, window 21×21 from the corner spacing)"; echo
-  SUBPIX_DATA="$SRC/samples/data" "$BUILD/samples/subpix_calibrate" --out "$(mktemp -d)/cal.yml" | grep '^|'; } > "$OUT/calibration.md"
+  SUBPIX_DATA="$SRC/samples/data" "$BUILD/samples/subpix_calibrate" --out "$OUT/calibration.yml" | grep '^|'; } > "$OUT/calibration.md"

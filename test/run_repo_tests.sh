@@ -12,7 +12,8 @@ CAL="$BUILD/samples/subpix_calibrate"
 SUBPIX_DATA="$SRC/samples/data" "$CAL" --out "$work/cal.yml" > "$work/main.txt" 2>&1; rc=$?
 cat "$work/main.txt"
 check "main job exits 0 on the default data" "[ $rc -eq 0 ]"
-check "table has the five methods" "[ \$(grep -c '^| \\(none\\|cv::cornerSubPix\\|cornerSubPixModel\\)' '$work/main.txt') -eq 5 ]"
+check "table has the six methods" "[ \$(grep -c '^| \\(none\\|cv::cornerSubPix\\|cornerSubPixModel\\|findChessboardCornersSB\\)' '$work/main.txt') -eq 6 ]"
+check "residual figure and overlay written" "[ -s '$work/residuals.png' ] && [ -s '$work/overlay.png' ]"
 check "calibration YAML written" "grep -q camera_matrix '$work/cal.yml'"
 # on real photos the model fit must beat cornerSubPix's reprojection RMS
 csp=$(awk -F'|' '/^\| cv::cornerSubPix/ {print $3}' "$work/main.txt")
