@@ -30,11 +30,12 @@ namespace {
 std::vector<std::string> defaultImages()
 {
     std::vector<std::string> dirs;
-    if (const char* d = std::getenv("SUBPIX_DATA")) dirs.push_back(d);
+    if (const char* d = std::getenv("SUBPIX_DATA")) dirs.push_back(d);  // when set, the only place looked in
     // the OpenCV source that scripts/fetch_opencv.sh put in the cache
-    std::vector<std::string> roots(1, "/var/cache/subpix");
-    if (const char* x = std::getenv("XDG_CACHE_HOME")) roots.push_back(std::string(x) + "/subpix");
-    if (const char* h = std::getenv("HOME")) roots.push_back(std::string(h) + "/.cache/subpix");
+    std::vector<std::string> roots;
+    if (dirs.empty()) roots.push_back("/var/cache/subpix");
+    if (const char* x = std::getenv("XDG_CACHE_HOME")) if (dirs.empty()) roots.push_back(std::string(x) + "/subpix");
+    if (const char* h = std::getenv("HOME")) if (dirs.empty()) roots.push_back(std::string(h) + "/.cache/subpix");
     for (const std::string& root : roots)
     {
         if (!utils::fs::isDirectory(root)) continue;
@@ -58,6 +59,35 @@ std::vector<std::string> defaultImages()
         if (!files.empty()) return files;
     }
     return std::vector<std::string>();
+}
+
+//! fallback data: views of a board rendered by cv::renderChessboard (640x480, f = 520 px, k1 = -0.25,
+//! blur 1 px, noise 2 gray levels), written as PNG files into dir
+std::vector<std::string> renderViews(const std::string& dir, Size board, int count)
+{
+    const Mat K = (Mat_<double>(3, 3) << 520, 0, 320, 0, 520, 240, 0, 0, 1);
+    const Mat dist = (Mat_<double>(1, 5) << -0.25, 0.05, 0, 0, 0);
+    const Size squares(board.width + 1, board.height + 1);
+    RNG rng(2018);
+    std::vector<std::string> files;
+    utils::fs::createDirectories(dir);
+    for (int v = 0; v < count; v++)
+    {
+        const Mat rvec = (Mat_<double>(3, 1) << rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(-0.3, 0.3));
+        const Mat R = [&]() { Mat r; Rodrigues(rvec, r); return r; }();
+        // board centre about 0.4 m in front of the camera, squares of 25 mm
+        const Mat centre = (Mat_<double>(3, 1) << squares.width * 0.0125, squares.height * 0.0125, 0);
+        const Mat tvec = (Mat_<double>(3, 1) << rng.uniform(-0.03, 0.03), rng.uniform(-0.03, 0.03), rng.uniform(0.38, 0.45)) - R * centre;
+        Mat f, img, noise(480, 640, CV_32F);
+        renderChessboard(f, Rect(0, 0, 640, 480), K, dist, rvec, tvec, squares, 0.025, 40, 210, 1.0, 4);
+        rng.fill(noise, RNG::NORMAL, 0, 2);
+        f += noise;
+        f.convertTo(img, CV_8U);
+        const std::string name = format("%s/rendered%02d.png", dir.c_str(), v + 1);
+        imwrite(name, img);
+        files.push_back(name);
+    }
+    return files;
 }
 
 struct Method { const char* name; int kind; };  // kind: 0 none, 1 cornerSubPix, 2 exact, 3 tanh, 4 exact + curved edges, 5 findChessboardCornersSB
@@ -121,11 +151,14 @@ int main(int argc, char** argv)
         files = defaultImages();
         if (files.empty())
         {
-            std::cerr << "error: no images given and OpenCV's samples/data/left*.jpg not found "
-                         "(set SUBPIX_DATA or run scripts/fetch_opencv.sh)\n";
-            return 1;
+            const std::string dir = (out.find('/') == std::string::npos ? std::string(".") : out.substr(0, out.rfind('/'))) + "/rendered";
+            std::cout << "OpenCV's samples/data/left*.jpg not found (looked in $SUBPIX_DATA and the OpenCV source that "
+                         "scripts/fetch_opencv.sh puts in /var/cache/subpix); using 12 views rendered into " << dir << "\n";
+            board = Size(9, 6);
+            files = renderViews(dir, board, 12);
         }
-        std::cout << "default data: " << files.size() << " images from " << files[0].substr(0, files[0].rfind('/')) << "\n";
+        else
+            std::cout << "default data: " << files.size() << " images from " << files[0].substr(0, files[0].rfind('/')) << "\n";
     }
 
     // detection once; every refinement starts from the same detected corners
@@ -150,7 +183,7 @@ int main(int argc, char** argv)
         std::cerr << "error: " << images.size() << " usable views, at least 3 are needed\n";
         return 1;
     }
-    // window: half the smallest distance between neighbouring corners, capped at 15
+    // window: half the smallest distance between neighbouring corners minus one pixel, at most 15
     if (win <= 0)
     {
         double dmin = 1e9;
@@ -162,7 +195,7 @@ int main(int argc, char** argv)
                     if (i + 1 < board.width) dmin = std::min(dmin, (double)norm(p - c[j * board.width + i + 1]));
                     if (j + 1 < board.height) dmin = std::min(dmin, (double)norm(p - c[(j + 1) * board.width + i]));
                 }
-        win = std::max(2, std::min(15, (int)std::floor(dmin / 2)));
+        win = std::max(2, std::min(15, (int)std::floor(dmin / 2) - 1));  // one pixel of margin for the blur
     }
     std::cout << used.size() << " views, board " << board.width << "x" << board.height << ", window " << 2 * win + 1
               << "x" << 2 * win + 1 << " (winSize " << win << ")\n\n";

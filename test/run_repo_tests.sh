@@ -24,6 +24,13 @@ check "unreadable files: non-zero exit" "[ $rc -ne 0 ]"
 check "unreadable files: message names the file" "grep -q '/nonexistent/a.jpg' '$work/bad.txt'"
 "$CAL" --board 7x7 "$SRC/samples/data/left01.jpg" "$SRC/samples/data/left02.jpg" "$SRC/samples/data/left03.jpg" > "$work/nob.txt" 2>&1; rc=$?
 check "no board found: non-zero exit and message" "[ $rc -ne 0 ] && grep -q 'no 7x7 board found' '$work/nob.txt'"
+SUBPIX_DATA=/nonexistent "$CAL" --out "$work/fallback/cal.yml" > "$work/fb.txt" 2>&1; rc=$?
+check "no photos: falls back to rendered views and says where the photos are expected" "[ $rc -eq 0 ] && grep -q 'not found' '$work/fb.txt' && grep -q 'rendered' '$work/fb.txt' && [ -s '$work/fallback/cal.yml' ]"
+SUBPIX_DATA="$SRC/samples/data" "$BUILD/samples/pose_selfcheck" --outdir "$work/pose" > "$work/pose.txt" 2>&1; rc=$?
+cat "$work/pose.txt"
+check "pose_selfcheck: 13 poses, a row per image, PNGs written" "[ $rc -eq 0 ] && [ \$(grep -c '^| left' '$work/pose.txt') -eq 13 ] && [ -s '$work/pose/pose_left01.png' ]"
+"$BUILD/samples/pose_selfcheck" --calib /nonexistent.yml /nonexistent.jpg > /dev/null 2>&1; rc=$?
+check "pose_selfcheck: bad calibration file, non-zero exit" "[ $rc -ne 0 ]"
 "$BUILD/perf/subpix_bench" accuracy --trials 3 --out "$work/acc.md" > /dev/null 2>&1; rc=$?
 check "benchmark study runs and writes its table" "[ $rc -eq 0 ] && grep -q 'CRLB' '$work/acc.md'"
 exit $fail

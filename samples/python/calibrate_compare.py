@@ -41,7 +41,12 @@ def main():
     obj = np.zeros((board[0] * board[1], 3), np.float32)
     obj[:, :2] = np.mgrid[0:board[0], 0:board[1]].T.reshape(-1, 2)
     crit = (cv.TERM_CRITERIA_EPS + cv.TERM_CRITERIA_COUNT, 100, 1e-4)
-    win = (10, 10)
+    # window: half the smallest corner spacing minus one pixel, at most 15 (as subpix_calibrate)
+    d = min(min(np.linalg.norm(np.diff(c.reshape(board[1], board[0], 2), axis=a), axis=2).min() for a in (0, 1))
+            for _, c in views)
+    w = int(max(2, min(15, np.floor(d / 2) - 1)))
+    win = (w, w)
+    print('window %dx%d' % (2 * w + 1, 2 * w + 1))
     size = views[0][0].shape[::-1]
     print('| method | RMS reproj. px | fx | fy | cx | cy | rejected | refine ms |')
     print('|---|---|---|---|---|---|---|---|')
