@@ -7,17 +7,20 @@
 //   subpix_bench speed      [--trials N] [--out FILE.md]
 //   subpix_bench pnp        [--trials N] [--out FILE.md]
 //   subpix_bench pose       [--trials N] [--out FILE.md]
+//   subpix_bench plot       [--outdir DIR]   (figures from DIR/accuracy.md and DIR/distortion.md)
 //   subpix_bench all        [--trials N] [--outdir DIR]
 #include <opencv2/core.hpp>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/subpix.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <Eigen/Dense>
 #include "corner_fit.hpp"  // the model (value + Jacobian) for the Fisher information
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -556,6 +559,97 @@ std::string pose(int trials)
     return o.str();
 }
 
+// ---- figures from the committed tables (doc/results/*.md)
+struct Series { std::string name; Scalar color; std::vector<double> y; };
+
+//! rows of a markdown table whose first cell is a number, split into cells
+std::vector<std::vector<double> > readTable(const std::string& path)
+{
+    std::ifstream f(path);
+    std::vector<std::vector<double> > rows;
+    std::string line;
+    while (std::getline(f, line))
+    {
+        if (line.size() < 4 || line[0] != '|' || !(std::isdigit((unsigned char)line[2]) || (line[2] == '-' && std::isdigit((unsigned char)line[3])))) continue;
+        std::vector<double> r;
+        std::stringstream ss(line.substr(1));
+        std::string cell;
+        while (std::getline(ss, cell, '|')) r.push_back(std::atof(cell.c_str()));
+        rows.push_back(r);
+    }
+    return rows;
+}
+
+Mat plotPanel(const std::string& title, const std::string& xlabel, const std::vector<double>& x, const std::vector<Series>& ser,
+              bool logY, double y0, double y1, double hline = -1)
+{
+    const int W = 400, H = 320, L = 60, R = 10, T = 30, B = 40;
+    Mat img(H, W, CV_8UC3, Scalar(255, 255, 255));
+    const double x0 = x.front(), x1 = x.back();
+    auto X = [&](double v) { return cvRound(L + (v - x0) / (x1 - x0) * (W - L - R)); };
+    auto Y = [&](double v) {
+        const double t = logY ? (std::log10(std::max(v, 1e-9)) - std::log10(y0)) / (std::log10(y1) - std::log10(y0)) : (v - y0) / (y1 - y0);
+        return cvRound(H - B - t * (H - T - B));
+    };
+    rectangle(img, Point(L, T), Point(W - R, H - B), Scalar(0, 0, 0));
+    const std::vector<double> ticks = logY ? std::vector<double>{0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5}
+                                           : std::vector<double>{0, 0.01, 0.02, 0.03, 0.04, 0.05, 0.06};
+    for (double t : ticks)
+    {
+        if (t < y0 || t > y1) continue;
+        line(img, Point(L, Y(t)), Point(W - R, Y(t)), Scalar(225, 225, 225));
+        putText(img, format("%g", t), Point(4, Y(t) + 4), FONT_HERSHEY_SIMPLEX, 0.35, Scalar(0, 0, 0), 1, LINE_AA);
+    }
+    for (double v : x) putText(img, format("%g", v), Point(X(v) - 8, H - B + 14), FONT_HERSHEY_SIMPLEX, 0.35, Scalar(0, 0, 0), 1, LINE_AA);
+    if (hline > 0) line(img, Point(L, Y(hline)), Point(W - R, Y(hline)), Scalar(0, 140, 255), 1, LINE_AA);
+    for (size_t k = 0; k < ser.size(); k++)
+    {
+        for (size_t i = 0; i + 1 < x.size(); i++)
+            line(img, Point(X(x[i]), Y(ser[k].y[i])), Point(X(x[i + 1]), Y(ser[k].y[i + 1])), ser[k].color, 2, LINE_AA);
+        for (size_t i = 0; i < x.size(); i++) circle(img, Point(X(x[i]), Y(ser[k].y[i])), 3, ser[k].color, FILLED, LINE_AA);
+        putText(img, ser[k].name, Point(L + 8, T + 16 + 14 * (int)k), FONT_HERSHEY_SIMPLEX, 0.4, ser[k].color, 1, LINE_AA);
+    }
+    putText(img, title, Point(L, T - 10), FONT_HERSHEY_SIMPLEX, 0.45, Scalar(0, 0, 0), 1, LINE_AA);
+    putText(img, xlabel, Point(W / 2 - 20, H - 8), FONT_HERSHEY_SIMPLEX, 0.4, Scalar(0, 0, 0), 1, LINE_AA);
+    return img;
+}
+
+//! accuracy.png (RMS error vs sigma_f for each sigma_n, with the CRLB; the paper's Fig. 6) and
+//! distortion.png (RMS error vs k1; Fig. 9) from the tables in dir
+int plots(const std::string& dir)
+{
+    const std::vector<std::vector<double> > acc = readTable(dir + "/accuracy.md"), dis = readTable(dir + "/distortion.md");
+    if (acc.empty() || dis.empty()) { std::cerr << "error: no accuracy.md / distortion.md tables in " << dir << "\n"; return 1; }
+    const Scalar red(40, 40, 220), blue(200, 90, 0), green(60, 160, 60), black(0, 0, 0), violet(160, 60, 160);
+    std::vector<Mat> panels;
+    for (double sn : {2.0, 5.0, 10.0, 20.0})
+    {
+        std::vector<double> x;
+        std::vector<Series> ser = {{"cv::cornerSubPix", red, {}}, {"EXACT", blue, {}}, {"TANH", green, {}}, {"CRLB", black, {}}};
+        for (const std::vector<double>& r : acc)
+            if (r.size() >= 16 && r[1] == sn)
+            {
+                x.push_back(r[0]);
+                ser[0].y.push_back(r[3]); ser[1].y.push_back(r[7]); ser[2].y.push_back(r[11]); ser[3].y.push_back(r[2]);
+            }
+        if (x.size() < 2) continue;
+        panels.push_back(plotPanel(format("RMS radial error (px), sigma_n = %g", sn), "sigma_f (px)", x, ser, true, 0.002, 0.5));
+    }
+    Mat a; hconcat(panels, a);
+    imwrite(dir + "/accuracy.png", a);
+    std::vector<double> x;
+    std::vector<Series> ser = {{"cv::cornerSubPix", red, {}}, {"EXACT", blue, {}}, {"EXACT + curvedEdges", violet, {}}, {"CRLB (k1 = 0)", black, {}}};
+    for (const std::vector<double>& r : dis)
+        if (r.size() >= 10)
+        {
+            x.push_back(r[0]);
+            ser[0].y.push_back(r[2]); ser[1].y.push_back(r[4]); ser[2].y.push_back(r[8]); ser[3].y.push_back(r[1]);
+        }
+    imwrite(dir + "/distortion.png", plotPanel("RMS radial error (px), orange: 0.010 target", "k1", x, ser, false, 0, 0.06, 0.010));
+    std::cerr << "wrote " << dir << "/accuracy.png, " << dir << "/distortion.png\n";
+    return 0;
+}
+
 void emit(const std::string& text, const std::string& path)
 {
     std::cout << text << std::endl;
@@ -589,6 +683,7 @@ int main(int argc, char** argv)
         else if (what == "speed") emit(speed(trials > 0 ? trials : 200), out);
         else if (what == "pnp") emit(pnp(trials > 0 ? trials : 500), out);
         else if (what == "pose") emit(pose(trials > 0 ? trials : 50), out);
+        else if (what == "plot") return plots(outdir.empty() ? std::string("doc/results") : outdir);
         else if (what == "all")
         {
             const std::string d = outdir.empty() ? std::string() : outdir + "/";
@@ -600,7 +695,7 @@ int main(int argc, char** argv)
         }
         else
         {
-            std::cerr << "usage: subpix_bench accuracy|distortion|speed|pnp|pose|all [--trials N] [--out FILE] [--outdir DIR]\n";
+            std::cerr << "usage: subpix_bench accuracy|distortion|speed|pnp|pose|plot|all [--trials N] [--out FILE] [--outdir DIR]\n";
             return 2;
         }
     }

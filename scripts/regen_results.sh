@@ -7,6 +7,7 @@ OUT=$REPO/doc/results
 mkdir -p "$OUT"
 "$BUILD/perf/subpix_bench" accuracy --trials "${TRIALS:-100}" --out "$OUT/accuracy.md" >/dev/null
 "$BUILD/perf/subpix_bench" distortion --trials "${TRIALS:-100}" --out "$OUT/distortion.md" >/dev/null
+"$BUILD/perf/subpix_bench" plot --outdir "$OUT"
 "$BUILD/perf/subpix_bench" speed --trials 200 --out "$OUT/speed.md" >/dev/null
 "$BUILD/perf/subpix_bench" pnp --trials 500 --out "$OUT/pnp.md" >/dev/null
 "$BUILD/perf/subpix_bench" pose --trials 50 --out "$OUT/pose.md" >/dev/null
