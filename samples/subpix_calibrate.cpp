@@ -208,6 +208,7 @@ int main(int argc, char** argv)
                               {"cornerSubPixModel EXACT curved", 4}, {"findChessboardCornersSB ACCURACY", 5}};
     const std::string outDir = out.find('/') == std::string::npos ? std::string(".") : out.substr(0, out.rfind('/'));
     std::vector<Mat> panels;
+    std::vector<std::vector<double> > perViewRms;  // [method][view], -1 where the method has no corners
 #if defined(__unix__) || defined(__APPLE__)
     const bool progress = isatty(2);  // a progress line on a terminal only
 #else
@@ -258,8 +259,10 @@ int main(int argc, char** argv)
         if (progress) std::fprintf(stderr, "\r%-50s\r", "");
         // views where the method has corners (findChessboardCornersSB may miss some)
         std::vector<std::vector<Point2f> > kept;
-        for (size_t v = 0; v < pts.size(); v++) if (usable[v]) kept.push_back(pts[v]);
+        std::vector<int> keptIdx;
+        for (size_t v = 0; v < pts.size(); v++) if (usable[v]) { kept.push_back(pts[v]); keptIdx.push_back((int)v); }
         pts.swap(kept);
+        perViewRms.push_back(std::vector<double>(usable.size(), -1.0));
         if (pts.size() < 3) { std::printf("| %s | (board found in %zu views only) |\n", m.name, pts.size()); continue; }
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         std::vector<std::vector<Point3f> > objs(pts.size(), obj);
@@ -274,12 +277,26 @@ int main(int argc, char** argv)
             for (size_t i = 0; i < proj.size(); i++) resid.push_back(Point2d(pts[v][i] - proj[i]));
         }
         panels.push_back(residualPanel(m.name, resid));
+        for (size_t k = 0; k < keptIdx.size(); k++) perViewRms.back()[keptIdx[k]] = perView.at<double>((int)k);
         std::printf("| %s | %.4f | %.2f±%.2f | %.2f±%.2f | %.2f±%.2f | %.2f±%.2f | %.4f±%.4f | %.4f±%.4f | %d | %.1f |\n",
                     m.name, rms, K.at<double>(0, 0), stdIn.at<double>(0), K.at<double>(1, 1), stdIn.at<double>(1),
                     K.at<double>(0, 2), stdIn.at<double>(2), K.at<double>(1, 2), stdIn.at<double>(3),
                     D.at<double>(0), stdIn.at<double>(4), D.at<double>(1), stdIn.at<double>(5), rejected, ms);
         if (m.kind >= 1 && rms < bestRms) { bestRms = rms; bestK = K; bestD = D; bestName = m.name; }
         (void)stdEx;
+    }
+    // per-view RMS reprojection error, one column per method
+    std::printf("\nPer-view RMS reprojection error (px)\n\n| view |");
+    for (const Method& m : methods) std::printf(" %s |", m.name);
+    std::printf("\n|---|");
+    for (size_t k = 0; k < sizeof(methods) / sizeof(methods[0]); k++) std::printf("---|");
+    std::printf("\n");
+    for (size_t v = 0; v < used.size(); v++)
+    {
+        std::printf("| %s |", used[v].substr(used[v].rfind('/') + 1).c_str());
+        for (size_t k = 0; k < perViewRms.size(); k++)
+            if (perViewRms[k][v] >= 0) std::printf(" %.3f |", perViewRms[k][v]); else std::printf(" – |");
+        std::printf("\n");
     }
     Mat figure;
     hconcat(panels, figure);

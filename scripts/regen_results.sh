@@ -14,7 +14,7 @@ mkdir -p "$OUT"
 SRC=$(bash "$REPO/scripts/fetch_opencv.sh")
 { echo "### Calibration from OpenCV's samples/data/left*.jpg"; echo
   echo "Regenerate: \`bash scripts/run_main.sh\` (subpix_calibrate on the 13 left*.jpg photos, 9×6 board, window 19×19 from the corner spacing)"; echo
-  SUBPIX_DATA="$SRC/samples/data" "$BUILD/samples/subpix_calibrate" --out "$OUT/calibration.yml" | grep '^|'; } > "$OUT/calibration.md"
+  SUBPIX_DATA="$SRC/samples/data" "$BUILD/samples/subpix_calibrate" --out "$OUT/calibration.yml" | sed -n "/^| method/,/^$/p;/^Per-view/,/^$/p;/^| view/,\$p" | grep -v "^wrote"; } > "$OUT/calibration.md"
 { echo "### Pose with the self-check on OpenCV's samples/data/left*.jpg"; echo
   echo "Regenerate: \`SUBPIX_DATA=<opencv>/samples/data pose_selfcheck --outdir doc/results\` (intrinsics from OpenCV's left_intrinsics.yml;"
   echo "A = cornerSubPix → solvePnP, B = cornerSubPixModelEx → cornerWeights → solvePnPWeighted; window from the corner spacing)"; echo
