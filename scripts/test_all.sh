@@ -3,7 +3,8 @@
 #   1. standalone GoogleTest suite (ctest)            4. in-tree perf sanity (opencv_perf_subpix)
 #   2. installed package + consumer project           5. Python tests of the in-tree cv2
 #   3. in-tree accuracy tests (opencv_test_subpix)    6. repo-level tests (samples on real photos, bench)
-# Ends with one line "N passed, N failed" counting the six groups.
+#   7. a smoke run of the libFuzzer targets (scripts/fuzz.sh 20000)
+# Ends with one line "N passed, N failed" counting the groups.
 set -uo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
 passed=0; failed=0; failures=()
@@ -35,6 +36,7 @@ else
   failed=$((failed + 3)); failures+=("in-tree build")
 fi
 step "repo-level tests" bash "$REPO/test/run_repo_tests.sh" "$BUILD"
+step "fuzz smoke (20000 executions per target)" bash "$REPO/scripts/fuzz.sh" 20000
 echo
 [ ${#failures[@]} -eq 0 ] || echo "failed: ${failures[*]}"
 echo "$passed passed, $failed failed"

@@ -370,7 +370,9 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, const Pi
         double pn[NPARAMS];
         for (int i = 0; i < NPARAMS; i++) pn[i] = p[i] + delta[i];
         const double step2 = delta[P_X] * delta[P_X] + delta[P_Y] * delta[P_Y];
-        if (step2 <= eps * eps && f.set(s.params.model, pn, s.params.tanhRho))
+        const double dx = pn[P_X] - offset.x, dy = pn[P_Y] - offset.y;
+        const bool inBound = dx * dx + dy * dy <= s.maxShift * s.maxShift;
+        if (step2 <= eps * eps && inBound && f.set(s.params.model, pn, s.params.tanhRho))
         {
             // converged: a step below eps is taken without evaluating the model again (as
             // cv::cornerSubPix does); ne stays that of the previous point
@@ -378,8 +380,6 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, const Pi
             st.status = CORNER_CONVERGED;
             return st;
         }
-        const double dx = pn[P_X] - offset.x, dy = pn[P_Y] - offset.y;
-        const bool inBound = dx * dx + dy * dy <= s.maxShift * s.maxShift;
         bool accepted = false;
         if (delta.allFinite() && inBound && pn[P_SIGMA] > 0.1 && pn[P_SIGMA] < maxSigma &&
             f.set(s.params.model, pn, s.params.tanhRho))
@@ -685,7 +685,12 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
         else cm.ptr<Point2f>()[n] = Point2f((float)pts[n].x, (float)pts[n].y);
     }
     if (_results.needed())
-        results.copyTo(_results);
+    {
+        // N x CORNER_RESULT_COLS also for N = 0 (copyTo would leave an empty 0 x 0 matrix)
+        _results.create(count, CORNER_RESULT_COLS, CV_64F);
+        if (count > 0)
+            results.copyTo(_results.getMat());
+    }
 }
 
 void cornerSubPixModel(InputArray image, InputOutputArray corners, Size winSize, Size zeroZone,

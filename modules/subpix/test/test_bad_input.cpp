@@ -65,6 +65,7 @@ TEST(Subpix_BadInput, empty_corner_list_is_a_no_op)
     EXPECT_NO_THROW(cornerSubPixModelEx(sc.render(), c, Size(5, 5), Size(-1, -1), kCrit, res));
     EXPECT_TRUE(c.empty());
     EXPECT_EQ(0, res.rows);
+    EXPECT_EQ(CORNER_RESULT_COLS, res.cols);  // found by the fuzzer: was 0 x 0
 }
 
 TEST(Subpix_BadInput, non_finite_and_outside_corners_are_kept_and_flagged)
@@ -134,6 +135,23 @@ TEST(Subpix_BadInput, nan_pixels_are_left_out)
     Point2f out;
     EXPECT_EQ(CORNER_CLIPPED, refineOne(img, Point2f((float)truth.x + 0.5f, (float)truth.y), Size(10, 10), &out));
     EXPECT_LT(dist(Point2d(out), truth), 0.05);
+}
+
+// a converged step is never taken beyond maxShift, whatever epsilon (found by the fuzzer)
+TEST(Subpix_BadInput, huge_epsilon_respects_max_shift)
+{
+    CornerScene sc;
+    const Mat img = sc.render();
+    const Point2d truth = sc.truth();
+    for (double eps : {1e9, 5.0, 0.5})
+    {
+        const Point2f p0((float)truth.x + 0.8f, (float)truth.y - 0.6f);
+        std::vector<Point2f> c(1, p0);
+        Mat res;
+        CornerModelParams prm; prm.maxShift = 0.3;
+        cornerSubPixModelEx(img, c, Size(10, 10), Size(-1, -1), TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 50, eps), res, prm);
+        EXPECT_LE(cv::norm(c[0] - p0), 0.3 + 1e-5) << eps;
+    }
 }
 
 TEST(Subpix_BadInput, odd_termination_criteria)

@@ -1,0 +1,86 @@
+// libFuzzer target: cornerSubPixModelEx on structured random inputs. Properties: no crash or
+// sanitizer report, bounded time, and either a cv::Exception or finite outputs; refined corners
+// stay within maxShift of their input, failed corners keep it exactly.
+#include "fuzz_common.hpp"
+#include <opencv2/subpix.hpp>
+
+using namespace cv;
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
+{
+    fuzzInit();
+    FuzzedDataProvider fdp(data, size);
+    const int w = fdp.ConsumeIntegralInRange<int>(1, 200), h = fdp.ConsumeIntegralInRange<int>(1, 200);
+    const int depths[4] = {CV_8U, CV_16U, CV_32F, CV_64F}, cns[3] = {1, 3, 4};
+    const int depth = depths[fdp.ConsumeIntegralInRange<int>(0, 3)], cn = cns[fdp.ConsumeIntegralInRange<int>(0, 2)];
+    Mat f(h, w, CV_64F);
+    const int content = fdp.ConsumeIntegralInRange<int>(0, 5);
+    const double cx = fdp.ConsumeIntegralInRange<int>(0, w), cy = fdp.ConsumeIntegralInRange<int>(0, h);
+    const double a = fdp.ConsumeProbability<double>() * CV_PI, b = fdp.ConsumeProbability<double>() * CV_PI;
+    RNG rng(fdp.ConsumeIntegral<uint32_t>());
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+        {
+            const double u = x - cx, v = y - cy;
+            const double ea = u * std::sin(a) - v * std::cos(a), eb = u * std::sin(b) - v * std::cos(b);
+            double g = 0;
+            switch (content)
+            {
+            case 0: g = 100; break;                                            // constant
+            case 1: g = ea > 0 ? 200 : 50; break;                              // single edge
+            case 2: g = (ea > 0) == (eb > 0) ? 200 : 50; break;                // corner
+            case 3: g = ((x / 8 + y / 8) % 2) ? 220 : 30; break;               // checker
+            case 4: g = rng.uniform(0.0, 255.0); break;                        // noise
+            default: g = (ea > 0) == (eb > 0) ? 200 : 50; g += rng.gaussian(10); break;
+            }
+            f.at<double>(y, x) = g;
+        }
+    if ((depth == CV_32F || depth == CV_64F) && fdp.ConsumeBool())
+        for (int k = fdp.ConsumeIntegralInRange<int>(0, 20); k > 0; k--)
+            f.at<double>(rng.uniform(0, h), rng.uniform(0, w)) = fdp.ConsumeBool() ? std::numeric_limits<double>::quiet_NaN()
+                                                                                   : std::numeric_limits<double>::infinity();
+    Mat img;
+    f.convertTo(img, depth);
+    if (cn > 1) { std::vector<Mat> ch(cn, img); merge(ch, img); }
+    const int n = fdp.ConsumeIntegralInRange<int>(0, 50);
+    std::vector<Point2f> corners;
+    for (int i = 0; i < n; i++)
+        corners.push_back(Point2f((float)fuzzDouble(fdp, -5, w + 5), (float)fuzzDouble(fdp, -5, h + 5)));
+    const Size win(fdp.ConsumeIntegralInRange<int>(-3, 40), fdp.ConsumeIntegralInRange<int>(-3, 40));
+    const Size zz(fdp.ConsumeIntegralInRange<int>(-2, 20), fdp.ConsumeIntegralInRange<int>(-2, 20));
+    const TermCriteria crit(fdp.ConsumeIntegralInRange<int>(0, 3), fdp.ConsumeIntegralInRange<int>(-5, 1000), fuzzDouble(fdp, -1, 10));
+    CornerModelParams prm;
+    prm.model = fdp.ConsumeIntegralInRange<int>(-1, 2);
+    prm.pixelQuadrature = fdp.ConsumeIntegralInRange<int>(0, 5);
+    prm.curvedEdges = fdp.ConsumeBool();
+    prm.initialSigma = fdp.ConsumeBool() ? 1.0 : fuzzDouble(fdp, -1, 20);
+    prm.maxShift = fdp.ConsumeBool() ? 0.0 : fuzzDouble(fdp, -1, 20);
+    prm.minSNR = fdp.ConsumeBool() ? 1.0 : fuzzDouble(fdp, -1, 10);
+    const std::vector<Point2f> input = corners;
+    Mat res;
+    try
+    {
+        cornerSubPixModelEx(img, corners, win, zz, crit, res, prm);
+    }
+    catch (const cv::Exception& e)
+    {
+        FUZZ_CHECK(!e.msg.empty(), "exception without message");
+        return 0;
+    }
+    FUZZ_CHECK(res.rows == n && res.cols == CORNER_RESULT_COLS, "result size");
+    FUZZ_CHECK(checkRange(res), "non-finite result");
+    const double maxShift = prm.maxShift > 0 ? prm.maxShift : std::max(2.0, 0.5 * std::min(win.width, win.height));
+    for (int i = 0; i < n; i++)
+    {
+        const int st = (int)res.at<double>(i, CORNER_COL_STATUS);
+        if (st >= CORNER_FAILED)
+            FUZZ_CHECK(std::memcmp(&corners[i], &input[i], sizeof(Point2f)) == 0, "failed corner moved");
+        else
+        {
+            FUZZ_CHECK(std::isfinite(corners[i].x) && std::isfinite(corners[i].y), "non-finite refined corner");
+            FUZZ_CHECK(norm(corners[i] - input[i]) <= maxShift + 1e-3, "refined corner moved farther than maxShift");
+        }
+        FUZZ_CHECK(res.at<double>(i, CORNER_COL_ITERATIONS) <= 4 * 100 + 4, "unbounded iterations");
+    }
+    return 0;
+}
