@@ -20,3 +20,4 @@ SRC=$(bash "$REPO/scripts/fetch_opencv.sh")
   echo "A = cornerSubPix → solvePnP, B = cornerSubPixModelEx → cornerWeights → solvePnPWeighted; window from the corner spacing)"; echo
   SUBPIX_DATA="$SRC/samples/data" "$BUILD/samples/pose_selfcheck" --outdir "$OUT/pose_photos" | grep '^|'; } > "$OUT/pose_photos.md"
 find "$OUT/pose_photos" -name "*.png" ! -name pose_left01.png -delete  # keep one figure in the repository
+SUBPIX_BAD_INPUT_TABLE="$REPO/doc/bad_inputs.md" "$BUILD/subpix_test" --gtest_filter="*table_of_behaviours" >/dev/null

@@ -625,7 +625,8 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
 
     // validate once, up front
     Mat img = _image.getMat();
-    CV_Assert(!img.empty() && "cornerSubPixModel: the image is empty");
+    if (img.empty())
+        CV_Error(Error::StsBadArg, "cornerSubPixModel: the image is empty");
     const int depth = img.depth(), cn = img.channels();
     CV_CheckType(img.type(), (depth == CV_8U || depth == CV_16U || depth == CV_32F || depth == CV_64F) &&
                  (cn == 1 || cn == 3 || cn == 4),

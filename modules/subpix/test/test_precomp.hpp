@@ -23,6 +23,9 @@ namespace opencv_test { using namespace cv; }
 #endif
 
 #include <thread>
+#include <functional>
+#include <fstream>
+#include <sstream>
 #include "opencv2/subpix.hpp"
 #include "test_synthetic.hpp"
 
