@@ -1,6 +1,7 @@
-// libFuzzer target: solvePnPWeighted and cornerWeights on structured random inputs. Properties:
-// no crash or sanitizer report, a cv::Exception or false for bad input, and a finite pose when it
-// reports success; boxplot weights are 0 or 1.
+// libFuzzer target: solvePnPWeighted, cornerWeights, renderChessboard and projectChessboardCorners
+// on structured random inputs. Properties: no crash or sanitizer report, a cv::Exception or false
+// for bad input, a finite pose when it reports success; boxplot weights are 0 or 1; renders of the
+// requested size with values between the gray levels (or an exception).
 #include "fuzz_common.hpp"
 #include <opencv2/subpix.hpp>
 
@@ -51,6 +52,27 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         Mat w;
         cornerWeights(rmse, w, CORNER_WEIGHTS_BOXPLOT, fdp.ConsumeBool() ? 1.5 : fuzzDouble(fdp, -1, 5));
         for (int i = 0; i < (int)w.total(); i++) FUZZ_CHECK(w.at<double>(i) == 0 || w.at<double>(i) == 1, "boxplot weight not 0/1");
+    }
+    catch (const cv::Exception& e)
+    {
+        FUZZ_CHECK(!e.msg.empty(), "exception without message");
+    }
+    // the synthetic renderer and its ground truth (small rois keep it fast)
+    try
+    {
+        const Rect roi(fdp.ConsumeIntegralInRange<int>(-50, 50), fdp.ConsumeIntegralInRange<int>(-50, 50),
+                       fdp.ConsumeIntegralInRange<int>(-2, 48), fdp.ConsumeIntegralInRange<int>(-2, 48));
+        const Size sq(fdp.ConsumeIntegralInRange<int>(0, 8), fdp.ConsumeIntegralInRange<int>(0, 8));
+        const double gmin = fuzzDouble(fdp, 0, 100), gmax = fuzzDouble(fdp, 100, 255);
+        Mat out, pts;
+        renderChessboard(out, roi, K, dist, rvec.empty() ? Mat(Vec3d(0.1, 0.2, 0.3)) : rvec, tvec.empty() ? Mat(Vec3d(0, 0, 2)) : tvec,
+                         sq, fuzzDouble(fdp, -1, 1), gmin, gmax, fuzzDouble(fdp, -1, 3), fdp.ConsumeIntegralInRange<int>(-1, 4));
+        FUZZ_CHECK(out.rows == roi.height && out.cols == roi.width && out.type() == CV_32F, "render size");
+        double lo, hi;
+        minMaxLoc(out, &lo, &hi);
+        FUZZ_CHECK(lo >= std::min(gmin, gmax) - 1e-3 * std::abs(gmax - gmin) - 1e-3 && hi <= std::max(gmin, gmax) + 1e-3 * std::abs(gmax - gmin) + 1e-3, "render outside the gray levels");
+        projectChessboardCorners(pts, K, dist, rvec.empty() ? Mat(Vec3d(0.1, 0.2, 0.3)) : rvec, tvec.empty() ? Mat(Vec3d(0, 0, 2)) : tvec, sq, 0.1);
+        FUZZ_CHECK(checkRange(pts), "non-finite projected corner");
     }
     catch (const cv::Exception& e)
     {

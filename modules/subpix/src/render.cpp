@@ -47,6 +47,8 @@ struct BoardCamera
         const Mat_<double> rv = toDoubleVector(_rvec, "rvec"), tv = toDoubleVector(_tvec, "tvec");
         CV_CheckEQ((int)rv.total(), 3, "rvec must have 3 elements");
         CV_CheckEQ((int)tv.total(), 3, "tvec must have 3 elements");
+        CV_Check((int)Kv.total(), checkRange(Kv) && (dv.empty() || checkRange(dv)) && checkRange(rv) && checkRange(tv),
+                 "cameraMatrix, distCoeffs, rvec and tvec must be finite");
         fx = Kv(0); skew = Kv(1); cx = Kv(2); fy = Kv(4); cy = Kv(5);
         CV_Check(fx, fx > 0 && fy > 0, "focal lengths must be positive");
         if (dv.total() >= 4) { k1 = dv(0); k2 = dv(1); p1 = dv(2); p2 = dv(3); }
@@ -102,6 +104,7 @@ void projectChessboardCorners(OutputArray _corners, InputArray K, InputArray dis
             const Vec3d c = cam.H * Vec3d(i * squareSize, j * squareSize, 1.0);
             CV_Check(c[2], c[2] > 0, "projectChessboardCorners: a corner is behind the camera");
             const Point2d p = cam.project(c[0] / c[2], c[1] / c[2]);
+            CV_Check(p.x, std::isfinite(p.x) && std::isfinite(p.y), "projectChessboardCorners: a corner projects to infinity");
             out(n++) = Vec2d(p.x, p.y);
         }
     out.copyTo(_corners);
@@ -118,7 +121,7 @@ void renderChessboard(OutputArray _image, Rect roi, InputArray _K, InputArray _d
     CV_Check(squareSize, squareSize > 0 && std::isfinite(squareSize), "renderChessboard: squareSize must be positive");
     CV_Check(psfSigma, psfSigma >= 0 && psfSigma < 100, "renderChessboard: psfSigma must be in [0, 100)");
     CV_Check(supersample, supersample >= 1 && supersample <= 32, "renderChessboard: supersample must be 1..32");
-    CV_Check(gMin, std::isfinite(gMin) && std::isfinite(gMax), "renderChessboard: gray levels must be finite");
+    CV_Check(gMin, std::abs(gMin) < 1e30 && std::abs(gMax) < 1e30, "renderChessboard: gray levels must be finite and below 1e30 (float image)");
     const BoardCamera cam(_K, _dist, _rvec, _tvec);
     const double boardW = boardSquares.width * squareSize, boardH = boardSquares.height * squareSize;
 
