@@ -4,7 +4,9 @@
 //   subpix_calibrate [--board 9x6] [--square 1.0] [--win N] [--out calib.yml] image...|folder
 //
 // With no images it uses OpenCV's sample photos samples/data/left*.jpg (9x6 board), looked up in
-// $SUBPIX_DATA, then in the OpenCV source fetched by scripts/fetch_opencv.sh.
+// $SUBPIX_DATA, then in the OpenCV source fetched by scripts/fetch_opencv.sh, and renders views of
+// its own when they are not there. Exit codes: 0 all inputs used, 1 fewer than 3 usable views (or
+// no output written), 2 bad arguments, 3 some inputs skipped (the others were processed).
 #include <opencv2/core.hpp>
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgproc.hpp>
@@ -207,6 +209,7 @@ int main(int argc, char** argv)
     const Method methods[] = {{"none", 0}, {"cv::cornerSubPix", 1}, {"cornerSubPixModel EXACT", 2}, {"cornerSubPixModel TANH", 3},
                               {"cornerSubPixModel EXACT curved", 4}, {"findChessboardCornersSB ACCURACY", 5}};
     const std::string outDir = out.find('/') == std::string::npos ? std::string(".") : out.substr(0, out.rfind('/'));
+    utils::fs::createDirectories(outDir);
     std::vector<Mat> panels;
     std::vector<std::vector<double> > perViewRms;  // [method][view], -1 where the method has no corners
 #if defined(__unix__) || defined(__APPLE__)
@@ -308,6 +311,11 @@ int main(int argc, char** argv)
     fs << "method" << bestName << "image_width" << imageSize.width << "image_height" << imageSize.height
        << "camera_matrix" << bestK << "distortion_coefficients" << bestD << "rms" << bestRms;
     std::cout << "wrote " << out << " (" << bestName << ", lowest RMS)\n";
-    if (failures) std::cout << failures << " input(s) skipped, see warnings\n";
+    if (failures)
+    {
+        // the views that worked were processed; the exit code still reports the bad inputs
+        std::cout << failures << " input(s) skipped, see warnings\n";
+        return 3;
+    }
     return 0;
 }

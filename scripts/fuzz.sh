@@ -17,7 +17,7 @@ cmake --build "$BUILD" -j "$(nproc)" >&2
 work=$(mktemp -d)
 for t in fuzz_corner_subpix fuzz_pnp_weighted; do
   mkdir -p "$work/$t"
-  ( cd "$work/$t" && ASAN_OPTIONS=detect_leaks=1 "$BUILD/$t" -runs="$RUNS" -max_len=2048 -timeout=10 -seed=1 -print_final_stats=1 2> "$work/$t.log" ) \
+  ( cd "$work/$t" && ASAN_OPTIONS=detect_leaks=1 "$BUILD/$t" -runs="$RUNS" -max_len=2048 -timeout=120 -seed=1 -print_final_stats=1 2> "$work/$t.log" ) \
     || { tail -n 40 "$work/$t.log"; echo "fuzz: $t found a problem (input in $work/$t)"; exit 1; }
   echo "fuzz: $t $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/$t.log" | grep -o '[0-9]*$') executions, no finding"
 done

@@ -22,6 +22,8 @@ check "EXACT RMS ($exact) below cornerSubPix RMS ($csp)" "awk 'BEGIN{exit !($exa
 "$CAL" /nonexistent/a.jpg /nonexistent/b.jpg > "$work/bad.txt" 2>&1; rc=$?
 check "unreadable files: non-zero exit" "[ $rc -ne 0 ]"
 check "unreadable files: message names the file" "grep -q '/nonexistent/a.jpg' '$work/bad.txt'"
+"$CAL" --out "$work/mixed/cal.yml" "$SRC/samples/data/left01.jpg" "$SRC/samples/data/left02.jpg" "$SRC/samples/data/left03.jpg" /nonexistent/c.jpg > "$work/mixed.txt" 2>&1; rc=$?
+check "3 good views and a bad file: exit 3, the table printed, the bad file named" "[ $rc -eq 3 ] && grep -q '^| cornerSubPixModel EXACT |' '$work/mixed.txt' && grep -q '/nonexistent/c.jpg' '$work/mixed.txt'"
 "$CAL" --board 7x7 "$SRC/samples/data/left01.jpg" "$SRC/samples/data/left02.jpg" "$SRC/samples/data/left03.jpg" > "$work/nob.txt" 2>&1; rc=$?
 check "no board found: non-zero exit and message" "[ $rc -ne 0 ] && grep -q 'no 7x7 board found' '$work/nob.txt'"
 SUBPIX_DATA=/nonexistent "$CAL" --out "$work/fallback/cal.yml" > "$work/fb.txt" 2>&1; rc=$?
