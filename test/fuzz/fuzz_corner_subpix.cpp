@@ -52,11 +52,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     CornerModelParams prm;
     prm.model = fdp.ConsumeIntegralInRange<int>(-1, 2);
     prm.pixelQuadrature = fdp.ConsumeIntegralInRange<int>(0, 5);
+    // bounded work per input: pixel quadrature multiplies the cost by up to 16, so it is fuzzed on
+    // the first few corners only (every range is still covered, the fuzzer runs ~5x more inputs)
+    if (prm.pixelQuadrature > 1 && corners.size() > 4) corners.resize(4);
     prm.curvedEdges = fdp.ConsumeBool();
     prm.initialSigma = fdp.ConsumeBool() ? 1.0 : fuzzDouble(fdp, -1, 20);
     prm.maxShift = fdp.ConsumeBool() ? 0.0 : fuzzDouble(fdp, -1, 20);
     prm.minSNR = fdp.ConsumeBool() ? 1.0 : fuzzDouble(fdp, -1, 10);
     const std::vector<Point2f> input = corners;
+    const int nc = (int)corners.size();
     Mat res;
     try
     {
@@ -67,10 +71,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         FUZZ_CHECK(!e.msg.empty(), "exception without message");
         return 0;
     }
-    FUZZ_CHECK(res.rows == n && res.cols == CORNER_RESULT_COLS, "result size");
+    FUZZ_CHECK(res.rows == nc && res.cols == CORNER_RESULT_COLS, "result size");
     FUZZ_CHECK(checkRange(res), "non-finite result");
     const double maxShift = prm.maxShift > 0 ? prm.maxShift : std::max(2.0, 0.5 * std::min(win.width, win.height));
-    for (int i = 0; i < n; i++)
+    for (int i = 0; i < nc; i++)
     {
         const int st = (int)res.at<double>(i, CORNER_COL_STATUS);
         if (st >= CORNER_FAILED)
