@@ -209,7 +209,7 @@ struct StageData
 {
     std::vector<float> u, v, val;
     // scratch
-    std::vector<float> C, dC[NGEOM], Cq, dCq[NGEOM], r;
+    std::vector<float> C, dC[NGEOM], Cq, dCq[NGEOM], uq, vq, r;
     std::vector<unsigned char> tier, tierq;
     BatchWorkspace ws;
 
@@ -277,12 +277,12 @@ void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd
         sd.Cq.resize(n); sd.tierq.resize(n);
         float* dCq[NGEOM];
         for (int i = 0; i < NGEOM; i++) { sd.dCq[i].resize(n); dCq[i] = sd.dCq[i].data(); }
-        std::vector<float> uq(n), vq(n);
+        sd.uq.resize(n); sd.vq.resize(n);
         for (size_t q = 0; q < quad.weights.size(); q++)
         {
             const float w = (float)quad.weights[q];
-            for (int m = 0; m < n; m++) { uq[m] = sd.u[m] + (float)quad.offsets[q].x; vq[m] = sd.v[m] + (float)quad.offsets[q].y; }
-            evalBatch(f, uq.data(), vq.data(), n, sd.Cq.data(), dCq, sd.tierq.data(), sd.ws);
+            for (int m = 0; m < n; m++) { sd.uq[m] = sd.u[m] + (float)quad.offsets[q].x; sd.vq[m] = sd.v[m] + (float)quad.offsets[q].y; }
+            evalBatch(f, sd.uq.data(), sd.vq.data(), n, sd.Cq.data(), dCq, sd.tierq.data(), sd.ws);
             for (int m = 0; m < n; m++)
             {
                 sd.C[m] += w * sd.Cq[m];

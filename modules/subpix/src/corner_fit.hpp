@@ -53,8 +53,6 @@ struct CornerFit
     double curvA = 0, curvB = 0;
 };
 
-//! model value kappa + lambda * C_f at pixel (u, v) and its Jacobian J[0..6] (parameter order P_*)
-inline double modelAt(const CornerFrame& f, const PixelQuadrature& quad, double u, double v, double* J);
 
 //! initial parameters (paper Sec. 3.2): corner from the gradients near offset (cornerSubPix's
 //! normal equations, one step), edge angles from the gradient orientations, sigma given,
@@ -85,6 +83,7 @@ inline void PixelQuadrature::set(int n)
         }
 }
 
+//! model value kappa + lambda * C_f at pixel (u, v) and its Jacobian J[0..NPARAMS) (parameter order P_*)
 inline double modelAt(const CornerFrame& f, const PixelQuadrature& quad, double u, double v, double* J)
 {
     // pixel value = kappa + lambda * (area average of C_f over the pixel)
