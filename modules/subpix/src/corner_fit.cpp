@@ -338,6 +338,17 @@ void holdCurvature(Mat7& M, Vec7& rhs)
     }
 }
 
+//! damped Gauss–Newton step (A + mu diag(A)) delta = -g; curvatures held unless curved
+Vec7 dampedStep(const Normal& ne, double mu, bool curved)
+{
+    Mat7 M = ne.A;
+    for (int i = 0; i < NPARAMS; i++) M(i, i) += mu * std::max(ne.A(i, i), 1e-12);
+    Vec7 rhs = -ne.g;
+    if (!curved)
+        holdCurvature(M, rhs);
+    return M.ldlt().solve(rhs);
+}
+
 struct Stage
 {
     int status = CORNER_MAX_ITER;
@@ -360,13 +371,7 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, const Pi
     Normal trial;
     for (int it = 0; it < maxIters; it++)
     {
-        // damped Gauss–Newton step: (A + mu diag(A)) delta = -g
-        Mat7 M = ne.A;
-        for (int i = 0; i < NPARAMS; i++) M(i, i) += mu * std::max(ne.A(i, i), 1e-12);
-        Vec7 rhs = -ne.g;
-        if (!curved)
-            holdCurvature(M, rhs);
-        const Vec7 delta = M.ldlt().solve(rhs);
+        const Vec7 delta = dampedStep(ne, mu, curved);
         double pn[NPARAMS];
         for (int i = 0; i < NPARAMS; i++) pn[i] = p[i] + delta[i];
         const double step2 = delta[P_X] * delta[P_X] + delta[P_Y] * delta[P_Y];
@@ -435,6 +440,9 @@ void canonicalAngles(double& alpha, double& beta, double& lambda, double& ca, do
 
 //! the coarse stage (a quarter of the pixels) runs until the corner moves by less than this (px)
 static const double kCoarseEps = 0.005;
+//! the final step from the coarse solution is taken on the linearised model up to this size (px);
+//! a larger one runs the Levenberg–Marquardt iterations on the fine pixels
+static const double kFinalStep = 0.25;
 
 void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, CornerFit& out, StageData& scratch)
 {
@@ -475,12 +483,38 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
     }
     const int fineIters = std::max(1, s.maxIters - std::max(0, coarse.iterations - 1));
     CornerFrame f0;
-    if (s.params.model == CORNER_MODEL_EXACT && quad.weights.size() == 1 && f0.set(s.params.model, p, s.params.tanhRho) &&
-        coarse.status == CORNER_CONVERGED)
+    const bool coarseDone = coarse.status == CORNER_CONVERGED && f0.set(s.params.model, p, s.params.tanhRho);
+    if (coarseDone && s.params.model == CORNER_MODEL_EXACT && quad.weights.size() == 1)
         sd.selectInformative(w, f0);
     else
         sd.select(w, all);
-    const Stage fine = lmStage(w, sd, s, quad, offset, fineIters, s.eps, p, ne);
+    Stage fine;
+    bool stepped = false;
+    if (coarseDone)
+    {
+        // the coarse solution is within a few hundredths of a pixel of the optimum over the fine
+        // pixels: one Gauss–Newton step there on the linearised model, without evaluating the
+        // model again (as cv::cornerSubPix takes its last step); the cost is the linearised one
+        accumulate(f0, quad, sd, ne, false);
+        const Vec7 delta = dampedStep(ne, 1e-9, false);
+        double pn[NPARAMS];
+        for (int i = 0; i < NPARAMS; i++) pn[i] = p[i] + delta[i];
+        const double dx = pn[P_X] - offset.x, dy = pn[P_Y] - offset.y;
+        CornerFrame fn;
+        if (delta.allFinite() && std::hypot(delta[P_X], delta[P_Y]) <= kFinalStep &&
+            dx * dx + dy * dy <= s.maxShift * s.maxShift && pn[P_SIGMA] > 0.1 &&
+            fn.set(s.params.model, pn, s.params.tanhRho))
+        {
+            const double predicted = ne.cost + 2 * ne.g.dot(delta) + delta.dot(ne.A * delta);
+            ne.cost = std::max(predicted, 0.0);
+            std::copy(pn, pn + NPARAMS, p);
+            fine.status = CORNER_CONVERGED;
+            fine.iterations = 1;
+            stepped = true;
+        }
+    }
+    if (!stepped)
+        fine = lmStage(w, sd, s, quad, offset, fineIters, s.eps, p, ne);
     status = fine.status;
     out.iterations = coarse.iterations + fine.iterations;
     const int nFit = (int)sd.val.size() + (int)sd.nFar;  // pixels in the cost
