@@ -39,6 +39,8 @@ target_include_directories(subpix PUBLIC
 target_link_libraries(subpix PUBLIC ${OpenCV_LIBS} PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
 target_include_directories(subpix PUBLIC ${OpenCV_INCLUDE_DIRS})
 set_target_properties(subpix PROPERTIES POSITION_INDEPENDENT_CODE ON)
+include(${SUBPIX_MODULE_DIR}/cmake/subpix_kernels.cmake)
+subpix_configure_kernels(subpix ${SUBPIX_MODULE_DIR}/src)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(subpix PRIVATE -Wall -Wextra -Wno-unused-parameter)
 endif()

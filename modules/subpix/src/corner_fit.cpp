@@ -5,6 +5,7 @@
 // cornerSubPixModel: Levenberg–Marquardt fit of the blurred-corner model to each window.
 #include "precomp.hpp"
 #include "corner_fit.hpp"
+#include "model_kernel.hpp"
 
 namespace cv { namespace subpix {
 
@@ -90,7 +91,8 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     //    weighted by the squared gradient magnitude and by closeness to the initial corner
     const int NB = 36;
     double hist[NB] = {0};
-    struct Orient { int bin; float w, c2, s2; };  // bin of the orientation, weight, cos/sin of twice it
+    struct Orient { int bin; float w, c2, s2, mag2, t2; };  // bin of the orientation, weight, cos/sin of twice it, |g|^2, taper^2
+    double mag2Max = 0;
     std::vector<Orient> ori;
     ori.reserve(w.val.size());
     const double R2 = w.halfW * w.halfW + w.halfH * w.halfH;
@@ -119,8 +121,9 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
         double a = atan2Approx(gy, gx);  // 0.1 degree accuracy: enough for 5-degree bins
         if (a < 0) a += kPi;
         const int bin = std::min(NB - 1, std::max(0, (int)(a * (NB / kPi))));
-        Orient o = {bin, (float)weight, (float)((gx * gx - gy * gy) / mag2), (float)(2 * gx * gy / mag2)};
+        Orient o = {bin, (float)weight, (float)((gx * gx - gy * gy) / mag2), (float)(2 * gx * gy / mag2), (float)mag2, (float)(taper * taper)};
         ori.push_back(o);
+        mag2Max = std::max(mag2Max, mag2);
         hist[bin] += weight;
         // Foerstner / cornerSubPix normal equations: the corner is the point closest to all the
         // lines through each pixel orthogonal to its gradient
@@ -181,8 +184,9 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     {
         const double margin = pass == 0 ? 2.0 : 0.0;
         s1 = ss = sv = ssv = 0; cnt = 0;
-        for (size_t n = 0; n < w.val.size(); n++)
+        for (size_t m = 0; m < count; m++)  // the coarse grid when sparse: an initial value
         {
+            const size_t n = sparse ? (size_t)w.coarse[m] : m;
             const double du = w.u[n] - offset.x, dv = w.v[n] - offset.y;
             const double a = du * sa - dv * ca, b = du * sb - dv * cb;
             if (std::abs(a) < margin || std::abs(b) < margin) continue;
@@ -198,7 +202,27 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
 
     p[P_X] = offset.x; p[P_Y] = offset.y;
     p[P_ALPHA] = alpha; p[P_BETA] = beta;
-    p[P_SIGMA] = initialSigma;
+    p[P_SIGMA] = initialSigma > 0 ? initialSigma : 1.0;
+    if (!(initialSigma > 0))
+    {
+        // 3. blur from the gradient profile: across a blurred step of height 2 lambda the
+        //    derivative is 2 lambda phi(x/sigma)/sigma, so sum|g| / sum|g|^2 = sqrt(pi) sigma / lambda
+        //    (sums over the pixels above the noise, taper-weighted; Sobel = 8 x the derivative,
+        //    its own smoothing adds about 0.4 px^2 to sigma^2)
+        double s1g = 0, s2g = 0;
+        for (const Orient& o : ori)
+        {
+            if (o.mag2 < 0.02 * mag2Max) continue;
+            const double g = std::sqrt((double)o.mag2) * 0.125;
+            s1g += o.t2 * g; s2g += o.t2 * g * g;
+        }
+        if (s2g > 0)
+        {
+            const double se = std::abs(lambda) * s1g / (std::sqrt(kPi) * s2g);
+            const double maxSigma = 0.25 * std::max(w.halfW, w.halfH);
+            p[P_SIGMA] = std::min(std::max(std::sqrt(std::max(se * se - 0.4, 0.0)), 0.5), std::max(maxSigma, 0.5));
+        }
+    }
     p[P_GAIN] = lambda; p[P_OFFSET] = kappa;
     p[P_CURV_A] = p[P_CURV_B] = 0;
     return true;
@@ -209,8 +233,8 @@ struct StageData
 {
     std::vector<float> u, v, val;
     // scratch
-    std::vector<float> C, dC[NGEOM], Cq, dCq[NGEOM], uq, vq, r;
-    std::vector<unsigned char> tier, tierq;
+    std::vector<float> C, dC[NGEOM], Cq, dCq[NGEOM], uq, vq;
+    std::vector<unsigned char> tierq;
     BatchWorkspace ws;
 
     // pixels modelled as the ideal step throughout the stage (C = s = +-1): only their sums
@@ -259,64 +283,47 @@ struct StageData
 
 namespace {
 
-//! normal equations of the model at f over the stage's pixels
+//! normal equations of the model at f over the stage's pixels (the kernel chosen for this CPU)
 void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd, Normal& ne, bool curved)
 {
+    const ModelKernel& kernel = modelKernel();
     const int n = (int)sd.val.size();
-    sd.C.resize(n); sd.tier.resize(n);
-    float* dC[NGEOM];
-    for (int i = 0; i < NGEOM; i++) { sd.dC[i].resize(n); dC[i] = sd.dC[i].data(); }
+    // with straight edges the curvature columns are not needed (those parameters are held at 0)
+    const int ng = curved ? (int)NGEOM : (int)P_CURV_A;
+    NormalSums sums;
     if (quad.weights.size() == 1)
-        evalBatch(f, sd.u.data(), sd.v.data(), n, sd.C.data(), dC, sd.tier.data(), sd.ws);
+        kernel.normalEquations(f, sd.u.data(), sd.v.data(), sd.val.data(), n, ng, sums, sd.ws);
     else
     {
         // area average of C_f over each pixel: weighted sum over the quadrature points
-        std::fill(sd.C.begin(), sd.C.end(), 0.f);
-        std::fill(sd.tier.begin(), sd.tier.end(), (unsigned char)0);
-        for (int i = 0; i < NGEOM; i++) std::fill(sd.dC[i].begin(), sd.dC[i].end(), 0.f);
-        sd.Cq.resize(n); sd.tierq.resize(n);
+        sd.C.assign(n, 0.f);
+        float* dC[NGEOM];
         float* dCq[NGEOM];
-        for (int i = 0; i < NGEOM; i++) { sd.dCq[i].resize(n); dCq[i] = sd.dCq[i].data(); }
-        sd.uq.resize(n); sd.vq.resize(n);
+        for (int i = 0; i < NGEOM; i++)
+        {
+            sd.dC[i].assign(n, 0.f); dC[i] = sd.dC[i].data();
+            sd.dCq[i].resize(n); dCq[i] = sd.dCq[i].data();
+        }
+        sd.Cq.resize(n); sd.tierq.resize(n); sd.uq.resize(n); sd.vq.resize(n);
         for (size_t q = 0; q < quad.weights.size(); q++)
         {
             const float w = (float)quad.weights[q];
             for (int m = 0; m < n; m++) { sd.uq[m] = sd.u[m] + (float)quad.offsets[q].x; sd.vq[m] = sd.v[m] + (float)quad.offsets[q].y; }
-            evalBatch(f, sd.uq.data(), sd.vq.data(), n, sd.Cq.data(), dCq, sd.tierq.data(), sd.ws);
+            kernel.evalBatch(f, sd.uq.data(), sd.vq.data(), n, sd.Cq.data(), dCq, sd.tierq.data(), sd.ws);
             for (int m = 0; m < n; m++)
             {
                 sd.C[m] += w * sd.Cq[m];
                 for (int i = 0; i < NGEOM; i++) dC[i][m] += w * dCq[i][m];
-                sd.tier[m] = std::max(sd.tier[m], sd.tierq[m]);
             }
         }
+        kernel.normalFromColumns(f, sd.C.data(), dC, sd.val.data(), n, ng, sums);
     }
-    // J = (lambda dC_0..4, C, 1) per pixel; J^T J and J^T r as dot products of the float columns
-    // (pixels far from both edges have dC = 0 and add to the C and 1 columns only)
-    typedef Eigen::Map<const Eigen::VectorXf> Col;
-    const float lambda = (float)f.p[P_GAIN], kappa = (float)f.p[P_OFFSET];
-    sd.r.resize(n);
-    Eigen::Map<Eigen::VectorXf> r(sd.r.data(), n);
-    const Col C(sd.C.data(), n), val(sd.val.data(), n);
-    r = (kappa + lambda * C.array() - val.array()).matrix();
-    const Col d[NGEOM] = {Col(dC[0], n), Col(dC[1], n), Col(dC[2], n), Col(dC[3], n), Col(dC[4], n), Col(dC[5], n), Col(dC[6], n)};
-    const double l = lambda;
-    ne.A.setZero(); ne.g.setZero();
-    // with straight edges the curvature columns are not needed (those parameters are held at 0)
-    const int ng = curved ? (int)NGEOM : (int)P_CURV_A;
-    for (int i = 0; i < ng; i++)
+    for (int i = 0; i < NPARAMS; i++)
     {
-        for (int j = i; j < ng; j++) ne.A(i, j) = ne.A(j, i) = l * l * d[i].dot(d[j]);
-        ne.A(i, P_GAIN) = ne.A(P_GAIN, i) = l * d[i].dot(C);
-        ne.A(i, P_OFFSET) = ne.A(P_OFFSET, i) = l * d[i].sum();
-        ne.g[i] = l * d[i].dot(r);
+        ne.g[i] = sums.g[i];
+        for (int j = 0; j < NPARAMS; j++) ne.A(i, j) = sums.A[i][j];
     }
-    ne.A(P_GAIN, P_GAIN) = C.squaredNorm();
-    ne.A(P_GAIN, P_OFFSET) = ne.A(P_OFFSET, P_GAIN) = C.sum();
-    ne.A(P_OFFSET, P_OFFSET) = n;
-    ne.g[P_GAIN] = C.dot(r);
-    ne.g[P_OFFSET] = r.sum();
-    ne.cost = r.cast<double>().squaredNorm();
+    ne.cost = sums.cost;
     if (sd.nFar > 0)
     {
         // step pixels: r = kappa + lambda s - g, J = (0, 0, 0, 0, 0, s, 1)
@@ -604,8 +611,10 @@ public:
 
     void operator()(const Range& range) const CV_OVERRIDE
     {
-        subpix::WindowData w;
-        subpix::StageData scratch;
+        // scratch buffers of this thread, kept between calls (every buffer is rewritten before it
+        // is read: the results do not depend on what a previous call left in them)
+        static thread_local subpix::WindowData w;
+        static thread_local subpix::StageData scratch;
         for (int n = range.start; n < range.end; n++)
         {
             const Point2d c0 = pts_[n];
@@ -677,8 +686,8 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
              "cornerSubPixModel: CornerModelParams::curvedEdges needs CORNER_MODEL_EXACT");
     CV_Check(params.pixelQuadrature, params.pixelQuadrature >= 1 && params.pixelQuadrature <= 4,
              "cornerSubPixModel: CornerModelParams::pixelQuadrature must be 1..4");
-    CV_Check(params.initialSigma, params.initialSigma > 0.1 && params.initialSigma < std::max(winSize.width, winSize.height),
-             "cornerSubPixModel: CornerModelParams::initialSigma must be in (0.1, winSize)");
+    CV_Check(params.initialSigma, params.initialSigma <= 0 || (params.initialSigma > 0.1 && params.initialSigma < std::max(winSize.width, winSize.height)),
+             "cornerSubPixModel: CornerModelParams::initialSigma must be <= 0 (estimated) or in (0.1, winSize)");
     CV_Check(params.tanhRho, params.tanhRho > 0 && params.tanhRho < 10, "cornerSubPixModel: CornerModelParams::tanhRho must be in (0, 10)");
     CV_Check(params.lmDamping, params.lmDamping >= 0 && params.lmDamping < 1e6, "cornerSubPixModel: CornerModelParams::lmDamping must be in [0, 1e6)");
     CV_Check(params.minSNR, std::isfinite(params.minSNR) && std::isfinite(params.minContrast) && std::isfinite(params.maxShift),
@@ -705,7 +714,16 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
     for (int n = 0; n < count; n++)
         pts[n] = isDouble ? cm.ptr<Point2d>()[n] : Point2d(cm.ptr<Point2f>()[n]);
 
-    Mat results(count, CORNER_RESULT_COLS, CV_64F);
+    // N x CORNER_RESULT_COLS also for N = 0
+    Mat results;
+    if (_results.needed())
+    {
+        _results.create(count, CORNER_RESULT_COLS, CV_64F);
+        results = _results.getMat();
+    }
+    const bool copyBack = _results.needed() && !results.isContinuous();  // a caller's ROI
+    if (!_results.needed() || copyBack)
+        results = Mat(count, CORNER_RESULT_COLS, CV_64F);
     if (count > 0)
     {
         CornerRefineBody body(img, pts.data(), results.ptr<double>(), s, winSize, zeroZone);
@@ -719,13 +737,8 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
         if (isDouble) cm.ptr<Point2d>()[n] = pts[n];
         else cm.ptr<Point2f>()[n] = Point2f((float)pts[n].x, (float)pts[n].y);
     }
-    if (_results.needed())
-    {
-        // N x CORNER_RESULT_COLS also for N = 0 (copyTo would leave an empty 0 x 0 matrix)
-        _results.create(count, CORNER_RESULT_COLS, CV_64F);
-        if (count > 0)
-            results.copyTo(_results.getMat());
-    }
+    if (copyBack)
+        results.copyTo(_results.getMat());
 }
 
 void cornerSubPixModel(InputArray image, InputOutputArray corners, Size winSize, Size zeroZone,

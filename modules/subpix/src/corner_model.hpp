@@ -86,7 +86,7 @@ struct CornerFrame
     /** C_f at the point (u, v) of the window and its derivatives dC[0..4] with respect to
     (x0, y0, alpha, beta, sigma), in double precision. tier (optional): 0 when the point is far
     from both edges (C = +-1, dC = 0), 1 near one edge, 2 near the apex. The fit evaluates the
-    same formulas (the *Term templates below) on float chunks of pixels: evalBatch(). */
+    same formulas (the *Term templates below) on float chunks of pixels: model_kernel.hpp. */
     inline double eval(double u, double v, double* dC, int* tier = 0) const;
 
     //! 0: far from both edges, 1: near one edge only, 2: near the apex (both edges)
@@ -104,7 +104,7 @@ template<typename T, typename S> inline T edgeDistance(const T& du, const T& dv,
 }
 
 // ---- the model's formulas, written once for T = double (tests, Fisher information) and
-// ---- T = FloatChunk (the fit's inner loop, vectorised by Eigen)
+// ---- T = FloatChunk (the fit's inner loop, model_kernel.simd.hpp)
 
 //! one blurred edge at signed distance x (in sigmas): C = erf(x/sqrt2) = 2 Phi(x) - 1, dC/dx = 2 phi(x)
 template<typename T> inline void edgeTerm(const T& x, T& C, T& dCdx)
@@ -223,95 +223,6 @@ inline double CornerFrame::eval(double u, double v, double* dC, int* tier) const
         apexTerm(*this, h, k, C, Ch, Ck, Cr);
     chainRule(*this, du, dv, h, k, Ch, Ck, Cr, dC);
     return C;
-}
-
-/** Model at n points, float precision, vectorised in chunks: C[i] and dC[j][i] (j = 0..4) and the
-tier of each point (0: C = +-1 and dC = 0). The buffers of ws are reused between calls. */
-struct BatchWorkspace
-{
-    std::vector<int> idx1, idx2;
-};
-inline void evalBatch(const CornerFrame& f, const float* u, const float* v, int n, float* C, float* const* dC,
-                      unsigned char* tier, BatchWorkspace& ws)
-{
-    const float x0 = (float)f.p[P_X], y0 = (float)f.p[P_Y];
-    FloatChunk du, dv, cC, cd[NGEOM];
-    // loads points idx[i0 .. i0+kChunk) (or i0.. directly when idx is null), zero-padded
-    auto load = [&](const int* idx, int i0, int cnt) {
-        for (int j = 0; j < kChunk; j++)
-        {
-            const int i = j < cnt ? (idx ? idx[i0 + j] : i0 + j) : -1;
-            du[j] = i >= 0 ? u[i] - x0 : 0.f;
-            dv[j] = i >= 0 ? v[i] - y0 : 0.f;
-        }
-    };
-    auto store = [&](const int* idx, int i0, int cnt) {
-        for (int j = 0; j < cnt; j++)
-        {
-            const int i = idx ? idx[i0 + j] : i0 + j;
-            C[i] = cC[j];
-            for (int q = 0; q < NGEOM; q++) dC[q][i] = cd[q][j];
-        }
-    };
-    if (f.model == CORNER_MODEL_TANH)
-    {
-        for (int i0 = 0; i0 < n; i0 += kChunk)
-        {
-            const int cnt = std::min(kChunk, n - i0);
-            load(0, i0, cnt);
-            cC = tanhTerm(f, du, dv, cd);
-            store(0, i0, cnt);
-            for (int j = 0; j < cnt; j++) tier[i0 + j] = 1;
-        }
-        return;
-    }
-    // classify: far from both edges (step), near one edge, near the apex
-    const float sa = (float)f.sa, ca = (float)f.ca, sb = (float)f.sb, cb = (float)f.cb, is = (float)f.invSigma;
-    const float qa = (float)f.p[P_CURV_A], qb = (float)f.p[P_CURV_B];
-    ws.idx1.clear(); ws.idx2.clear();
-    for (int i = 0; i < n; i++)
-    {
-        const float a = u[i] - x0, b = v[i] - y0;
-        const float h = edgeDistance(a, b, sa, ca, qa) * is, k = edgeDistance(a, b, sb, cb, qb) * is;
-        const int t = CornerFrame::tierOf(h, k);
-        tier[i] = (unsigned char)t;
-        if (t == 0)
-        {
-            C[i] = (h > 0) == (k > 0) ? 1.f : -1.f;
-            for (int q = 0; q < NGEOM; q++) dC[q][i] = 0.f;
-        }
-        else (t == 1 ? ws.idx1 : ws.idx2).push_back(i);
-    }
-    const FloatChunk zero = FloatChunk::Zero();
-    for (int pass = 1; pass <= 2; pass++)
-    {
-        const std::vector<int>& idx = pass == 1 ? ws.idx1 : ws.idx2;
-        const int m = (int)idx.size();
-        for (int i0 = 0; i0 < m; i0 += kChunk)
-        {
-            const int cnt = std::min(kChunk, m - i0);
-            load(idx.data(), i0, cnt);
-            const FloatChunk h = edgeDistance(du, dv, sa, ca, qa) * is, k = edgeDistance(du, dv, sb, cb, qb) * is;
-            FloatChunk Ch, Ck, Cr;
-            if (pass == 1)
-            {
-                // one blurred edge: the one the point is near, signed by the side of the other
-                const auto nearH = h.abs() < (float)CornerFrame::kTail;
-                const FloatChunk x = nearH.select(h, k);
-                const FloatChunk s = nearH.select(k, h).sign();
-                FloatChunk Ce, De;
-                edgeTerm(x, Ce, De);
-                cC = s * Ce;
-                Ch = nearH.select(s * De, zero);
-                Ck = nearH.select(zero, s * De);
-                Cr = zero;
-            }
-            else
-                apexTerm(f, h, k, cC, Ch, Ck, Cr);
-            chainRule(f, du, dv, h, k, Ch, Ck, Cr, cd);
-            store(idx.data(), i0, cnt);
-        }
-    }
 }
 
 }} // namespace cv::subpix

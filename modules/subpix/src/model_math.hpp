@@ -2,41 +2,31 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// Elementary functions for the model's formulas, for T = double (reference path) and
-// T = FloatChunk (a fixed-size float array that Eigen vectorises: the fit's inner loop).
+// Elementary functions for the model's formulas, for T = double (reference path); the overloads
+// for T = FloatChunk (16 floats, the fit's inner loop) are in float_chunk.hpp.
 #ifndef OPENCV_SUBPIX_MODEL_MATH_HPP
 #define OPENCV_SUBPIX_MODEL_MATH_HPP
 
+#include <algorithm>
 #include <cmath>
-#include <Eigen/Core>
 
 namespace cv { namespace subpix {
 
-static const int kChunk = 16;
-typedef Eigen::Array<float, kChunk, 1> FloatChunk;
-
+//! the scalar type of T (float for a FloatChunk)
 template<typename T> struct MathScalar { typedef T type; };
-template<> struct MathScalar<FloatChunk> { typedef float type; };
 
 inline double mathExp(double x) { return std::exp(x); }
 inline float mathExp(float x) { return std::exp(x); }
-inline FloatChunk mathExp(const FloatChunk& x) { return x.exp(); }
 inline double mathAbs(double x) { return std::abs(x); }
 inline float mathAbs(float x) { return std::abs(x); }
-inline FloatChunk mathAbs(const FloatChunk& x) { return x.abs(); }
 inline double mathSqrt(double x) { return std::sqrt(x); }
-inline FloatChunk mathSqrt(const FloatChunk& x) { return x.sqrt(); }
 inline double mathTanh(double x) { return std::tanh(x); }
-inline FloatChunk mathTanh(const FloatChunk& x) { return x.tanh(); }
 inline double mathMax(double x, double s) { return std::max(x, s); }
-inline FloatChunk mathMax(const FloatChunk& x, float s) { return x.max(s); }
 //! x >= 0 ? a : b
 inline double mathSelectNonNeg(double x, double a, double b) { return x >= 0 ? a : b; }
 inline float mathSelectNonNeg(float x, float a, float b) { return x >= 0 ? a : b; }
-inline FloatChunk mathSelectNonNeg(const FloatChunk& x, const FloatChunk& a, const FloatChunk& b) { return (x >= 0.f).select(a, b); }
 //! x > 0 ? a : b
 inline double mathSelectPositive(double x, double a, double b) { return x > 0 ? a : b; }
-inline FloatChunk mathSelectPositive(const FloatChunk& x, const FloatChunk& a, const FloatChunk& b) { return (x > 0.f).select(a, b); }
 
 /** Standard normal CDF and density with one exponential: Abramowitz & Stegun 7.1.26 for erf
 (absolute error below 1.5e-7, i.e. 3e-7 of the corner's contrast), sharing exp(-x^2/2) with the

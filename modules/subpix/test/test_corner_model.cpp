@@ -3,6 +3,7 @@
 // of this distribution and at http://opencv.org/license.html.
 #include "test_precomp.hpp"
 #include "../src/corner_fit.hpp"
+#include "../src/model_kernel.hpp"
 
 namespace opencv_test { namespace {
 using namespace cv::subpix;
@@ -198,37 +199,74 @@ TEST(Subpix_Model, curved_edges_recovered)
 namespace opencv_test { namespace {
 using namespace cv::subpix;
 
-// the fit's vectorised float path evaluates the same formulas as the double reference
+// the fit's vectorised float path (every kernel this CPU runs) evaluates the same formulas as the
+// double reference, and its normal equations are the sums of the reference Jacobian
 TEST(Subpix_Model, batch_float_path_matches_reference)
 {
-    RNG rng(99);
-    for (int model : {CORNER_MODEL_EXACT, CORNER_MODEL_TANH})
-        for (int trial = 0; trial < 20; trial++)
-        {
-            const double alpha = rng.uniform(0.0, CV_PI), shear = rng.uniform(CV_PI / 6, 5 * CV_PI / 6);
-            const double cA = model == CORNER_MODEL_EXACT ? rng.uniform(-0.02, 0.02) : 0.0;
-            const double p[NPARAMS] = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), alpha, alpha + shear,
-                                       rng.uniform(0.6, 2.5), cA, -cA, 80, 120};
-            CornerFrame f;
-            ASSERT_TRUE(f.set(model, p, 1.203));
-            const int n = 203;  // not a multiple of the chunk size
-            std::vector<float> u(n), v(n), C(n), d[NGEOM];
-            float* dp[NGEOM];
-            for (int i = 0; i < NGEOM; i++) { d[i].resize(n); dp[i] = d[i].data(); }
-            for (int i = 0; i < n; i++) { u[i] = rng.uniform(-8.f, 8.f); v[i] = rng.uniform(-8.f, 8.f); }
-            std::vector<unsigned char> tier(n);
-            BatchWorkspace ws;
-            evalBatch(f, u.data(), v.data(), n, C.data(), dp, tier.data(), ws);
-            for (int i = 0; i < n; i++)
+    const std::vector<const ModelKernel*> kernels = availableModelKernels();
+    ASSERT_FALSE(kernels.empty());
+    EXPECT_EQ(&modelKernel(), kernels.back());
+    for (const ModelKernel* kernel : kernels)
+    {
+        SCOPED_TRACE(kernel->name);
+        RNG rng(99);
+        for (int model : {CORNER_MODEL_EXACT, CORNER_MODEL_TANH})
+            for (int trial = 0; trial < 20; trial++)
             {
-                double dC[NGEOM]; int t;
-                const double Cref = f.eval(u[i], v[i], dC, &t);
-                EXPECT_EQ(t, model == CORNER_MODEL_EXACT ? (int)tier[i] : 1);
-                EXPECT_NEAR(Cref, C[i], 2e-5);
-                for (int q = 0; q < NGEOM; q++)
-                    EXPECT_NEAR(dC[q], d[q][i], 2e-5 + 1e-4 * std::abs(dC[q])) << "model " << model << " q " << q;
+                const double alpha = rng.uniform(0.0, CV_PI), shear = rng.uniform(CV_PI / 6, 5 * CV_PI / 6);
+                const double cA = model == CORNER_MODEL_EXACT ? rng.uniform(-0.02, 0.02) : 0.0;
+                const double p[NPARAMS] = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), alpha, alpha + shear,
+                                           rng.uniform(0.6, 2.5), cA, -cA, 80, 120};
+                CornerFrame f;
+                ASSERT_TRUE(f.set(model, p, 1.203));
+                const int n = 203;  // not a multiple of the chunk size
+                std::vector<float> u(n), v(n), C(n), val(n), d[NGEOM];
+                float* dp[NGEOM];
+                for (int i = 0; i < NGEOM; i++) { d[i].resize(n); dp[i] = d[i].data(); }
+                for (int i = 0; i < n; i++)
+                {
+                    u[i] = rng.uniform(-8.f, 8.f); v[i] = rng.uniform(-8.f, 8.f); val[i] = rng.uniform(20.f, 220.f);
+                }
+                std::vector<unsigned char> tier(n);
+                BatchWorkspace ws;
+                kernel->evalBatch(f, u.data(), v.data(), n, C.data(), dp, tier.data(), ws);
+                // reference normal equations, J = (lambda dC, C, 1)
+                const int ng = model == CORNER_MODEL_EXACT ? (int)NGEOM : (int)P_CURV_A;
+                double A[NPARAMS][NPARAMS] = {{0}}, g[NPARAMS] = {0}, cost = 0;
+                for (int i = 0; i < n; i++)
+                {
+                    double dC[NGEOM]; int t;
+                    const double Cref = f.eval(u[i], v[i], dC, &t);
+                    EXPECT_EQ(t, model == CORNER_MODEL_EXACT ? (int)tier[i] : 1);
+                    EXPECT_NEAR(Cref, C[i], 2e-5);
+                    for (int q = 0; q < NGEOM; q++)
+                        EXPECT_NEAR(dC[q], d[q][i], 2e-5 + 1e-4 * std::abs(dC[q])) << "model " << model << " q " << q;
+                    double J[NPARAMS] = {0};
+                    for (int q = 0; q < ng; q++) J[q] = p[P_GAIN] * dC[q];
+                    J[P_GAIN] = Cref; J[P_OFFSET] = 1;
+                    const double r = p[P_OFFSET] + p[P_GAIN] * Cref - val[i];
+                    for (int a = 0; a < NPARAMS; a++)
+                    {
+                        g[a] += J[a] * r;
+                        for (int b = 0; b < NPARAMS; b++) A[a][b] += J[a] * J[b];
+                    }
+                    cost += r * r;
+                }
+                NormalSums fused, cols;
+                kernel->normalEquations(f, u.data(), v.data(), val.data(), n, ng, fused, ws);
+                kernel->normalFromColumns(f, C.data(), dp, val.data(), n, ng, cols);
+                for (const NormalSums* s : {&fused, &cols})
+                {
+                    EXPECT_NEAR(s->cost, cost, 1e-5 * cost);
+                    for (int a = 0; a < NPARAMS; a++)
+                    {
+                        EXPECT_NEAR(s->g[a], g[a], 1e-4 * std::sqrt(A[a][a] * cost) + 1e-9) << a;
+                        for (int b = 0; b < NPARAMS; b++)
+                            EXPECT_NEAR(s->A[a][b], A[a][b], 1e-4 * std::sqrt(A[a][a] * A[b][b]) + 1e-9) << a << "," << b;
+                    }
+                }
             }
-        }
+    }
 }
 
 }} // namespace

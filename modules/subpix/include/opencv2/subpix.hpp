@@ -106,12 +106,12 @@ enum CornerResultColumn
 struct CV_EXPORTS_W_SIMPLE CornerModelParams
 {
     CV_WRAP CornerModelParams()
-        : model(CORNER_MODEL_EXACT), initialSigma(1.0), tanhRho(1.203), pixelQuadrature(1),
+        : model(CORNER_MODEL_EXACT), initialSigma(0.0), tanhRho(1.203), pixelQuadrature(1),
           lmDamping(1e-3), lmMaxRejects(12), maxShift(0.0), minContrast(0.0), minSNR(1.0),
           curvedEdges(false), useThreads(true)
     {}
     CV_PROP_RW int    model;           //!< #CornerModelType
-    CV_PROP_RW double initialSigma;    //!< starting blur \f$\sigma\f$ (px), paper: 1
+    CV_PROP_RW double initialSigma;    //!< starting blur \f$\sigma\f$ (px); <= 0: estimated from the window's gradient profile (paper: 1)
     CV_PROP_RW double tanhRho;         //!< \f$\rho_t\f$ of the tanh model, \f$\operatorname{erf}(x)\approx\tanh(\rho_t x)\f$; 1.203 minimises the largest error (0.019)
     CV_PROP_RW int    pixelQuadrature; //!< 1: model sampled at pixel centres (pixel box folded into σ); n = 2..4: n×n Gauss–Legendre points over the pixel
     CV_PROP_RW double lmDamping;       //!< initial Levenberg–Marquardt damping, relative to diag(JᵀJ)

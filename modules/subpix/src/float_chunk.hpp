@@ -1,0 +1,181 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// FloatChunk: 16 floats processed together, the type the model's formulas are evaluated on in the
+// fit's inner loop. It lives in the namespace SUBPIX_SIMD_NS, one per instruction set the kernel is
+// compiled for (model_kernel*.cpp), so that no function compiled for one instruction set is shared
+// with another through the linker. With GCC/Clang it is a generic vector that the compiler maps to
+// the target (4 SSE, 2 AVX or 1 AVX-512 register); elsewhere a plain array the compiler may vectorise.
+#ifndef OPENCV_SUBPIX_FLOAT_CHUNK_HPP
+#define OPENCV_SUBPIX_FLOAT_CHUNK_HPP
+#ifndef SUBPIX_SIMD_NS
+#error "define SUBPIX_SIMD_NS (the instruction set's namespace) before including float_chunk.hpp"
+#endif
+
+#include <cmath>
+#include <cstring>
+#include <cstdint>
+#include "model_math.hpp"
+
+namespace cv { namespace subpix { namespace SUBPIX_SIMD_NS {
+
+static const int kChunk = 16;
+
+#if defined(__GNUC__) || defined(__clang__)
+#  define SUBPIX_CHUNK_INLINE inline __attribute__((always_inline))
+#  define SUBPIX_CHUNK_VECTOR 1
+// the widest native vector of the target: the chunk is kParts of them
+#  if defined(__AVX512F__)
+static const int kVecBytes = 64;
+#  elif defined(__AVX__)
+static const int kVecBytes = 32;
+#  else
+static const int kVecBytes = 16;
+#  endif
+typedef float VecF __attribute__((vector_size(kVecBytes)));
+typedef int32_t VecI __attribute__((vector_size(kVecBytes)));
+static const int kLanes = kVecBytes / 4, kParts = kChunk / kLanes;
+#  define SUBPIX_PARTS(stmt) for (int p_ = 0; p_ < kParts; p_++) { stmt; }
+#else
+#  define SUBPIX_CHUNK_INLINE inline
+#endif
+
+struct FloatChunk
+{
+#ifdef SUBPIX_CHUNK_VECTOR
+    VecF v[kParts];
+    SUBPIX_CHUNK_INLINE FloatChunk() { SUBPIX_PARTS(v[p_] = VecF{}) }
+    SUBPIX_CHUNK_INLINE FloatChunk(float s) { SUBPIX_PARTS(v[p_] = VecF{} + s) }
+    SUBPIX_CHUNK_INLINE float& operator[](int i) { return v[i / kLanes][i % kLanes]; }
+    SUBPIX_CHUNK_INLINE float operator[](int i) const { return v[i / kLanes][i % kLanes]; }
+#else
+    float v[kChunk];
+    SUBPIX_CHUNK_INLINE FloatChunk() { for (int i = 0; i < kChunk; i++) v[i] = 0.f; }
+    SUBPIX_CHUNK_INLINE FloatChunk(float s) { for (int i = 0; i < kChunk; i++) v[i] = s; }
+    SUBPIX_CHUNK_INLINE float& operator[](int i) { return v[i]; }
+    SUBPIX_CHUNK_INLINE float operator[](int i) const { return v[i]; }
+#endif
+    static SUBPIX_CHUNK_INLINE FloatChunk Zero() { return FloatChunk(0.f); }
+    SUBPIX_CHUNK_INLINE FloatChunk& operator+=(const FloatChunk& b);
+    SUBPIX_CHUNK_INLINE FloatChunk abs() const;
+    SUBPIX_CHUNK_INLINE FloatChunk sign() const;
+};
+
+//! per-lane comparison result: all bits set where true
+struct ChunkMask
+{
+#ifdef SUBPIX_CHUNK_VECTOR
+    VecI m[kParts];
+#else
+    int32_t m[kChunk];
+#endif
+    //! this ? a : b, per lane
+    SUBPIX_CHUNK_INLINE FloatChunk select(const FloatChunk& a, const FloatChunk& b) const;
+};
+
+#ifdef SUBPIX_CHUNK_VECTOR
+#  define SUBPIX_BINOP(op) \
+    SUBPIX_CHUNK_INLINE FloatChunk operator op(const FloatChunk& a, const FloatChunk& b) { FloatChunk r; SUBPIX_PARTS(r.v[p_] = a.v[p_] op b.v[p_]) return r; } \
+    SUBPIX_CHUNK_INLINE FloatChunk operator op(const FloatChunk& a, float b) { FloatChunk r; SUBPIX_PARTS(r.v[p_] = a.v[p_] op b) return r; } \
+    SUBPIX_CHUNK_INLINE FloatChunk operator op(float a, const FloatChunk& b) { FloatChunk r; SUBPIX_PARTS(r.v[p_] = a op b.v[p_]) return r; }
+#  define SUBPIX_CMPOP(op) \
+    SUBPIX_CHUNK_INLINE ChunkMask operator op(const FloatChunk& a, const FloatChunk& b) { ChunkMask r; SUBPIX_PARTS(r.m[p_] = (VecI)(a.v[p_] op b.v[p_])) return r; } \
+    SUBPIX_CHUNK_INLINE ChunkMask operator op(const FloatChunk& a, float b) { ChunkMask r; SUBPIX_PARTS(r.m[p_] = (VecI)(a.v[p_] op b)) return r; }
+SUBPIX_CHUNK_INLINE FloatChunk operator-(const FloatChunk& a) { FloatChunk r; SUBPIX_PARTS(r.v[p_] = -a.v[p_]) return r; }
+SUBPIX_CHUNK_INLINE FloatChunk ChunkMask::select(const FloatChunk& a, const FloatChunk& b) const
+{
+    FloatChunk r;
+    SUBPIX_PARTS(r.v[p_] = (VecF)(((VecI)a.v[p_] & m[p_]) | ((VecI)b.v[p_] & ~m[p_])))
+    return r;
+}
+SUBPIX_CHUNK_INLINE FloatChunk FloatChunk::abs() const { FloatChunk r; SUBPIX_PARTS(r.v[p_] = (VecF)((VecI)v[p_] & 0x7fffffff)) return r; }
+#else
+#  define SUBPIX_BINOP(op) \
+    SUBPIX_CHUNK_INLINE FloatChunk operator op(const FloatChunk& a, const FloatChunk& b) { FloatChunk r; for (int i = 0; i < kChunk; i++) r.v[i] = a.v[i] op b.v[i]; return r; } \
+    SUBPIX_CHUNK_INLINE FloatChunk operator op(const FloatChunk& a, float b) { FloatChunk r; for (int i = 0; i < kChunk; i++) r.v[i] = a.v[i] op b; return r; } \
+    SUBPIX_CHUNK_INLINE FloatChunk operator op(float a, const FloatChunk& b) { FloatChunk r; for (int i = 0; i < kChunk; i++) r.v[i] = a op b.v[i]; return r; }
+#  define SUBPIX_CMPOP(op) \
+    SUBPIX_CHUNK_INLINE ChunkMask operator op(const FloatChunk& a, const FloatChunk& b) { ChunkMask r; for (int i = 0; i < kChunk; i++) r.m[i] = a.v[i] op b.v[i] ? -1 : 0; return r; } \
+    SUBPIX_CHUNK_INLINE ChunkMask operator op(const FloatChunk& a, float b) { ChunkMask r; for (int i = 0; i < kChunk; i++) r.m[i] = a.v[i] op b ? -1 : 0; return r; }
+SUBPIX_CHUNK_INLINE FloatChunk operator-(const FloatChunk& a) { FloatChunk r; for (int i = 0; i < kChunk; i++) r.v[i] = -a.v[i]; return r; }
+SUBPIX_CHUNK_INLINE FloatChunk ChunkMask::select(const FloatChunk& a, const FloatChunk& b) const
+{
+    FloatChunk r; for (int i = 0; i < kChunk; i++) r.v[i] = m[i] ? a.v[i] : b.v[i]; return r;
+}
+SUBPIX_CHUNK_INLINE FloatChunk FloatChunk::abs() const { FloatChunk r; for (int i = 0; i < kChunk; i++) r.v[i] = std::abs(v[i]); return r; }
+#endif
+SUBPIX_BINOP(+)
+SUBPIX_BINOP(-)
+SUBPIX_BINOP(*)
+SUBPIX_BINOP(/)
+SUBPIX_CMPOP(<)
+SUBPIX_CMPOP(>)
+SUBPIX_CMPOP(>=)
+#undef SUBPIX_BINOP
+#undef SUBPIX_CMPOP
+
+SUBPIX_CHUNK_INLINE FloatChunk& FloatChunk::operator+=(const FloatChunk& b) { *this = *this + b; return *this; }
+//! -1, 0 or +1 per lane
+SUBPIX_CHUNK_INLINE FloatChunk FloatChunk::sign() const
+{
+    const FloatChunk z = FloatChunk::Zero();
+    return (*this > z).select(FloatChunk(1.f), (*this < z).select(FloatChunk(-1.f), z));
+}
+
+SUBPIX_CHUNK_INLINE FloatChunk mathAbs(const FloatChunk& x) { return x.abs(); }
+SUBPIX_CHUNK_INLINE FloatChunk mathMax(const FloatChunk& x, float s) { return (x > s).select(x, FloatChunk(s)); }
+SUBPIX_CHUNK_INLINE FloatChunk mathSelectNonNeg(const FloatChunk& x, const FloatChunk& a, const FloatChunk& b) { return (x >= 0.f).select(a, b); }
+SUBPIX_CHUNK_INLINE FloatChunk mathSelectPositive(const FloatChunk& x, const FloatChunk& a, const FloatChunk& b) { return (x > 0.f).select(a, b); }
+
+/** exp per lane, relative error ~2 ulp: x = n ln2 + r with |r| <= ln2/2 (n by the round-to-nearest
+of adding 1.5 * 2^23), a degree-6 polynomial for exp(r) (Cephes expf), 2^n from the exponent bits.
+Inputs are clamped to [-87.3, 88.3]: exp(-87.3) ~ 1.2e-38 (smallest normal), exp(88.3) < FLT_MAX. */
+SUBPIX_CHUNK_INLINE FloatChunk mathExp(const FloatChunk& x0)
+{
+    const FloatChunk lo(-87.3f), hi(88.3f);
+    const FloatChunk x = (x0 < lo).select(lo, (x0 > hi).select(hi, x0));
+    const float kRound = 12582912.f;  // 1.5 * 2^23
+    const FloatChunk n = (x * 1.44269504088896341f + kRound) - kRound;
+    const FloatChunk r = (x - n * 0.693359375f) + n * 2.12194440e-4f;
+    FloatChunk y = 1.9875691500e-4f;
+    y = y * r + 1.3981999507e-3f;
+    y = y * r + 8.3334519073e-3f;
+    y = y * r + 4.1665795894e-2f;
+    y = y * r + 1.6666665459e-1f;
+    y = y * r + 5.0000001201e-1f;
+    y = (y * r) * r + r + 1.f;
+    FloatChunk scale;
+#ifdef SUBPIX_CHUNK_VECTOR
+    SUBPIX_PARTS(scale.v[p_] = (VecF)((__builtin_convertvector(n.v[p_], VecI) + 127) << 23))
+#else
+    for (int i = 0; i < kChunk; i++)
+    {
+        const int32_t e = ((int32_t)n.v[i] + 127) << 23;
+        std::memcpy(&scale.v[i], &e, sizeof(e));
+    }
+#endif
+    return y * scale;
+}
+
+//! tanh(x) = 1 - 2 / (exp(2x) + 1), saturating to +-1
+SUBPIX_CHUNK_INLINE FloatChunk mathTanh(const FloatChunk& x)
+{
+    return 1.f - 2.f / (mathExp(x * 2.f) + 1.f);
+}
+
+//! square root per lane (the operands are >= 0)
+SUBPIX_CHUNK_INLINE FloatChunk mathSqrt(const FloatChunk& x)
+{
+    FloatChunk r;
+    for (int i = 0; i < kChunk; i++) r[i] = std::sqrt(std::max(x[i], 0.f));
+    return r;
+}
+
+} // namespace SUBPIX_SIMD_NS
+
+template<> struct MathScalar<SUBPIX_SIMD_NS::FloatChunk> { typedef float type; };
+
+}} // namespace cv::subpix
+
+#endif

@@ -1,0 +1,264 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// Implementation of the ModelKernel (model_kernel.hpp) for one instruction set: included by
+// model_kernel*.cpp with SUBPIX_SIMD_NS set to that instruction set's namespace. Only the
+// formulas of corner_model.hpp instantiated on this namespace's FloatChunk and plain loops are
+// compiled here, so nothing built with this instruction set is shared with other files.
+#include "float_chunk.hpp"
+#include "model_kernel.hpp"
+
+namespace cv { namespace subpix { namespace SUBPIX_SIMD_NS {
+
+//! the model at one chunk of points (du, dv relative to the corner): pass 1 = near one edge,
+//! 2 = near the apex (exact model), 0 = the tanh model
+SUBPIX_CHUNK_INLINE void evalChunk(const CornerFrame& f, int pass, const FloatChunk& du, const FloatChunk& dv,
+                                   FloatChunk& C, FloatChunk* d)
+{
+    if (pass == 0)
+    {
+        C = tanhTerm(f, du, dv, d);
+        return;
+    }
+    const float sa = (float)f.sa, ca = (float)f.ca, sb = (float)f.sb, cb = (float)f.cb, is = (float)f.invSigma;
+    const float qa = (float)f.p[P_CURV_A], qb = (float)f.p[P_CURV_B];
+    const FloatChunk h = edgeDistance(du, dv, sa, ca, qa) * is, k = edgeDistance(du, dv, sb, cb, qb) * is;
+    const FloatChunk zero = FloatChunk::Zero();
+    FloatChunk Ch, Ck, Cr;
+    if (pass == 1)
+    {
+        // one blurred edge: the one the point is near, signed by the side of the other
+        const ChunkMask nearH = h.abs() < (float)CornerFrame::kTail;
+        const FloatChunk x = nearH.select(h, k);
+        const FloatChunk s = nearH.select(k, h).sign();
+        FloatChunk Ce, De;
+        edgeTerm(x, Ce, De);
+        C = s * Ce;
+        Ch = nearH.select(s * De, zero);
+        Ck = nearH.select(zero, s * De);
+        Cr = zero;
+    }
+    else
+        apexTerm(f, h, k, C, Ch, Ck, Cr);
+    chainRule(f, du, dv, h, k, Ch, Ck, Cr, d);
+}
+
+/** Splits the points by tier (exact model): far ones get C = +-1 through onFar(i, s), the others
+are listed in ws.idx1 (near one edge) and ws.idx2 (near the apex). */
+template<typename OnFar>
+SUBPIX_CHUNK_INLINE void classify(const CornerFrame& f, const float* u, const float* v, int n, unsigned char* tier,
+                                  BatchWorkspace& ws, OnFar onFar)
+{
+    const float x0 = (float)f.p[P_X], y0 = (float)f.p[P_Y];
+    const float sa = (float)f.sa, ca = (float)f.ca, sb = (float)f.sb, cb = (float)f.cb, is = (float)f.invSigma;
+    const float qa = (float)f.p[P_CURV_A], qb = (float)f.p[P_CURV_B], T = (float)CornerFrame::kTail;
+    ws.idx1.resize(n); ws.idx2.resize(n);
+    int n1 = 0, n2 = 0;
+    for (int i0 = 0; i0 < n; i0 += kChunk)
+    {
+        const int cnt = std::min(kChunk, n - i0);
+        FloatChunk du, dv;
+        for (int j = 0; j < kChunk; j++)
+        {
+            du[j] = j < cnt ? u[i0 + j] - x0 : 0.f;
+            dv[j] = j < cnt ? v[i0 + j] - y0 : 0.f;
+        }
+        // distances to the two edges in sigmas, vectorised; the routing below is scalar
+        const FloatChunk h = edgeDistance(du, dv, sa, ca, qa) * is, k = edgeDistance(du, dv, sb, cb, qb) * is;
+        for (int j = 0; j < cnt; j++)
+        {
+            const int i = i0 + j;
+            const int t = (std::abs(h[j]) < T) + (std::abs(k[j]) < T);
+            if (tier) tier[i] = (unsigned char)t;
+            if (t == 0) onFar(i, (h[j] > 0) == (k[j] > 0) ? 1.f : -1.f);
+            else if (t == 1) ws.idx1[n1++] = i;
+            else ws.idx2[n2++] = i;
+        }
+    }
+    ws.idx1.resize(n1); ws.idx2.resize(n2);
+}
+
+//! loads points idx[i0 .. i0+cnt) (or i0.. when idx is null) relative to the corner, zero-padded
+SUBPIX_CHUNK_INLINE void loadPoints(const CornerFrame& f, const float* u, const float* v, const int* idx, int i0, int cnt,
+                                    FloatChunk& du, FloatChunk& dv)
+{
+    const float x0 = (float)f.p[P_X], y0 = (float)f.p[P_Y];
+    for (int j = 0; j < kChunk; j++)
+    {
+        const int i = j < cnt ? (idx ? idx[i0 + j] : i0 + j) : -1;
+        du[j] = i >= 0 ? u[i] - x0 : 0.f;
+        dv[j] = i >= 0 ? v[i] - y0 : 0.f;
+    }
+}
+
+void evalBatch(const CornerFrame& f, const float* u, const float* v, int n, float* C, float* const* dC,
+               unsigned char* tier, BatchWorkspace& ws)
+{
+    FloatChunk du, dv, cC, cd[NGEOM];
+    const int* idxs[2];
+    int counts[2];
+    if (f.model == CORNER_MODEL_TANH)
+    {
+        for (int i = 0; i < n; i++) tier[i] = 1;
+        idxs[0] = 0; counts[0] = n; counts[1] = 0;
+    }
+    else
+    {
+        classify(f, u, v, n, tier, ws, [&](int i, float s) {
+            C[i] = s;
+            for (int q = 0; q < NGEOM; q++) dC[q][i] = 0.f;
+        });
+        idxs[0] = ws.idx1.data(); counts[0] = (int)ws.idx1.size();
+        idxs[1] = ws.idx2.data(); counts[1] = (int)ws.idx2.size();
+    }
+    for (int pass = 0; pass < 2; pass++)
+    {
+        const int* idx = idxs[pass];
+        const int m = counts[pass];
+        for (int i0 = 0; i0 < m; i0 += kChunk)
+        {
+            const int cnt = std::min(kChunk, m - i0);
+            loadPoints(f, u, v, idx, i0, cnt, du, dv);
+            evalChunk(f, f.model == CORNER_MODEL_TANH ? 0 : pass + 1, du, dv, cC, cd);
+            for (int j = 0; j < cnt; j++)
+            {
+                const int i = idx ? idx[i0 + j] : i0 + j;
+                C[i] = cC[j];
+                for (int q = 0; q < NGEOM; q++) dC[q][i] = cd[q][j];
+            }
+        }
+    }
+}
+
+//! per-lane partial sums of the normal equations
+struct ChunkSums
+{
+    FloatChunk dd[NGEOM][NGEOM], dC[NGEOM], d1[NGEOM], dr[NGEOM], CC, C1, Cr, r1;
+    double rr = 0;
+
+    //! adds the pixels of one chunk; lanes beyond cnt must have C = d = r = 0
+    SUBPIX_CHUNK_INLINE void add(int ng, const FloatChunk& C, const FloatChunk* d, const FloatChunk& r, int cnt)
+    {
+        for (int a = 0; a < ng; a++)
+        {
+            for (int b = a; b < ng; b++) dd[a][b] += d[a] * d[b];
+            dC[a] += d[a] * C;
+            d1[a] += d[a];
+            dr[a] += d[a] * r;
+        }
+        CC += C * C; C1 += C; Cr += C * r; r1 += r;
+        // the cost in double: the fit compares costs to 1e-6
+        const FloatChunk r2 = r * r;
+        for (int j = 0; j < cnt; j++) rr += r2[j];
+    }
+};
+
+SUBPIX_CHUNK_INLINE double laneSum(const FloatChunk& x)
+{
+    double s = 0;
+    for (int j = 0; j < kChunk; j++) s += x[j];
+    return s;
+}
+
+//! J = (lambda dC, C, 1): the sums of the step pixels (far: C = s, dC = 0) are in far*
+void finish(const CornerFrame& f, const ChunkSums& cs, int ng, int n, double farN, double farC, double farCr, double farR,
+            double farRR, NormalSums& out)
+{
+    for (int i = 0; i < NPARAMS; i++)
+    {
+        out.g[i] = 0;
+        for (int j = 0; j < NPARAMS; j++) out.A[i][j] = 0;
+    }
+    const double l = f.p[P_GAIN];
+    for (int a = 0; a < ng; a++)
+    {
+        for (int b = a; b < ng; b++) out.A[a][b] = out.A[b][a] = l * l * laneSum(cs.dd[a][b]);
+        out.A[a][P_GAIN] = out.A[P_GAIN][a] = l * laneSum(cs.dC[a]);
+        out.A[a][P_OFFSET] = out.A[P_OFFSET][a] = l * laneSum(cs.d1[a]);
+        out.g[a] = l * laneSum(cs.dr[a]);
+    }
+    out.A[P_GAIN][P_GAIN] = laneSum(cs.CC) + farN;  // C^2 = 1 for a far pixel
+    out.A[P_GAIN][P_OFFSET] = out.A[P_OFFSET][P_GAIN] = laneSum(cs.C1) + farC;
+    out.A[P_OFFSET][P_OFFSET] = n;
+    out.g[P_GAIN] = laneSum(cs.Cr) + farCr;
+    out.g[P_OFFSET] = laneSum(cs.r1) + farR;
+    out.cost = cs.rr + farRR;
+}
+
+void normalEquations(const CornerFrame& f, const float* u, const float* v, const float* val, int n, int ng,
+                     NormalSums& out, BatchWorkspace& ws)
+{
+    const float lambda = (float)f.p[P_GAIN], kappa = (float)f.p[P_OFFSET];
+    ChunkSums cs;
+    double farN = 0, farC = 0, farCr = 0, farR = 0, farRR = 0;
+    const int* idxs[2];
+    int counts[2];
+    if (f.model == CORNER_MODEL_TANH)
+    {
+        idxs[0] = 0; counts[0] = n; counts[1] = 0;
+    }
+    else
+    {
+        // far from both edges: C = s = +-1, J = (0.., s, 1); summed in double here
+        const double L = f.p[P_GAIN], K = f.p[P_OFFSET];
+        classify(f, u, v, n, 0, ws, [&](int i, float s) {
+            const double r = K + L * s - val[i];
+            farN += 1; farC += s; farCr += s * r; farR += r; farRR += r * r;
+        });
+        idxs[0] = ws.idx1.data(); counts[0] = (int)ws.idx1.size();
+        idxs[1] = ws.idx2.data(); counts[1] = (int)ws.idx2.size();
+    }
+    FloatChunk du, dv, C, d[NGEOM], g;
+    for (int pass = 0; pass < 2; pass++)
+    {
+        const int* idx = idxs[pass];
+        const int m = counts[pass];
+        for (int i0 = 0; i0 < m; i0 += kChunk)
+        {
+            const int cnt = std::min(kChunk, m - i0);
+            loadPoints(f, u, v, idx, i0, cnt, du, dv);
+            for (int j = 0; j < kChunk; j++) g[j] = j < cnt ? val[idx ? idx[i0 + j] : i0 + j] : 0.f;
+            evalChunk(f, f.model == CORNER_MODEL_TANH ? 0 : pass + 1, du, dv, C, d);
+            FloatChunk r = kappa + lambda * C - g;
+            if (cnt < kChunk)
+            {
+                // padding lanes contribute nothing
+                FloatChunk valid;
+                for (int j = 0; j < kChunk; j++) valid[j] = j < cnt ? 1.f : 0.f;
+                C = C * valid; r = r * valid;
+                for (int q = 0; q < ng; q++) d[q] = d[q] * valid;
+            }
+            cs.add(ng, C, d, r, cnt);
+        }
+    }
+    finish(f, cs, ng, n, farN, farC, farCr, farR, farRR, out);
+}
+
+void normalFromColumns(const CornerFrame& f, const float* C, const float* const* dC, const float* val, int n, int ng,
+                       NormalSums& out)
+{
+    const float lambda = (float)f.p[P_GAIN], kappa = (float)f.p[P_OFFSET];
+    ChunkSums cs;
+    FloatChunk c, d[NGEOM], r;
+    for (int i0 = 0; i0 < n; i0 += kChunk)
+    {
+        const int cnt = std::min(kChunk, n - i0);
+        for (int j = 0; j < kChunk; j++)
+        {
+            const bool in = j < cnt;
+            c[j] = in ? C[i0 + j] : 0.f;
+            for (int q = 0; q < ng; q++) d[q][j] = in ? dC[q][i0 + j] : 0.f;
+            r[j] = in ? kappa + lambda * C[i0 + j] - val[i0 + j] : 0.f;
+        }
+        cs.add(ng, c, d, r, cnt);
+    }
+    finish(f, cs, ng, n, 0, 0, 0, 0, 0, out);
+}
+
+}}} // namespace cv::subpix::SUBPIX_SIMD_NS
+
+namespace cv { namespace subpix { namespace SUBPIX_SIMD_NS {
+extern const ModelKernel kKernel;
+const ModelKernel kKernel = {SUBPIX_SIMD_NAME, &evalBatch, &normalEquations, &normalFromColumns};
+}}} // namespace cv::subpix::SUBPIX_SIMD_NS
