@@ -34,22 +34,21 @@ inline double atan2Approx(double y, double x)
 }
 
 //! fills buf with the gray values of the rows/columns that are inside the image
-template<typename T> void fillGray(const Mat& img, Point c, int halfW, int halfH, int stride, double* buf)
+template<typename T> void fillGray(const Mat& img, Point c, int halfW, int halfH, int stride, float* buf)
 {
     const int cn = img.channels();
     for (int j = -halfH - 1; j <= halfH + 1; j++)
     {
         const int y = c.y + j;
         if (y < 0 || y >= img.rows) continue;
-        const T* row = img.ptr<T>(y);
-        double* out = buf + (size_t)(j + halfH + 1) * stride;
         const int i0 = std::max(-halfW - 1, -c.x), i1 = std::min(halfW + 1, img.cols - 1 - c.x);
-        for (int i = i0; i <= i1; i++)
-        {
-            const T* p = row + (c.x + i) * cn;
-            // BGR(A) to gray with the weights of cv::COLOR_BGR2GRAY
-            out[i + halfW + 1] = cn == 1 ? (double)p[0] : 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2];
-        }
+        const T* p = img.ptr<T>(y) + (c.x + i0) * cn;
+        float* out = buf + (size_t)(j + halfH + 1) * stride + (i0 + halfW + 1);
+        const int len = i1 - i0 + 1;
+        if (cn == 1)
+            for (int i = 0; i < len; i++) out[i] = (float)p[i];
+        else  // BGR(A) to gray with the weights of cv::COLOR_BGR2GRAY
+            for (int i = 0; i < len; i++, p += cn) out[i] = (float)(0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2]);
     }
 }
 
@@ -61,8 +60,7 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
     halfW = win.width; halfH = win.height;
     stride = 2 * halfW + 3;
     // gray values of the window plus a one-pixel rim for the gradients; NaN outside the image
-    buf.assign((size_t)stride * (2 * halfH + 3), std::numeric_limits<double>::quiet_NaN());
-    u.clear(); v.clear(); val.clear(); coarse.clear();
+    buf.assign((size_t)stride * (2 * halfH + 3), std::numeric_limits<float>::quiet_NaN());
     int expected = 0;
     switch (img.depth())
     {
@@ -71,63 +69,86 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
     case CV_32F: fillGray<float>(img, center, halfW, halfH, stride, buf.data()); break;
     default:     fillGray<double>(img, center, halfW, halfH, stride, buf.data()); break;
     }
+    // the usable pixels, written through pointers into buffers of the largest size
+    const size_t maxN = (size_t)(2 * halfW + 1) * (2 * halfH + 1);
+    u.resize(maxN); v.resize(maxN); val.resize(maxN);
+    cu.resize(maxN / 2 + halfW + halfH + 2); cv.resize(cu.size()); cval.resize(cu.size());
+    float *pu = u.data(), *pv = v.data(), *pg = val.data(), *qu = cu.data(), *qv = cv.data(), *qg = cval.data();
+    size_t n = 0, nc = 0;
     for (int j = -halfH; j <= halfH; j++)
+    {
+        const float* r = row(j);
+        const bool zzRow = std::abs(j) <= zeroZone.height, evenRow = (j & 1) == 0;
         for (int i = -halfW; i <= halfW; i++)
         {
-            if (std::abs(i) <= zeroZone.width && std::abs(j) <= zeroZone.height) continue;
+            if (zzRow && std::abs(i) <= zeroZone.width) continue;
             expected++;
-            const double g = at(i, j);
-            if (!std::isfinite(g)) continue;  // outside the image, or a NaN/Inf pixel
-            if ((i & 1) == 0 && (j & 1) == 0) coarse.push_back((int)val.size());
-            u.push_back(i); v.push_back(j); val.push_back(g);
+            const float g = r[i];
+            if (!std::isfinite(g)) continue;  // outside the image, or a NaN/Inf pixel (or beyond float)
+            pu[n] = (float)i; pv[n] = (float)j; pg[n] = g; n++;
+            if (evenRow && (i & 1) == 0) { qu[nc] = (float)i; qv[nc] = (float)j; qg[nc] = g; nc++; }
         }
+    }
+    u.resize(n); v.resize(n); val.resize(n); cu.resize(nc); cv.resize(nc); cval.resize(nc);
     clipped = (int)val.size() < expected;
     return (int)val.size() >= std::max(25, expected / 2);
 }
 
 bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, double* p)  // offset: by value, refined below
 {
-    // 1. edge directions: two peaks of the histogram of gradient orientations (mod pi),
-    //    weighted by the squared gradient magnitude and by closeness to the initial corner
+    // on the coarse grid (every other pixel) when it is large enough: initial values need no more
+    const bool sparse = w.cu.size() >= 60;
+    const float* U = sparse ? w.cu.data() : w.u.data();
+    const float* V = sparse ? w.cv.data() : w.v.data();
+    const float* G = sparse ? w.cval.data() : w.val.data();
+    const int count = (int)(sparse ? w.cu.size() : w.u.size());
+
+    // 1. Sobel gradients (smooth across the derivative, robust to noise)
+    struct Grad { float i, j, gx, gy, mag2, w, c2, s2; int bin; };
+    static thread_local std::vector<Grad> grads;
+    grads.resize(count);
+    int ng = 0;
+    float mag2Max = 0;
+    for (int m = 0; m < count; m++)
+    {
+        const int i = (int)U[m], j = (int)V[m];
+        const float* r0 = w.row(j - 1) + i; const float* r1 = w.row(j) + i; const float* r2 = w.row(j + 1) + i;
+        const float gx = (r0[1] + 2 * r1[1] + r2[1]) - (r0[-1] + 2 * r1[-1] + r2[-1]);
+        const float gy = (r2[-1] + 2 * r2[0] + r2[1]) - (r0[-1] + 2 * r0[0] + r0[1]);
+        const float mag2 = gx * gx + gy * gy;
+        if (!(mag2 > 0) || !(mag2 < std::numeric_limits<float>::infinity())) continue;  // flat, NaN or Inf
+        Grad& g = grads[ng++];
+        g.i = (float)i; g.j = (float)j; g.gx = gx; g.gy = gy; g.mag2 = mag2;
+        mag2Max = std::max(mag2Max, mag2);
+    }
+    // 2. edge directions: two peaks of the histogram of gradient orientations (mod pi), weighted
+    //    by the squared gradient magnitude (edges stand out of the noise floor by their SNR
+    //    squared) and tapered by the distance to the initial corner; gradients below 1% of the
+    //    largest squared one carry no weight worth an orientation
     const int NB = 36;
     double hist[NB] = {0};
-    struct Orient { int bin; float w, c2, s2, mag2, t2; };  // bin of the orientation, weight, cos/sin of twice it, |g|^2, taper^2
-    double mag2Max = 0;
-    std::vector<Orient> ori;
-    ori.reserve(w.val.size());
     const double R2 = w.halfW * w.halfW + w.halfH * w.halfH;
+    const float thr = 0.01f * mag2Max;
     double gxx = 0, gxy = 0, gyy = 0, bx = 0, by = 0;
-    // on the coarse grid (every other pixel) when it is large enough: the histogram needs no more
-    const bool sparse = w.coarse.size() >= 60;
-    const size_t count = sparse ? w.coarse.size() : w.val.size();
-    for (size_t m = 0; m < count; m++)
+    int nk = 0;
+    for (int m = 0; m < ng; m++)
     {
-        const size_t n = sparse ? (size_t)w.coarse[m] : m;
-        const int i = (int)w.u[n], j = (int)w.v[n];
-        // Sobel gradient (smooths across the derivative, robust to noise)
-        const double gx = (w.at(i + 1, j - 1) + 2 * w.at(i + 1, j) + w.at(i + 1, j + 1)) -
-                          (w.at(i - 1, j - 1) + 2 * w.at(i - 1, j) + w.at(i - 1, j + 1));
-        const double gy = (w.at(i - 1, j + 1) + 2 * w.at(i, j + 1) + w.at(i + 1, j + 1)) -
-                          (w.at(i - 1, j - 1) + 2 * w.at(i, j - 1) + w.at(i + 1, j - 1));
-        if (!std::isfinite(gx) || !std::isfinite(gy)) continue;
-        const double mag2 = gx * gx + gy * gy;
-        if (mag2 <= 0) continue;
-        // squared magnitude (edges stand out of the noise floor by their SNR squared), tapered
-        // by the distance to the initial corner
+        const Grad& g0 = grads[m];
+        if (g0.mag2 < thr) continue;
+        const double gx = g0.gx, gy = g0.gy, mag2 = g0.mag2, i = g0.i, j = g0.j;
         const double dx = i - offset.x, dy = j - offset.y;
-        const double taper = std::max(0.0, 1 - (dx * dx + dy * dy) / R2);
-        const double weight = mag2 * taper * taper;
-        if (weight <= 0) continue;
+        const double taper = std::max(0.0, 1 - (dx * dx + dy * dy) / R2), t2 = taper * taper;
+        if (!(t2 > 0)) continue;
         double a = atan2Approx(gy, gx);  // 0.1 degree accuracy: enough for 5-degree bins
         if (a < 0) a += kPi;
-        const int bin = std::min(NB - 1, std::max(0, (int)(a * (NB / kPi))));
-        Orient o = {bin, (float)weight, (float)((gx * gx - gy * gy) / mag2), (float)(2 * gx * gy / mag2), (float)mag2, (float)(taper * taper)};
-        ori.push_back(o);
-        mag2Max = std::max(mag2Max, mag2);
-        hist[bin] += weight;
+        Grad& g = grads[nk++];
+        g = g0;
+        g.bin = std::min(NB - 1, std::max(0, (int)(a * (NB / kPi))));
+        g.w = (float)(mag2 * t2);
+        g.c2 = (float)((gx * gx - gy * gy) / mag2); g.s2 = (float)(2 * gx * gy / mag2);
+        hist[g.bin] += g.w;
         // Foerstner / cornerSubPix normal equations: the corner is the point closest to all the
         // lines through each pixel orthogonal to its gradient
-        const double t2 = taper * taper;
         gxx += t2 * gx * gx; gxy += t2 * gx * gy; gyy += t2 * gy * gy;
         bx += t2 * (gx * gx * i + gx * gy * j); by += t2 * (gx * gy * i + gy * gy * j);
     }
@@ -158,44 +179,40 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
         return false;  // a single edge or no structure
     // refine each peak by the weighted circular mean (doubled angles) of the orientations within
     // two bins of it
-    double normals[2];
-    for (int q = 0; q < 2; q++)
+    double sc[2] = {0, 0}, ss2[2] = {0, 0};
+    for (int m = 0; m < nk; m++)
     {
-        const int centre = q == 0 ? b1 : b2;
-        double sc = 0, ss = 0;
-        for (const Orient& o : ori)
+        const Grad& g = grads[m];
+        for (int q = 0; q < 2; q++)
         {
-            int d = std::abs(o.bin - centre); d = std::min(d, NB - d);
-            if (d > 2) continue;
-            sc += o.w * o.c2; ss += o.w * o.s2;
+            int d = std::abs(g.bin - (q == 0 ? b1 : b2)); d = std::min(d, NB - d);
+            if (d <= 2) { sc[q] += g.w * g.c2; ss2[q] += g.w * g.s2; }
         }
-        normals[q] = 0.5 * std::atan2(ss, sc);
     }
     // an edge with normal angle phi has inclination phi + pi/2; order alpha < beta < alpha + pi
-    double alpha = normals[0] + 0.5 * kPi, beta = normals[1] + 0.5 * kPi;
+    double alpha = 0.5 * std::atan2(ss2[0], sc[0]) + 0.5 * kPi, beta = 0.5 * std::atan2(ss2[1], sc[1]) + 0.5 * kPi;
     alpha -= kPi * std::floor(alpha / kPi);
     beta -= kPi * std::floor(beta / kPi);
     if (beta < alpha) beta += kPi;
 
-    // 2. gain and offset: regression of the pixels far from both edges on sgn(chi_a) sgn(chi_b)
+    // 3. gain and offset: regression of the pixels far from both edges on sgn(chi_a) sgn(chi_b)
     const double sa = std::sin(alpha), ca = std::cos(alpha), sb = std::sin(beta), cb = std::cos(beta);
-    double s1 = 0, ss = 0, sv = 0, ssv = 0; int cnt = 0;
-    for (int pass = 0; pass < 2 && cnt < 10; pass++)
+    double s1 = 0, ss = 0, sv = 0, ssv = 0;
+    for (int pass = 0; pass < 2 && s1 < 10; pass++)
     {
         const double margin = pass == 0 ? 2.0 : 0.0;
-        s1 = ss = sv = ssv = 0; cnt = 0;
-        for (size_t m = 0; m < count; m++)  // the coarse grid when sparse: an initial value
+        s1 = ss = sv = ssv = 0;
+        for (int m = 0; m < count; m++)
         {
-            const size_t n = sparse ? (size_t)w.coarse[m] : m;
-            const double du = w.u[n] - offset.x, dv = w.v[n] - offset.y;
+            const double du = U[m] - offset.x, dv = V[m] - offset.y;
             const double a = du * sa - dv * ca, b = du * sb - dv * cb;
             if (std::abs(a) < margin || std::abs(b) < margin) continue;
             const double s = (a > 0) == (b > 0) ? 1.0 : -1.0;
-            s1 += 1; ss += s; sv += w.val[n]; ssv += s * w.val[n]; cnt++;
+            s1 += 1; ss += s; sv += G[m]; ssv += s * G[m];
         }
     }
     const double det = s1 * s1 - ss * ss;  // sum(s^2) = s1
-    if (cnt < 10 || !(std::abs(det) > 1e-9 * s1 * s1))
+    if (s1 < 10 || !(std::abs(det) > 1e-9 * s1 * s1))
         return false;
     const double lambda = (s1 * ssv - ss * sv) / det;
     const double kappa = (sv - lambda * ss) / s1;
@@ -205,22 +222,23 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     p[P_SIGMA] = initialSigma > 0 ? initialSigma : 1.0;
     if (!(initialSigma > 0))
     {
-        // 3. blur from the gradient profile: across a blurred step of height 2 lambda the
+        // 4. blur from the gradient profile: across a blurred step of height 2 lambda the
         //    derivative is 2 lambda phi(x/sigma)/sigma, so sum|g| / sum|g|^2 = sqrt(pi) sigma / lambda
-        //    (sums over the pixels above the noise, taper-weighted; Sobel = 8 x the derivative,
+        //    (sums over the gradients above the noise, taper-weighted; Sobel = 8 x the derivative,
         //    its own smoothing adds about 0.4 px^2 to sigma^2)
         double s1g = 0, s2g = 0;
-        for (const Orient& o : ori)
+        for (int m = 0; m < nk; m++)
         {
-            if (o.mag2 < 0.02 * mag2Max) continue;
-            const double g = std::sqrt((double)o.mag2) * 0.125;
-            s1g += o.t2 * g; s2g += o.t2 * g * g;
+            const Grad& g = grads[m];
+            if (g.mag2 < 0.02f * mag2Max) continue;
+            const double t2 = g.w / g.mag2, a = std::sqrt((double)g.mag2) * 0.125;
+            s1g += t2 * a; s2g += t2 * a * a;
         }
         if (s2g > 0)
         {
             const double se = std::abs(lambda) * s1g / (std::sqrt(kPi) * s2g);
-            const double maxSigma = 0.25 * std::max(w.halfW, w.halfH);
-            p[P_SIGMA] = std::min(std::max(std::sqrt(std::max(se * se - 0.4, 0.0)), 0.5), std::max(maxSigma, 0.5));
+            const double maxSigma = std::max(0.25 * std::max(w.halfW, w.halfH), 0.5);
+            p[P_SIGMA] = std::min(std::max(std::sqrt(std::max(se * se - 0.4, 0.0)), 0.5), maxSigma);
         }
     }
     p[P_GAIN] = lambda; p[P_OFFSET] = kappa;
@@ -228,56 +246,25 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     return true;
 }
 
-//! the pixels one stage of the fit uses, as contiguous float arrays, and the fit's scratch buffers
+//! the pixels one stage of the fit uses (pointers into the WindowData) and the fit's scratch buffers
 struct StageData
 {
-    std::vector<float> u, v, val;
-    // scratch
+    const float* u = 0;
+    const float* v = 0;
+    const float* val = 0;
+    int n = 0;
+    // scratch of the quadrature path
     std::vector<float> C, dC[NGEOM], Cq, dCq[NGEOM], uq, vq;
     std::vector<unsigned char> tierq;
     BatchWorkspace ws;
 
-    // pixels modelled as the ideal step throughout the stage (C = s = +-1): only their sums
-    double nFar = 0, sFar = 0, vFar = 0, svFar = 0, vvFar = 0;
-
-    void select(const WindowData& w, const std::vector<int>& idx)
+    //! all pixels of the window, or the coarse grid
+    void select(const WindowData& w, bool coarse)
     {
-        const int n = idx.empty() ? (int)w.val.size() : (int)idx.size();
-        u.resize(n); v.resize(n); val.resize(n);
-        for (int m = 0; m < n; m++)
-        {
-            const int i = idx.empty() ? m : idx[m];
-            u[m] = (float)w.u[i]; v[m] = (float)w.v[i]; val[m] = (float)w.val[i];
-        }
-        nFar = sFar = vFar = svFar = vvFar = 0;
-    }
-
-    /** All pixels, split by the distance to the edges at the parameters f (exact model): within
-    kNear sigmas of an edge they are fitted; beyond kFar of both they are the step and enter by
-    their sums; in between they are left out: their information on the geometry is below 1e-3 of
-    the total (phi(3)^2 / phi(0)^2 = 1.1e-4) and their gray levels add little to that of the
-    far pixels on gain and offset. */
-    void selectInformative(const WindowData& w, const CornerFrame& f)
-    {
-        static const double kNear = 3.0, kFar = CornerFrame::kTail + 0.5;
-        u.clear(); v.clear(); val.clear();
-        nFar = sFar = vFar = svFar = vvFar = 0;
-        for (size_t i = 0; i < w.val.size(); i++)
-        {
-            const double du = w.u[i] - f.p[P_X], dv = w.v[i] - f.p[P_Y];
-            const double h = edgeDistance(du, dv, f.sa, f.ca, f.p[P_CURV_A]) * f.invSigma;
-            const double k = edgeDistance(du, dv, f.sb, f.cb, f.p[P_CURV_B]) * f.invSigma;
-            const double m = std::min(std::abs(h), std::abs(k));
-            if (m < kNear)
-            {
-                u.push_back((float)w.u[i]); v.push_back((float)w.v[i]); val.push_back((float)w.val[i]);
-            }
-            else if (std::abs(h) > kFar && std::abs(k) > kFar)
-            {
-                const double sg = (h > 0) == (k > 0) ? 1.0 : -1.0, g = w.val[i];
-                nFar += 1; sFar += sg; vFar += g; svFar += sg * g; vvFar += g * g;
-            }
-        }
+        u = coarse ? w.cu.data() : w.u.data();
+        v = coarse ? w.cv.data() : w.v.data();
+        val = coarse ? w.cval.data() : w.val.data();
+        n = (int)(coarse ? w.cu.size() : w.u.size());
     }
 };
 
@@ -287,12 +274,12 @@ namespace {
 void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd, Normal& ne, bool curved)
 {
     const ModelKernel& kernel = modelKernel();
-    const int n = (int)sd.val.size();
+    const int n = sd.n;
     // with straight edges the curvature columns are not needed (those parameters are held at 0)
     const int ng = curved ? (int)NGEOM : (int)P_CURV_A;
     NormalSums sums;
     if (quad.weights.size() == 1)
-        kernel.normalEquations(f, sd.u.data(), sd.v.data(), sd.val.data(), n, ng, sums, sd.ws);
+        kernel.normalEquations(f, sd.u, sd.v, sd.val, n, ng, sums, sd.ws);
     else
     {
         // area average of C_f over each pixel: weighted sum over the quadrature points
@@ -316,7 +303,7 @@ void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd
                 for (int i = 0; i < NGEOM; i++) dC[i][m] += w * dCq[i][m];
             }
         }
-        kernel.normalFromColumns(f, sd.C.data(), dC, sd.val.data(), n, ng, sums);
+        kernel.normalFromColumns(f, sd.C.data(), dC, sd.val, n, ng, sums);
     }
     for (int i = 0; i < NPARAMS; i++)
     {
@@ -324,16 +311,6 @@ void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd
         for (int j = 0; j < NPARAMS; j++) ne.A(i, j) = sums.A[i][j];
     }
     ne.cost = sums.cost;
-    if (sd.nFar > 0)
-    {
-        // step pixels: r = kappa + lambda s - g, J = (0, 0, 0, 0, 0, s, 1)
-        const double K = f.p[P_OFFSET], L = f.p[P_GAIN];
-        ne.A(P_GAIN, P_GAIN) += sd.nFar; ne.A(P_OFFSET, P_OFFSET) += sd.nFar;
-        ne.A(P_GAIN, P_OFFSET) += sd.sFar; ne.A(P_OFFSET, P_GAIN) += sd.sFar;
-        ne.g[P_GAIN] += K * sd.sFar + L * sd.nFar - sd.svFar;
-        ne.g[P_OFFSET] += K * sd.nFar + L * sd.sFar - sd.vFar;
-        ne.cost += sd.nFar * (K * K + L * L) + sd.vvFar + 2 * K * L * sd.sFar - 2 * K * sd.vFar - 2 * L * sd.svFar;
-    }
 }
 
 //! holds the curvature parameters at their value: identity rows and columns, zero right-hand side
@@ -473,14 +450,14 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
     quad.set(s.params.pixelQuadrature);
     Normal ne;
     int status;
-    // coarse stage on a quarter of the pixels (every other row and column) while the corner
-    // still moves by more than 0.05 px, then the fine stage on all pixels
-    static const std::vector<int> all;
+    // coarse stage on a quarter of the pixels (every other row and column) until the corner
+    // moves by less than kCoarseEps, then the fine stage on all pixels (those beyond
+    // CornerFrame::kTail sigmas of both edges enter the normal equations as the ideal step)
     StageData& sd = scratch;
     Stage coarse;
-    if ((int)w.coarse.size() >= 50 && s.maxIters > 1)
+    if ((int)w.cu.size() >= 50 && s.maxIters > 1)
     {
-        sd.select(w, w.coarse);
+        sd.select(w, true);
         coarse = lmStage(w, sd, s, quad, offset, s.maxIters - 1, std::max(s.eps, kCoarseEps), p, ne);
         if (coarse.status == CORNER_DIVERGED || coarse.status == CORNER_DEGENERATE)
         {
@@ -491,10 +468,7 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
     const int fineIters = std::max(1, s.maxIters - std::max(0, coarse.iterations - 1));
     CornerFrame f0;
     const bool coarseDone = coarse.status == CORNER_CONVERGED && f0.set(s.params.model, p, s.params.tanhRho);
-    if (coarseDone && s.params.model == CORNER_MODEL_EXACT && quad.weights.size() == 1)
-        sd.selectInformative(w, f0);
-    else
-        sd.select(w, all);
+    sd.select(w, false);
     Stage fine;
     bool stepped = false;
     if (coarseDone)
@@ -524,7 +498,7 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
         fine = lmStage(w, sd, s, quad, offset, fineIters, s.eps, p, ne);
     status = fine.status;
     out.iterations = coarse.iterations + fine.iterations;
-    const int nFit = (int)sd.val.size() + (int)sd.nFar;  // pixels in the cost
+    const int nFit = sd.n;  // pixels in the cost
     bool curved = false;
     if (s.params.curvedEdges && status != CORNER_DIVERGED && status != CORNER_DEGENERATE)
     {

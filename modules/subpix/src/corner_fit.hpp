@@ -16,14 +16,16 @@ struct WindowData
 {
     Point center;
     int halfW = 0, halfH = 0, stride = 0;
-    std::vector<double> buf;          // (2w+3)x(2h+3) gray values incl. a 1-pixel rim, NaN outside
-    std::vector<double> u, v, val;    // the pixels the fit uses
-    std::vector<int> coarse;          // indices of the pixels with even u and v
+    std::vector<float> buf;           // (2w+3)x(2h+3) gray values incl. a 1-pixel rim, NaN outside
+    std::vector<float> u, v, val;     // the pixels the fit uses
+    std::vector<float> cu, cv, cval;  // those with even u and v (the coarse stage)
     bool clipped = false;             // some pixels were outside the image or not finite
 
     //! false when too few pixels are usable (less than half of the window or 25 pixels)
     bool load(const Mat& img, Point2d corner, Size win, Size zeroZone);
-    double at(int i, int j) const { return buf[(size_t)(j + halfH + 1) * stride + (i + halfW + 1)]; }
+    //! gray value at (i, j), |i| <= halfW + 1, |j| <= halfH + 1
+    const float* row(int j) const { return buf.data() + (size_t)(j + halfH + 1) * stride + (halfW + 1); }
+    float at(int i, int j) const { return row(j)[i]; }
 };
 
 //! Points and weights of the quadrature over a pixel's area (one point at the centre when n = 1).

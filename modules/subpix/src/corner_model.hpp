@@ -97,7 +97,7 @@ struct CornerFrame
 };
 
 //! signed distance chi_c to an edge with inclination w (sin, cos given) and curvature c
-template<typename T, typename S> inline T edgeDistance(const T& du, const T& dv, S sw, S cw, S c)
+template<typename T, typename S> SUBPIX_INLINE T edgeDistance(const T& du, const T& dv, S sw, S cw, S c)
 {
     const T t = du * cw + dv * sw;
     return du * sw - dv * cw + c * t * t;
@@ -107,7 +107,7 @@ template<typename T, typename S> inline T edgeDistance(const T& du, const T& dv,
 // ---- T = FloatChunk (the fit's inner loop, model_kernel.simd.hpp)
 
 //! one blurred edge at signed distance x (in sigmas): C = erf(x/sqrt2) = 2 Phi(x) - 1, dC/dx = 2 phi(x)
-template<typename T> inline void edgeTerm(const T& x, T& C, T& dCdx)
+template<typename T> SUBPIX_INLINE void edgeTerm(const T& x, T& C, T& dCdx)
 {
     typedef typename MathScalar<T>::type S;
     T pdf;
@@ -117,7 +117,7 @@ template<typename T> inline void edgeTerm(const T& x, T& C, T& dCdx)
 }
 
 //! near the apex: C_f = 1 - 2 Phi(-h) - 2 Phi(-k) + 4 Phi_2(-h, -k; rho) and dC/dh, dC/dk, dC/drho
-template<typename T> inline void apexTerm(const CornerFrame& f, const T& h, const T& k, T& C, T& Ch, T& Ck, T& Cr)
+template<typename T> SUBPIX_INLINE void apexTerm(const CornerFrame& f, const T& h, const T& k, T& C, T& Ch, T& Ck, T& Cr)
 {
     typedef typename MathScalar<T>::type S;
     T fh, fk, fzh, fzk;
@@ -135,7 +135,7 @@ template<typename T> inline void apexTerm(const CornerFrame& f, const T& h, cons
 //! chain rule from (h, k, rho) to (x0, y0, alpha, beta, sigma, c_alpha, c_beta):
 //! h = chi_c(alpha)/sigma, k = chi_c(beta)/sigma, rho = cos(alpha - beta)
 template<typename T, typename Out>
-inline void chainRule(const CornerFrame& f, const T& du, const T& dv, const T& h, const T& k,
+SUBPIX_INLINE void chainRule(const CornerFrame& f, const T& du, const T& dv, const T& h, const T& k,
                       const T& Ch, const T& Ck, const T& Cr, Out* dC)
 {
     typedef typename MathScalar<T>::type S;
@@ -156,7 +156,7 @@ inline void chainRule(const CornerFrame& f, const T& du, const T& dv, const T& h
 
 //! the paper's model (Eq. 8-9) with erf(x/sqrt2) ~ tanh(c x/sqrt2): value and dC[0..4]
 template<typename T, typename Out>
-inline T tanhTerm(const CornerFrame& f, const T& du, const T& dv, Out* dC)
+SUBPIX_INLINE T tanhTerm(const CornerFrame& f, const T& du, const T& dv, Out* dC)
 {
     typedef typename MathScalar<T>::type S;
     const S sa = (S)f.sa, ca = (S)f.ca, sb = (S)f.sb, cb = (S)f.cb, is = (S)f.invSigma, cs = (S)f.cs;

@@ -22,8 +22,8 @@ namespace cv { namespace subpix { namespace SUBPIX_SIMD_NS {
 
 static const int kChunk = 16;
 
+#define SUBPIX_CHUNK_INLINE SUBPIX_INLINE
 #if defined(__GNUC__) || defined(__clang__)
-#  define SUBPIX_CHUNK_INLINE inline __attribute__((always_inline))
 #  define SUBPIX_CHUNK_VECTOR 1
 // the widest native vector of the target: the chunk is kParts of them
 #  if defined(__AVX512F__)
@@ -37,8 +37,6 @@ typedef float VecF __attribute__((vector_size(kVecBytes)));
 typedef int32_t VecI __attribute__((vector_size(kVecBytes)));
 static const int kLanes = kVecBytes / 4, kParts = kChunk / kLanes;
 #  define SUBPIX_PARTS(stmt) for (int p_ = 0; p_ < kParts; p_++) { stmt; }
-#else
-#  define SUBPIX_CHUNK_INLINE inline
 #endif
 
 struct FloatChunk

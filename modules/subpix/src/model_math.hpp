@@ -10,6 +10,13 @@
 #include <algorithm>
 #include <cmath>
 
+//! the model's formulas are inlined into the kernels' loops (one call per chunk of pixels otherwise)
+#if defined(__GNUC__) || defined(__clang__)
+#  define SUBPIX_INLINE inline __attribute__((always_inline))
+#else
+#  define SUBPIX_INLINE inline
+#endif
+
 namespace cv { namespace subpix {
 
 //! the scalar type of T (float for a FloatChunk)
@@ -31,7 +38,7 @@ inline double mathSelectPositive(double x, double a, double b) { return x > 0 ? 
 /** Standard normal CDF and density with one exponential: Abramowitz & Stegun 7.1.26 for erf
 (absolute error below 1.5e-7, i.e. 3e-7 of the corner's contrast), sharing exp(-x^2/2) with the
 density. The tests hold it against the libm erfc. */
-template<typename T> inline T mathCdfPdf(const T& x, T& pdf)
+template<typename T> SUBPIX_INLINE T mathCdfPdf(const T& x, T& pdf)
 {
     typedef typename MathScalar<T>::type S;
     const T e = mathExp(T(S(-0.5) * x * x));

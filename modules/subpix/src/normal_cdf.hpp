@@ -38,7 +38,7 @@ public:
     double rho() const { return rho_; }
 
     //! L(h, k; rho), given Phi(-h) Phi(-k) already computed by the caller (T = double or FloatChunk)
-    template<typename T> inline T upperT(const T& h, const T& k, const T& phPk) const
+    template<typename T> SUBPIX_INLINE T upperT(const T& h, const T& k, const T& phPk) const
     {
         typedef typename MathScalar<T>::type S;
         const T hk = h * k, hs = S(0.5) * (h * h + k * k);
