@@ -42,6 +42,21 @@ window around the initial corner by Gauss–Newton iterations with Levenberg–M
 
 The sensor's pixel integration (a box of variance 1/12 px²) is folded into \f$\sigma\f$ by
 default, or integrated by Gauss–Legendre quadrature (CornerModelParams::pixelQuadrature).
+
+The fit of one window (paper Sec. 3.2–3.3, with a schedule of its own):
+1. initial values: the corner from one step of the gradient normal equations of cv::cornerSubPix,
+   \f$\alpha, \beta\f$ from the two peaks of the histogram of gradient orientations,
+   \f$\lambda, \kappa\f$ by regression of the gray levels far from both edges, \f$\sigma\f$ from the
+   gradient profile (\f$\sum|g| / \sum|g|^2 = \sqrt\pi\,\sigma/\lambda\f$ across a blurred step);
+2. coarse stage: Levenberg–Marquardt on every other row and column of the window until the corner
+   moves by less than max(criteria.epsilon, 0.005 px);
+3. final step: one Gauss–Newton step on all pixels of the window from the coarse solution
+   (Levenberg–Marquardt iterations instead when it would move the corner by more than 0.25 px).
+Pixels farther than 4\f$\sigma\f$ from both edges enter as the ideal step (\f$C_f = \pm1\f$,
+\f$\Phi(-4) = 3\cdot10^{-5}\f$). The per-pixel work runs on 16 pixels at a time, compiled for the
+baseline instruction set and, on x86-64, for AVX2+FMA, chosen at run time (cv::checkHardwareSupport;
+results are bit-identical for any number of threads, and may differ in the last float digits
+between instruction sets).
 */
 
 namespace cv
@@ -64,7 +79,7 @@ Values below #CORNER_FAILED mean the corner was refined (its position was update
 */
 enum CornerStatus
 {
-    CORNER_CONVERGED    = 0,  //!< converged: the last step moved the corner by less than criteria.epsilon
+    CORNER_CONVERGED    = 0,  //!< converged: the coarse stage's last step moved the corner by less than max(criteria.epsilon, 0.005 px) and the final step was taken (see @ref subpix), or the last Levenberg–Marquardt step moved it by less than criteria.epsilon
     CORNER_MAX_ITER     = 1,  //!< refined, but criteria.maxCount iterations were reached before convergence
     CORNER_CLIPPED      = 2,  //!< refined from a window clipped by the image border (fewer pixels)
     CORNER_FAILED       = 16, //!< first failure code; corners with status >= CORNER_FAILED keep their input position
@@ -139,7 +154,8 @@ N×1 / 1×N matrix of type CV_32FC2 or CV_64FC2.
 @param zeroZone Half of the size of a dead region in the middle of the window whose pixels are
 left out of the fit; (-1,-1) means there is no such region.
 @param criteria Iteration stop: at most criteria.maxCount Gauss–Newton iterations (100 when the
-COUNT flag is not set), stopping when the corner moves by less than criteria.epsilon in one step.
+COUNT flag is not set), stopping when the corner moves by less than criteria.epsilon in one step
+(the coarse stage stops at max(criteria.epsilon, 0.005 px), then one step on all pixels follows).
  */
 CV_EXPORTS_W void cornerSubPixModel(InputArray image, InputOutputArray corners, Size winSize,
                                     Size zeroZone, TermCriteria criteria);
