@@ -108,8 +108,9 @@ Trial makeTrial(RNG& rng, double psf, double noise, const Mat& dist, const Vec3d
 }
 
 //! Cramér–Rao bound of the radial position error (sqrt of trace of the 2x2 block of F^-1), exact
-//! model with pixel integration, all 7 parameters unknown, noise variance noise^2 + 1/12.
-double crlb(const Trial& tr, double psf, double noise)
+//! model with pixel integration, all 7 parameters unknown (9 with the two edge curvatures, at
+//! curvature 0), noise variance noise^2 + 1/12.
+double crlb(const Trial& tr, double psf, double noise, bool curved = false)
 {
     const Point c(cvRound(tr.init.x), cvRound(tr.init.y));
     subpix::CornerFrame f;
@@ -117,20 +118,22 @@ double crlb(const Trial& tr, double psf, double noise)
                                  0.5 * (tr.gMax - tr.gMin), 0.5 * (tr.gMax + tr.gMin)};
     if (!f.set(CORNER_MODEL_EXACT, p, 1.203)) return 0;
     subpix::PixelQuadrature q; q.set(4);
-    // the paper's 7 parameters (straight edges): x, y, alpha, beta, sigma, gain, offset
-    const int idx[7] = {subpix::P_X, subpix::P_Y, subpix::P_ALPHA, subpix::P_BETA, subpix::P_SIGMA, subpix::P_GAIN, subpix::P_OFFSET};
-    Eigen::Matrix<double, 7, 7> F = Eigen::Matrix<double, 7, 7>::Zero();
-    Eigen::Matrix<double, 7, 1> J;
+    // the paper's 7 parameters (straight edges): x, y, alpha, beta, sigma, gain, offset (+ curvatures)
+    const int idx[9] = {subpix::P_X, subpix::P_Y, subpix::P_ALPHA, subpix::P_BETA, subpix::P_SIGMA, subpix::P_GAIN,
+                        subpix::P_OFFSET, subpix::P_CURV_A, subpix::P_CURV_B};
+    const int np = curved ? 9 : 7;
+    Eigen::MatrixXd F = Eigen::MatrixXd::Zero(np, np);
+    Eigen::VectorXd J(np);
     double Jall[subpix::NPARAMS];
     for (int v = -kWin; v <= kWin; v++)
         for (int u = -kWin; u <= kWin; u++)
         {
             subpix::modelAt(f, q, u, v, Jall);
-            for (int i = 0; i < 7; i++) J[i] = Jall[idx[i]];
+            for (int i = 0; i < np; i++) J[i] = Jall[idx[i]];
             F += J * J.transpose();
         }
     F /= noise * noise + 1.0 / 12;
-    const Eigen::Matrix<double, 7, 7> Fi = F.inverse();
+    const Eigen::MatrixXd Fi = F.inverse();
     return std::sqrt(Fi(0, 0) + Fi(1, 1));
 }
 
@@ -179,14 +182,16 @@ struct Stats
 
 //! runs all methods on the same trials; errors > 0.5 px or reported failures count as failures
 //! (and are left out of RMS/p95, so that a few failures do not hide the accuracy of the rest)
-void runCell(RNG& rng, int trials, double psf, double noise, const Mat& dist, const Vec3d* t, Stats st[M_COUNT], double& crlbRms)
+void runCell(RNG& rng, int trials, double psf, double noise, const Mat& dist, const Vec3d* t, Stats st[M_COUNT], double& crlbRms,
+             double* crlbCurvedRms = 0)
 {
-    double c2 = 0;
+    double c2 = 0, cc2 = 0;
     for (int k = 0; k < trials; k++)
     {
         const Trial tr = makeTrial(rng, psf, noise, dist, t);
         const double b = crlb(tr, psf, noise);
         c2 += b * b;
+        if (crlbCurvedRms) { const double bc = crlb(tr, psf, noise, true); cc2 += bc * bc; }
         for (int m = 0; m < M_COUNT; m++)
         {
             Point2d r;
@@ -197,6 +202,7 @@ void runCell(RNG& rng, int trials, double psf, double noise, const Mat& dist, co
         }
     }
     crlbRms = std::sqrt(c2 / trials);
+    if (crlbCurvedRms) *crlbCurvedRms = std::sqrt(cc2 / trials);
 }
 
 std::string header(const std::string& title, const std::string& cmd)
@@ -250,28 +256,32 @@ std::string distortion(int trials)
     std::ostringstream o;
     o << header("Radial distortion sweep (paper Fig. 9)", "subpix_bench distortion --trials " + std::to_string(trials));
     o << "σ_f = 1.5, σ_n = 2 gray levels, board centre at t = (115, 80, 1000) mm, other settings as above; k1 from −5 to 5 "
-         "(first-order radial distortion on normalised coordinates). RMS radial error in px over " << trials << " trials.\n\n";
-    o << "| k1 | CRLB (no distortion) | ";
+         "(first-order radial distortion on normalised coordinates). RMS radial error in px over " << trials << " trials. "
+         "CRLB 7: straight edges at the true tangent directions (it ignores the curvature of the distorted edges); "
+         "CRLB 9: the two edge curvatures also unknown, the bound of any unbiased estimator from the window that does "
+         "not know the distortion (EXACT + curvedEdges fits those 9 parameters).\n\n";
+    o << "| k1 | CRLB 7 | CRLB 9 | ";
     for (int m = 0; m < M_COUNT; m++) o << kMethodName[m] << " RMS | fail | ";
-    o << "\n|---|---|";
+    o << "curvedEdges ÷ CRLB 9 |\n|---|---|---|";
     for (int m = 0; m < M_COUNT; m++) o << "---|---|";
-    o << "\n";
+    o << "---|\n";
     RNG rng(9);
     const Vec3d t(115, 80, 1000);
     for (int k1 = -5; k1 <= 5; k1++)
     {
         const Mat dist = (Mat_<double>(1, 5) << k1, 0, 0, 0, 0);
-        Stats st[M_COUNT]; double cr;
-        runCell(rng, trials, 1.5, 2, dist, &t, st, cr);
+        Stats st[M_COUNT]; double cr, cr9;
+        runCell(rng, trials, 1.5, 2, dist, &t, st, cr, &cr9);
         char buf[128];
-        snprintf(buf, sizeof(buf), "| %d | %.4f | ", k1, cr);
+        snprintf(buf, sizeof(buf), "| %d | %.4f | %.4f | ", k1, cr, cr9);
         o << buf;
         for (int m = 0; m < M_COUNT; m++)
         {
             snprintf(buf, sizeof(buf), "%.4f | %d | ", st[m].rms(), st[m].failures);
             o << buf;
         }
-        o << "\n";
+        snprintf(buf, sizeof(buf), "%.2f |\n", st[M_CURVED].rms() / cr9);
+        o << buf;
         std::cerr << "." << std::flush;
     }
     std::cerr << "\n";
