@@ -322,11 +322,66 @@ void holdCurvature(Mat7& M, Vec7& rhs)
     }
 }
 
+/** Cholesky factorisation M = L L^T of the block of the free parameters (all 9, or the 7 of
+straight edges) of a symmetric matrix; ok = false when that block is not positive definite. */
+struct FreeCholesky
+{
+    int n = 0;
+    int idx[NPARAMS];
+    double L[NPARAMS][NPARAMS];
+    bool ok = false;
+
+    FreeCholesky(const Mat7& M, bool curved)
+    {
+        for (int i = 0; i < NPARAMS; i++)
+            if (curved || (i != P_CURV_A && i != P_CURV_B)) idx[n++] = i;
+        for (int j = 0; j < n; j++)
+        {
+            double d = M(idx[j], idx[j]);
+            for (int k = 0; k < j; k++) d -= L[j][k] * L[j][k];
+            if (!(d > 0)) return;  // also NaN
+            L[j][j] = std::sqrt(d);
+            const double inv = 1 / L[j][j];
+            for (int i = j + 1; i < n; i++)
+            {
+                double s = M(idx[i], idx[j]);
+                for (int k = 0; k < j; k++) s -= L[i][k] * L[j][k];
+                L[i][j] = s * inv;
+            }
+        }
+        ok = true;
+    }
+    //! x = M^-1 b on the free parameters, 0 on the held ones
+    Vec7 solve(const Vec7& b) const
+    {
+        double y[NPARAMS];
+        for (int i = 0; i < n; i++)
+        {
+            double s = b[idx[i]];
+            for (int k = 0; k < i; k++) s -= L[i][k] * y[k];
+            y[i] = s / L[i][i];
+        }
+        Vec7 x = Vec7::Zero();
+        for (int i = n - 1; i >= 0; i--)
+        {
+            double s = y[i];
+            for (int k = i + 1; k < n; k++) s -= L[k][i] * x[idx[k]];
+            x[idx[i]] = s / L[i][i];
+        }
+        return x;
+    }
+};
+
 //! damped Gauss–Newton step (A + mu diag(A)) delta = -g; curvatures held unless curved
 Vec7 dampedStep(const Normal& ne, double mu, bool curved)
 {
     Mat7 M = ne.A;
     for (int i = 0; i < NPARAMS; i++) M(i, i) += mu * std::max(ne.A(i, i), 1e-12);
+    const FreeCholesky chol(M, curved);
+    if (chol.ok)
+        return chol.solve(-ne.g);
+    // not positive definite (rank-deficient Jacobian): the pivoting LDLT, which stays finite or
+    // gives a non-finite step that the caller rejects
     Vec7 rhs = -ne.g;
     if (!curved)
         holdCurvature(M, rhs);
@@ -541,11 +596,16 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
         out.status = CORNER_LOW_CONTRAST;
         return;
     }
-    Mat7 Ainf = ne.A;
-    Vec7 unused = Vec7::Zero();
-    if (!curved)
-        holdCurvature(Ainf, unused);
-    Mat7 cov = Ainf.ldlt().solve(Mat7::Identity()) * sigma2;
+    // position block of sigma^2 (J^T J)^-1: two solves with the Cholesky factor
+    const FreeCholesky chol(ne.A, curved);
+    Mat7 cov = Mat7::Zero();
+    if (chol.ok)
+    {
+        const Vec7 cx = chol.solve(Vec7::Unit(P_X)) * sigma2, cy = chol.solve(Vec7::Unit(P_Y)) * sigma2;
+        cov(0, 0) = cx[P_X]; cov(0, 1) = cov(1, 0) = cx[P_Y]; cov(1, 1) = cy[P_Y];
+    }
+    else
+        cov.setConstant(std::numeric_limits<double>::quiet_NaN());  // singular: degenerate
     if (!cov.allFinite() || !(cov(0, 0) >= 0) || !(cov(1, 1) >= 0))
     {
         out.status = CORNER_DEGENERATE;
