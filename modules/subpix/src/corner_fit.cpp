@@ -23,13 +23,13 @@ struct Normal
 };
 
 //! atan2 to about 1.5e-3 rad (a degree-7 odd polynomial on [0, 1] and octant folding)
-inline double atan2Approx(double y, double x)
+inline float atan2Approx(float y, float x)
 {
-    const double ax = std::abs(x), ay = std::abs(y);
-    const double a = std::min(ax, ay) / std::max(std::max(ax, ay), 1e-300), s2 = a * a;
-    double r = ((-0.0464964749 * s2 + 0.15931422) * s2 - 0.327622764) * s2 * a + a;
-    if (ay > ax) r = 0.5 * kPi - r;
-    if (x < 0) r = kPi - r;
+    const float ax = std::abs(x), ay = std::abs(y);
+    const float a = std::min(ax, ay) / std::max(std::max(ax, ay), 1e-30f), s2 = a * a;
+    float r = ((-0.0464964749f * s2 + 0.15931422f) * s2 - 0.327622764f) * s2 * a + a;
+    if (ay > ax) r = 0.5f * (float)kPi - r;
+    if (x < 0) r = (float)kPi - r;
     return y < 0 ? -r : r;
 }
 
@@ -104,7 +104,7 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     const int count = (int)(sparse ? w.cu.size() : w.u.size());
 
     // 1. Sobel gradients (smooth across the derivative, robust to noise)
-    struct Grad { float i, j, gx, gy, mag2, w, c2, s2; int bin; };
+    struct Grad { float i, j, gx, gy, mag2; };
     static thread_local std::vector<Grad> grads;
     grads.resize(count);
     int ng = 0;
@@ -124,33 +124,38 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     // 2. edge directions: two peaks of the histogram of gradient orientations (mod pi), weighted
     //    by the squared gradient magnitude (edges stand out of the noise floor by their SNR
     //    squared) and tapered by the distance to the initial corner; gradients below 1% of the
-    //    largest squared one carry no weight worth an orientation
+    //    largest squared one carry no weight worth an orientation. Per bin also the weighted
+    //    doubled-angle vector (to refine the peaks) and the sums of the blur estimate (step 4).
     const int NB = 36;
-    double hist[NB] = {0};
-    const double R2 = w.halfW * w.halfW + w.halfH * w.halfH;
-    const float thr = 0.01f * mag2Max;
-    double gxx = 0, gxy = 0, gyy = 0, bx = 0, by = 0;
-    int nk = 0;
+    double hist[NB] = {0}, binC[NB] = {0}, binS[NB] = {0};
+    const float invR2 = 1.f / (float)(w.halfW * w.halfW + w.halfH * w.halfH);
+    const float thr = 0.01f * mag2Max, thrSigma = 0.02f * mag2Max;
+    const float ox = (float)offset.x, oy = (float)offset.y;
+    double gxx = 0, gxy = 0, gyy = 0, bx = 0, by = 0, s1g = 0, s2g = 0;
     for (int m = 0; m < ng; m++)
     {
-        const Grad& g0 = grads[m];
-        if (g0.mag2 < thr) continue;
-        const double gx = g0.gx, gy = g0.gy, mag2 = g0.mag2, i = g0.i, j = g0.j;
-        const double dx = i - offset.x, dy = j - offset.y;
-        const double taper = std::max(0.0, 1 - (dx * dx + dy * dy) / R2), t2 = taper * taper;
-        if (!(t2 > 0)) continue;
-        double a = atan2Approx(gy, gx);  // 0.1 degree accuracy: enough for 5-degree bins
-        if (a < 0) a += kPi;
-        Grad& g = grads[nk++];
-        g = g0;
-        g.bin = std::min(NB - 1, std::max(0, (int)(a * (NB / kPi))));
-        g.w = (float)(mag2 * t2);
-        g.c2 = (float)((gx * gx - gy * gy) / mag2); g.s2 = (float)(2 * gx * gy / mag2);
-        hist[g.bin] += g.w;
+        const Grad& g = grads[m];
+        if (g.mag2 < thr) continue;
+        const float dx = g.i - ox, dy = g.j - oy;
+        const float taper = 1.f - (dx * dx + dy * dy) * invR2;
+        if (!(taper > 0)) continue;
+        const float t2 = taper * taper, gx = g.gx, gy = g.gy, wgt = g.mag2 * t2, inv = 1.f / g.mag2;
+        float a = atan2Approx(gy, gx);  // 0.1 degree accuracy: enough for 5-degree bins
+        if (a < 0) a += (float)kPi;
+        const int bin = std::min(NB - 1, std::max(0, (int)(a * (float)(NB / kPi))));
+        hist[bin] += wgt;
+        binC[bin] += wgt * ((gx * gx - gy * gy) * inv);
+        binS[bin] += wgt * (2 * gx * gy * inv);
         // Foerstner / cornerSubPix normal equations: the corner is the point closest to all the
         // lines through each pixel orthogonal to its gradient
-        gxx += t2 * gx * gx; gxy += t2 * gx * gy; gyy += t2 * gy * gy;
-        bx += t2 * (gx * gx * i + gx * gy * j); by += t2 * (gx * gy * i + gy * gy * j);
+        const float txx = t2 * gx * gx, txy = t2 * gx * gy, tyy = t2 * gy * gy;
+        gxx += txx; gxy += txy; gyy += tyy;
+        bx += txx * g.i + txy * g.j; by += txy * g.i + tyy * g.j;
+        if (g.mag2 >= thrSigma)
+        {
+            const float d = std::sqrt(g.mag2) * 0.125f;  // Sobel = 8 x the derivative
+            s1g += t2 * d; s2g += t2 * d * d;
+        }
     }
     // starting corner: the gradient estimate when it is well posed and near the input
     {
@@ -180,15 +185,12 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     // refine each peak by the weighted circular mean (doubled angles) of the orientations within
     // two bins of it
     double sc[2] = {0, 0}, ss2[2] = {0, 0};
-    for (int m = 0; m < nk; m++)
-    {
-        const Grad& g = grads[m];
-        for (int q = 0; q < 2; q++)
+    for (int q = 0; q < 2; q++)
+        for (int d = -2; d <= 2; d++)
         {
-            int d = std::abs(g.bin - (q == 0 ? b1 : b2)); d = std::min(d, NB - d);
-            if (d <= 2) { sc[q] += g.w * g.c2; ss2[q] += g.w * g.s2; }
+            const int bin = ((q == 0 ? b1 : b2) + d + NB) % NB;
+            sc[q] += binC[bin]; ss2[q] += binS[bin];
         }
-    }
     // an edge with normal angle phi has inclination phi + pi/2; order alpha < beta < alpha + pi
     double alpha = 0.5 * std::atan2(ss2[0], sc[0]) + 0.5 * kPi, beta = 0.5 * std::atan2(ss2[1], sc[1]) + 0.5 * kPi;
     alpha -= kPi * std::floor(alpha / kPi);
@@ -196,19 +198,27 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     if (beta < alpha) beta += kPi;
 
     // 3. gain and offset: regression of the pixels far from both edges on sgn(chi_a) sgn(chi_b)
-    const double sa = std::sin(alpha), ca = std::cos(alpha), sb = std::sin(beta), cb = std::cos(beta);
+    const float sa = (float)std::sin(alpha), ca = (float)std::cos(alpha), sb = (float)std::sin(beta), cb = (float)std::cos(beta);
+    const float cx = (float)offset.x, cy = (float)offset.y;  // the refined starting corner
     double s1 = 0, ss = 0, sv = 0, ssv = 0;
     for (int pass = 0; pass < 2 && s1 < 10; pass++)
     {
-        const double margin = pass == 0 ? 2.0 : 0.0;
+        const float margin = pass == 0 ? 2.f : 0.f;
+        // per-row partial sums in float (at most a window row of gray levels), the total in double
         s1 = ss = sv = ssv = 0;
-        for (int m = 0; m < count; m++)
+        for (int m0 = 0; m0 < count; m0 += 64)
         {
-            const double du = U[m] - offset.x, dv = V[m] - offset.y;
-            const double a = du * sa - dv * ca, b = du * sb - dv * cb;
-            if (std::abs(a) < margin || std::abs(b) < margin) continue;
-            const double s = (a > 0) == (b > 0) ? 1.0 : -1.0;
-            s1 += 1; ss += s; sv += G[m]; ssv += s * G[m];
+            float f1 = 0, fs = 0, fv = 0, fsv = 0;
+            const int m1 = std::min(count, m0 + 64);
+            for (int m = m0; m < m1; m++)
+            {
+                const float du = U[m] - cx, dv = V[m] - cy;
+                const float a = du * sa - dv * ca, b = du * sb - dv * cb;
+                const float in = (std::abs(a) >= margin && std::abs(b) >= margin) ? 1.f : 0.f;
+                const float sg = (a > 0) == (b > 0) ? in : -in;
+                f1 += in; fs += sg; fv += in * G[m]; fsv += sg * G[m];
+            }
+            s1 += f1; ss += fs; sv += fv; ssv += fsv;
         }
     }
     const double det = s1 * s1 - ss * ss;  // sum(s^2) = s1
@@ -224,16 +234,8 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     {
         // 4. blur from the gradient profile: across a blurred step of height 2 lambda the
         //    derivative is 2 lambda phi(x/sigma)/sigma, so sum|g| / sum|g|^2 = sqrt(pi) sigma / lambda
-        //    (sums over the gradients above the noise, taper-weighted; Sobel = 8 x the derivative,
-        //    its own smoothing adds about 0.4 px^2 to sigma^2)
-        double s1g = 0, s2g = 0;
-        for (int m = 0; m < nk; m++)
-        {
-            const Grad& g = grads[m];
-            if (g.mag2 < 0.02f * mag2Max) continue;
-            const double t2 = g.w / g.mag2, a = std::sqrt((double)g.mag2) * 0.125;
-            s1g += t2 * a; s2g += t2 * a * a;
-        }
+        //    (sums over the gradients above the noise, taper-weighted, from step 2; the Sobel
+        //    kernel's own smoothing adds about 0.4 px^2 to sigma^2)
         if (s2g > 0)
         {
             const double se = std::abs(lambda) * s1g / (std::sqrt(kPi) * s2g);
