@@ -648,12 +648,14 @@ int plots(const std::string& dir)
     Mat a; hconcat(panels, a);
     imwrite(dir + "/accuracy.png", a);
     std::vector<double> x;
-    std::vector<Series> ser = {{"cv::cornerSubPix", red, {}}, {"EXACT", blue, {}}, {"EXACT + curvedEdges", violet, {}}, {"CRLB (k1 = 0)", black, {}}};
+    std::vector<Series> ser = {{"cv::cornerSubPix", red, {}}, {"EXACT", blue, {}}, {"EXACT + curvedEdges", violet, {}},
+                               {"CRLB, straight edges", black, {}}, {"CRLB, curved edges (9 parameters)", Scalar(128, 128, 128), {}}};
+    // columns: k1, CRLB 7, CRLB 9, then RMS and failures per method, curvedEdges / CRLB 9
     for (const std::vector<double>& r : dis)
-        if (r.size() >= 10)
+        if (r.size() >= 12)
         {
             x.push_back(r[0]);
-            ser[0].y.push_back(r[2]); ser[1].y.push_back(r[4]); ser[2].y.push_back(r[8]); ser[3].y.push_back(r[1]);
+            ser[0].y.push_back(r[3]); ser[1].y.push_back(r[5]); ser[2].y.push_back(r[9]); ser[3].y.push_back(r[1]); ser[4].y.push_back(r[2]);
         }
     imwrite(dir + "/distortion.png", plotPanel("RMS radial error (px), orange: 0.010 target", "k1", x, ser, false, 0, 0.06, 0.010));
     std::cerr << "wrote " << dir << "/accuracy.png, " << dir << "/distortion.png\n";

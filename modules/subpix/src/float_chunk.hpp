@@ -45,8 +45,9 @@ struct FloatChunk
     VecF v[kParts];
     SUBPIX_CHUNK_INLINE FloatChunk() { SUBPIX_PARTS(v[p_] = VecF{}) }
     SUBPIX_CHUNK_INLINE FloatChunk(float s) { SUBPIX_PARTS(v[p_] = VecF{} + s) }
-    SUBPIX_CHUNK_INLINE float& operator[](int i) { return v[i / kLanes][i % kLanes]; }
-    SUBPIX_CHUNK_INLINE float operator[](int i) const { return v[i / kLanes][i % kLanes]; }
+    // lanes through the element type (GCC and Clang allow a vector to be accessed as its elements)
+    SUBPIX_CHUNK_INLINE float& operator[](int i) { return reinterpret_cast<float*>(v)[i]; }
+    SUBPIX_CHUNK_INLINE float operator[](int i) const { return reinterpret_cast<const float*>(v)[i]; }
 #else
     float v[kChunk];
     SUBPIX_CHUNK_INLINE FloatChunk() { for (int i = 0; i < kChunk; i++) v[i] = 0.f; }
