@@ -223,11 +223,12 @@ int main(int argc, char** argv)
     {
         std::vector<std::vector<Point2f> > pts = detected;
         int rejected = 0;
-        const auto t0 = std::chrono::steady_clock::now();
+        double ms = 0;  // refinement (and self-check) time, without the overlay figure
         std::vector<char> usable(pts.size(), 1);
         for (size_t v = 0; v < pts.size(); v++)
         {
             if (progress) std::fprintf(stderr, "\r%-34s view %zu/%zu", m.name, v + 1, pts.size());
+            const auto t0 = std::chrono::steady_clock::now();
             if (m.kind == 1) cornerSubPix(images[v], pts[v], Size(win, win), Size(-1, -1), crit);
             else if (m.kind == 5)
                 usable[v] = findChessboardCornersSB(images[v], board, pts[v], CALIB_CB_ACCURACY | CALIB_CB_NORMALIZE_IMAGE);
@@ -242,6 +243,7 @@ int main(int argc, char** argv)
                 Mat w;
                 cornerWeights(res, w);
                 rejected += countNonZero(w == 0);
+                ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
                 if (m.kind == 2 && v == 0)
                 {
                     // per-corner quality overlay on the first view: boxplot weight 1 green, 0 red, failed grey
@@ -257,7 +259,9 @@ int main(int argc, char** argv)
                     }
                     imwrite(outDir + "/overlay.png", overlay);
                 }
+                continue;
             }
+            ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         }
         if (progress) std::fprintf(stderr, "\r%-50s\r", "");
         // views where the method has corners (findChessboardCornersSB may miss some)
@@ -267,7 +271,6 @@ int main(int argc, char** argv)
         pts.swap(kept);
         perViewRms.push_back(std::vector<double>(usable.size(), -1.0));
         if (pts.size() < 3) { std::printf("| %s | (board found in %zu views only) |\n", m.name, pts.size()); continue; }
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         std::vector<std::vector<Point3f> > objs(pts.size(), obj);
         Mat K, D, stdIn, stdEx, perView;
         std::vector<Mat> rv, tv;

@@ -15,20 +15,26 @@ BUILD=${SUBPIX_FUZZ_DIR:-$REPO/build-fuzz}
 cmake -S "$REPO/test/fuzz" -B "$BUILD" -G Ninja -DCMAKE_CXX_COMPILER=clang++ >&2
 cmake --build "$BUILD" -j "$(nproc)" >&2
 work=$(mktemp -d)
-# the targets run side by side (one process each), each for RUNS executions from seed 1
-targets="fuzz_corner_subpix fuzz_pnp_weighted"
-for t in $targets; do
-  mkdir -p "$work/$t"
-  ( cd "$work/$t" && ASAN_OPTIONS=detect_leaks=1 "$BUILD/$t" -runs="$RUNS" -max_len=2048 -timeout=120 -seed=1 \
-      -print_final_stats=1 2> "$work/$t.log"; echo $? > "$work/$t.rc" ) &
-done
-wait
+# each target runs on all cores: JOBS independent workers (seeds 1..JOBS, own corpora), each for
+# RUNS/JOBS executions; the executions of a target are the sum over its workers
+JOBS=${SUBPIX_FUZZ_JOBS:-$(nproc)}
+per=$(( (RUNS + JOBS - 1) / JOBS ))
 status=0
-for t in $targets; do
-  if [ "$(cat "$work/$t.rc")" != 0 ]; then
-    tail -n 40 "$work/$t.log"; echo "fuzz: $t found a problem (input in $work/$t)"; status=1
-  else
-    echo "fuzz: $t $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/$t.log" | grep -o '[0-9]*$') executions, no finding"
-  fi
+for t in fuzz_corner_subpix fuzz_pnp_weighted; do
+  for k in $(seq 1 "$JOBS"); do
+    mkdir -p "$work/$t.$k"
+    ( cd "$work/$t.$k" && ASAN_OPTIONS=detect_leaks=1 "$BUILD/$t" -runs="$per" -max_len=2048 -timeout=120 -seed="$k" \
+        -print_final_stats=1 2> "$work/$t.$k.log"; echo $? > "$work/$t.$k.rc" ) &
+  done
+  wait
+  total=0; failed=0
+  for k in $(seq 1 "$JOBS"); do
+    if [ "$(cat "$work/$t.$k.rc")" != 0 ]; then
+      tail -n 40 "$work/$t.$k.log"; echo "fuzz: $t worker $k found a problem (input in $work/$t.$k)"; failed=1
+    fi
+    n=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/$t.$k.log" | grep -o '[0-9]*$' || echo 0)
+    total=$((total + n))
+  done
+  if [ "$failed" = 0 ]; then echo "fuzz: $t $total executions ($JOBS workers), no finding"; else status=1; fi
 done
 exit $status

@@ -10,7 +10,7 @@ mkdir -p "$OUT"
 "$BUILD/perf/subpix_bench" plot --outdir "$OUT"
 "$BUILD/perf/subpix_bench" speed --trials 200 --out "$OUT/speed.md" >/dev/null
 "$BUILD/perf/subpix_bench" pnp --trials 500 --out "$OUT/pnp.md" >/dev/null
-"$BUILD/perf/subpix_bench" pose --trials 50 --out "$OUT/pose.md" >/dev/null
+"$BUILD/perf/subpix_bench" pose --trials 200 --out "$OUT/pose.md" >/dev/null
 SRC=$(bash "$REPO/scripts/fetch_opencv.sh")
 { echo "### Calibration from OpenCV's samples/data/left*.jpg"; echo
   echo "Regenerate: \`bash scripts/run_main.sh\` (subpix_calibrate on the 13 left*.jpg photos, 9×6 board, window 19×19 from the corner spacing)"; echo

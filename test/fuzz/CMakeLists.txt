@@ -19,3 +19,7 @@ foreach(t fuzz_corner_subpix fuzz_pnp_weighted)
   target_link_libraries(${t} PRIVATE ${OpenCV_LIBS} Eigen3::Eigen)
   subpix_configure_kernels(${t} ${MOD}/src)
 endforeach()
+# the kernels' numeric loops compare lane and pixel counters millions of times per input: their
+# comparisons carry no guidance for the fuzzer and, traced, took three quarters of its time
+set_property(SOURCE ${MOD}/src/model_kernel.cpp ${MOD}/src/model_kernel_avx2.cpp
+  APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize-coverage=trace-cmp)

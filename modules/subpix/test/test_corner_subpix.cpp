@@ -31,6 +31,33 @@ TEST(Subpix_CornerSubPixModel, recovers_noise_free_corner)
     }
 }
 
+// the starting blur (estimated from the gradients by default, or given) changes the path of the
+// fit, not its optimum; the final step on all pixels lands on the same corner
+TEST(Subpix_CornerSubPixModel, same_optimum_from_any_starting_blur)
+{
+    for (double psf : {0.6, 1.5, 3.0})
+    {
+        CornerScene sc;
+        sc.psf = psf; sc.noise = 3; sc.size = Size(80, 80); sc.corner = Point2d(40.2, 39.7); sc.squarePx = 50;
+        const Mat img = sc.render();
+        const Point2d truth = sc.truth();
+        Point2d ref; double refSigma = 0;
+        for (double s0 : {0.0, 1.0, 2.5})
+        {
+            std::vector<Point2f> c(1, Point2f((float)truth.x + 0.7f, (float)truth.y + 0.5f));
+            CornerModelParams prm; prm.initialSigma = s0;
+            Mat res;
+            cornerSubPixModelEx(img, c, Size(15, 15), Size(-1, -1), kCrit, res, prm);
+            ASSERT_LT(statusOf(res), (int)CORNER_FAILED) << "psf " << psf << " initialSigma " << s0;
+            if (s0 == 0.0) { ref = Point2d(c[0]); refSigma = res.at<double>(0, CORNER_COL_SIGMA); continue; }
+            EXPECT_LT(dist(Point2d(c[0]), ref), 2e-3) << "psf " << psf << " initialSigma " << s0;
+            EXPECT_NEAR(refSigma, res.at<double>(0, CORNER_COL_SIGMA), 2e-3) << "psf " << psf;
+        }
+        EXPECT_NEAR(std::sqrt(psf * psf + 1.0 / 12), refSigma, 0.1) << "psf " << psf;
+        EXPECT_LT(dist(ref, truth), 0.05) << "psf " << psf;
+    }
+}
+
 // from up to 2 px off, for image shears 30..150 degrees and any rotation
 TEST(Subpix_CornerSubPixModel, converges_for_shear_30_to_150_from_2px)
 {
