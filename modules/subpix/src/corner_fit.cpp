@@ -255,9 +255,8 @@ struct StageData
     const float* v = 0;
     const float* val = 0;
     int n = 0;
-    // scratch of the quadrature path
-    std::vector<float> C, dC[NGEOM], Cq, dCq[NGEOM], uq, vq;
-    std::vector<unsigned char> tierq;
+    // the quadrature path's pixel averages, and the kernels' scratch
+    std::vector<float> C, dC[NGEOM];
     BatchWorkspace ws;
 
     //! all pixels of the window, or the coarse grid
@@ -280,31 +279,22 @@ void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd
     // with straight edges the curvature columns are not needed (those parameters are held at 0)
     const int ng = curved ? (int)NGEOM : (int)P_CURV_A;
     NormalSums sums;
+    const KernelScratch scratch = sd.ws.get(n, quad.weights.size() > 1);
     if (quad.weights.size() == 1)
-        kernel.normalEquations(f, sd.u, sd.v, sd.val, n, ng, sums, sd.ws);
+        kernel.normalEquations(f, sd.u, sd.v, sd.val, n, ng, sums, scratch);
     else
     {
         // area average of C_f over each pixel: weighted sum over the quadrature points
-        sd.C.assign(n, 0.f);
+        float qx[16], qy[16], qw[16];
+        const int nq = (int)std::min(quad.weights.size(), (size_t)16);
+        for (int q = 0; q < nq; q++)
+        {
+            qx[q] = (float)quad.offsets[q].x; qy[q] = (float)quad.offsets[q].y; qw[q] = (float)quad.weights[q];
+        }
+        sd.C.resize(n);
         float* dC[NGEOM];
-        float* dCq[NGEOM];
-        for (int i = 0; i < NGEOM; i++)
-        {
-            sd.dC[i].assign(n, 0.f); dC[i] = sd.dC[i].data();
-            sd.dCq[i].resize(n); dCq[i] = sd.dCq[i].data();
-        }
-        sd.Cq.resize(n); sd.tierq.resize(n); sd.uq.resize(n); sd.vq.resize(n);
-        for (size_t q = 0; q < quad.weights.size(); q++)
-        {
-            const float w = (float)quad.weights[q];
-            for (int m = 0; m < n; m++) { sd.uq[m] = sd.u[m] + (float)quad.offsets[q].x; sd.vq[m] = sd.v[m] + (float)quad.offsets[q].y; }
-            kernel.evalBatch(f, sd.uq.data(), sd.vq.data(), n, sd.Cq.data(), dCq, sd.tierq.data(), sd.ws);
-            for (int m = 0; m < n; m++)
-            {
-                sd.C[m] += w * sd.Cq[m];
-                for (int i = 0; i < NGEOM; i++) dC[i][m] += w * dCq[i][m];
-            }
-        }
+        for (int i = 0; i < NGEOM; i++) { sd.dC[i].resize(n); dC[i] = sd.dC[i].data(); }
+        kernel.pixelAverage(f, sd.u, sd.v, n, qx, qy, qw, nq, sd.C.data(), dC, scratch);
         kernel.normalFromColumns(f, sd.C.data(), dC, sd.val, n, ng, sums);
     }
     for (int i = 0; i < NPARAMS; i++)

@@ -8,15 +8,51 @@
 #ifndef OPENCV_SUBPIX_MODEL_KERNEL_HPP
 #define OPENCV_SUBPIX_MODEL_KERNEL_HPP
 
+#include <algorithm>
 #include <vector>
 #include "corner_model.hpp"
 
 namespace cv { namespace subpix {
 
-//! buffers of a kernel call, reused between calls
+/** Scratch of a kernel call: raw buffers of at least n elements each. The kernels use no
+std::vector (nor other out-of-line library code) so that nothing compiled for one instruction set
+can be shared with another through the linker. */
+struct KernelScratch
+{
+    int* idx1 = 0;                  // points near one edge
+    int* idx2 = 0;                  // points near the apex
+    float* uq = 0;                  // quadrature: the points of one quadrature node
+    float* vq = 0;
+    float* Cq = 0;                  // and the model there
+    float* dCq[NGEOM] = {0};
+    unsigned char* tierq = 0;
+};
+
+//! owner of the scratch buffers (baseline code), reused between calls
 struct BatchWorkspace
 {
-    std::vector<int> idx1, idx2;
+    std::vector<int> ibuf;
+    std::vector<float> fbuf;
+    std::vector<unsigned char> tbuf;
+
+    //! buffers for n points (the quadrature ones only when asked for); they only grow, so that
+    //! alternating sizes cost no re-initialisation
+    KernelScratch get(int n, bool quadrature = false)
+    {
+        const size_t m = (size_t)std::max(n, 1);
+        if (ibuf.size() < 2 * m) ibuf.resize(2 * m);
+        KernelScratch s;
+        s.idx1 = ibuf.data(); s.idx2 = ibuf.data() + m;
+        if (quadrature)
+        {
+            if (fbuf.size() < (3 + NGEOM) * m) fbuf.resize((3 + NGEOM) * m);
+            if (tbuf.size() < m) tbuf.resize(m);
+            s.uq = fbuf.data(); s.vq = s.uq + m; s.Cq = s.vq + m;
+            for (int i = 0; i < NGEOM; i++) s.dCq[i] = s.Cq + (i + 1) * m;
+            s.tierq = tbuf.data();
+        }
+        return s;
+    }
 };
 
 //! sums of the normal equations over pixels: J^T J, J^T r (r = model - data) and sum r^2
@@ -33,11 +69,15 @@ struct ModelKernel
     /** C_f[i] and dC[j][i] (j < NGEOM) at the n points (u, v), and the tier of each point (0: far
     from both edges, C = +-1, dC = 0; 1: near one edge; 2: near the apex; 1 for the tanh model). */
     void (*evalBatch)(const CornerFrame& f, const float* u, const float* v, int n, float* C,
-                      float* const* dC, unsigned char* tier, BatchWorkspace& ws);
+                      float* const* dC, unsigned char* tier, const KernelScratch& s);
+    /** the average of C_f and dC over each pixel's area: the weighted sum over the nq quadrature
+    points (offsets qx, qy, weights qw) around each of the n pixel centres */
+    void (*pixelAverage)(const CornerFrame& f, const float* u, const float* v, int n, const float* qx,
+                         const float* qy, const float* qw, int nq, float* C, float* const* dC, const KernelScratch& s);
     /** normal equations of the model at f (pixel centres, no quadrature) over the n pixels
     (u, v, val): J = (lambda dC[0..ng), 0.., C, 1), ng = NGEOM with curved edges, P_CURV_A without */
     void (*normalEquations)(const CornerFrame& f, const float* u, const float* v, const float* val, int n,
-                            int ng, NormalSums& out, BatchWorkspace& ws);
+                            int ng, NormalSums& out, const KernelScratch& s);
     /** the same from values and Jacobian columns already computed (the quadrature path) */
     void (*normalFromColumns)(const CornerFrame& f, const float* C, const float* const* dC, const float* val,
                               int n, int ng, NormalSums& out);
@@ -52,7 +92,7 @@ CV_EXPORTS const ModelKernel& modelKernel();
 inline void evalBatch(const CornerFrame& f, const float* u, const float* v, int n, float* C, float* const* dC,
                       unsigned char* tier, BatchWorkspace& ws)
 {
-    modelKernel().evalBatch(f, u, v, n, C, dC, tier, ws);
+    modelKernel().evalBatch(f, u, v, n, C, dC, tier, ws.get(n));
 }
 
 }} // namespace cv::subpix

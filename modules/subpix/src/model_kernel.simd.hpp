@@ -44,20 +44,21 @@ SUBPIX_CHUNK_INLINE void evalChunk(const CornerFrame& f, int pass, const FloatCh
     chainRule(f, du, dv, h, k, Ch, Ck, Cr, d);
 }
 
+SUBPIX_CHUNK_INLINE int imin(int a, int b) { return a < b ? a : b; }
+
 /** Splits the points by tier (exact model): far ones get C = +-1 through onFar(i, s), the others
-are listed in ws.idx1 (near one edge) and ws.idx2 (near the apex). */
+are listed in s.idx1 (n1 points near one edge) and s.idx2 (n2 near the apex). */
 template<typename OnFar>
 SUBPIX_CHUNK_INLINE void classify(const CornerFrame& f, const float* u, const float* v, int n, unsigned char* tier,
-                                  BatchWorkspace& ws, OnFar onFar)
+                                  const KernelScratch& sc, int& n1, int& n2, OnFar onFar)
 {
     const float x0 = (float)f.p[P_X], y0 = (float)f.p[P_Y];
     const float sa = (float)f.sa, ca = (float)f.ca, sb = (float)f.sb, cb = (float)f.cb, is = (float)f.invSigma;
     const float qa = (float)f.p[P_CURV_A], qb = (float)f.p[P_CURV_B], T = (float)CornerFrame::kTail;
-    ws.idx1.resize(n); ws.idx2.resize(n);
-    int n1 = 0, n2 = 0;
+    n1 = n2 = 0;
     for (int i0 = 0; i0 < n; i0 += kChunk)
     {
-        const int cnt = std::min(kChunk, n - i0);
+        const int cnt = imin(kChunk, n - i0);
         FloatChunk du, dv;
         for (int j = 0; j < kChunk; j++)
         {
@@ -72,11 +73,10 @@ SUBPIX_CHUNK_INLINE void classify(const CornerFrame& f, const float* u, const fl
             const int t = (std::abs(h[j]) < T) + (std::abs(k[j]) < T);
             if (tier) tier[i] = (unsigned char)t;
             if (t == 0) onFar(i, (h[j] > 0) == (k[j] > 0) ? 1.f : -1.f);
-            else if (t == 1) ws.idx1[n1++] = i;
-            else ws.idx2[n2++] = i;
+            else if (t == 1) sc.idx1[n1++] = i;
+            else sc.idx2[n2++] = i;
         }
     }
-    ws.idx1.resize(n1); ws.idx2.resize(n2);
 }
 
 //! loads points idx[i0 .. i0+cnt) (or i0.. when idx is null) relative to the corner, zero-padded
@@ -93,7 +93,7 @@ SUBPIX_CHUNK_INLINE void loadPoints(const CornerFrame& f, const float* u, const 
 }
 
 void evalBatch(const CornerFrame& f, const float* u, const float* v, int n, float* C, float* const* dC,
-               unsigned char* tier, BatchWorkspace& ws)
+               unsigned char* tier, const KernelScratch& sc)
 {
     FloatChunk du, dv, cC, cd[NGEOM];
     const int* idxs[2];
@@ -105,12 +105,11 @@ void evalBatch(const CornerFrame& f, const float* u, const float* v, int n, floa
     }
     else
     {
-        classify(f, u, v, n, tier, ws, [&](int i, float s) {
+        classify(f, u, v, n, tier, sc, counts[0], counts[1], [&](int i, float s) {
             C[i] = s;
             for (int q = 0; q < NGEOM; q++) dC[q][i] = 0.f;
         });
-        idxs[0] = ws.idx1.data(); counts[0] = (int)ws.idx1.size();
-        idxs[1] = ws.idx2.data(); counts[1] = (int)ws.idx2.size();
+        idxs[0] = sc.idx1; idxs[1] = sc.idx2;
     }
     for (int pass = 0; pass < 2; pass++)
     {
@@ -118,7 +117,7 @@ void evalBatch(const CornerFrame& f, const float* u, const float* v, int n, floa
         const int m = counts[pass];
         for (int i0 = 0; i0 < m; i0 += kChunk)
         {
-            const int cnt = std::min(kChunk, m - i0);
+            const int cnt = imin(kChunk, m - i0);
             loadPoints(f, u, v, idx, i0, cnt, du, dv);
             evalChunk(f, f.model == CORNER_MODEL_TANH ? 0 : pass + 1, du, dv, cC, cd);
             for (int j = 0; j < cnt; j++)
@@ -127,6 +126,29 @@ void evalBatch(const CornerFrame& f, const float* u, const float* v, int n, floa
                 C[i] = cC[j];
                 for (int q = 0; q < NGEOM; q++) dC[q][i] = cd[q][j];
             }
+        }
+    }
+}
+
+void pixelAverage(const CornerFrame& f, const float* u, const float* v, int n, const float* qx, const float* qy,
+                  const float* qw, int nq, float* C, float* const* dC, const KernelScratch& sc)
+{
+    for (int m = 0; m < n; m++)
+    {
+        C[m] = 0.f;
+        for (int i = 0; i < NGEOM; i++) dC[i][m] = 0.f;
+    }
+    for (int q = 0; q < nq; q++)
+    {
+        for (int m = 0; m < n; m++) { sc.uq[m] = u[m] + qx[q]; sc.vq[m] = v[m] + qy[q]; }
+        evalBatch(f, sc.uq, sc.vq, n, sc.Cq, sc.dCq, sc.tierq, sc);
+        const float w = qw[q];
+        for (int m = 0; m < n; m++) C[m] += w * sc.Cq[m];
+        for (int i = 0; i < NGEOM; i++)
+        {
+            float* d = dC[i];
+            const float* e = sc.dCq[i];
+            for (int m = 0; m < n; m++) d[m] += w * e[m];
         }
     }
 }
@@ -187,7 +209,7 @@ void finish(const CornerFrame& f, const ChunkSums& cs, int ng, int n, double far
 }
 
 void normalEquations(const CornerFrame& f, const float* u, const float* v, const float* val, int n, int ng,
-                     NormalSums& out, BatchWorkspace& ws)
+                     NormalSums& out, const KernelScratch& sc)
 {
     const float lambda = (float)f.p[P_GAIN], kappa = (float)f.p[P_OFFSET];
     ChunkSums cs;
@@ -202,12 +224,11 @@ void normalEquations(const CornerFrame& f, const float* u, const float* v, const
     {
         // far from both edges: C = s = +-1, J = (0.., s, 1); summed in double here
         const double L = f.p[P_GAIN], K = f.p[P_OFFSET];
-        classify(f, u, v, n, 0, ws, [&](int i, float s) {
+        classify(f, u, v, n, 0, sc, counts[0], counts[1], [&](int i, float s) {
             const double r = K + L * s - val[i];
             farN += 1; farC += s; farCr += s * r; farR += r; farRR += r * r;
         });
-        idxs[0] = ws.idx1.data(); counts[0] = (int)ws.idx1.size();
-        idxs[1] = ws.idx2.data(); counts[1] = (int)ws.idx2.size();
+        idxs[0] = sc.idx1; idxs[1] = sc.idx2;
     }
     FloatChunk du, dv, C, d[NGEOM], g;
     for (int pass = 0; pass < 2; pass++)
@@ -216,7 +237,7 @@ void normalEquations(const CornerFrame& f, const float* u, const float* v, const
         const int m = counts[pass];
         for (int i0 = 0; i0 < m; i0 += kChunk)
         {
-            const int cnt = std::min(kChunk, m - i0);
+            const int cnt = imin(kChunk, m - i0);
             loadPoints(f, u, v, idx, i0, cnt, du, dv);
             for (int j = 0; j < kChunk; j++) g[j] = j < cnt ? val[idx ? idx[i0 + j] : i0 + j] : 0.f;
             evalChunk(f, f.model == CORNER_MODEL_TANH ? 0 : pass + 1, du, dv, C, d);
@@ -243,7 +264,7 @@ void normalFromColumns(const CornerFrame& f, const float* C, const float* const*
     FloatChunk c, d[NGEOM], r;
     for (int i0 = 0; i0 < n; i0 += kChunk)
     {
-        const int cnt = std::min(kChunk, n - i0);
+        const int cnt = imin(kChunk, n - i0);
         for (int j = 0; j < kChunk; j++)
         {
             const bool in = j < cnt;
@@ -260,5 +281,5 @@ void normalFromColumns(const CornerFrame& f, const float* C, const float* const*
 
 namespace cv { namespace subpix { namespace SUBPIX_SIMD_NS {
 extern const ModelKernel kKernel;
-const ModelKernel kKernel = {SUBPIX_SIMD_NAME, &evalBatch, &normalEquations, &normalFromColumns};
+const ModelKernel kKernel = {SUBPIX_SIMD_NAME, &evalBatch, &pixelAverage, &normalEquations, &normalFromColumns};
 }}} // namespace cv::subpix::SUBPIX_SIMD_NS

@@ -229,7 +229,7 @@ TEST(Subpix_Model, batch_float_path_matches_reference)
                 }
                 std::vector<unsigned char> tier(n);
                 BatchWorkspace ws;
-                kernel->evalBatch(f, u.data(), v.data(), n, C.data(), dp, tier.data(), ws);
+                kernel->evalBatch(f, u.data(), v.data(), n, C.data(), dp, tier.data(), ws.get(n));
                 // reference normal equations, J = (lambda dC, C, 1)
                 const int ng = model == CORNER_MODEL_EXACT ? (int)NGEOM : (int)P_CURV_A;
                 double A[NPARAMS][NPARAMS] = {{0}}, g[NPARAMS] = {0}, cost = 0;
@@ -252,8 +252,26 @@ TEST(Subpix_Model, batch_float_path_matches_reference)
                     }
                     cost += r * r;
                 }
+                // pixel averages over a 3x3 Gauss-Legendre quadrature against the double reference
+                PixelQuadrature quad; quad.set(3);
+                std::vector<float> qx, qy, qw, Ca(n), da[NGEOM];
+                for (size_t q = 0; q < quad.weights.size(); q++)
+                {
+                    qx.push_back((float)quad.offsets[q].x); qy.push_back((float)quad.offsets[q].y); qw.push_back((float)quad.weights[q]);
+                }
+                float* dap[NGEOM];
+                for (int i = 0; i < NGEOM; i++) { da[i].resize(n); dap[i] = da[i].data(); }
+                kernel->pixelAverage(f, u.data(), v.data(), n, qx.data(), qy.data(), qw.data(), (int)qw.size(), Ca.data(), dap, ws.get(n, true));
+                for (int i = 0; i < n; i++)
+                {
+                    double J[NPARAMS];
+                    modelAt(f, quad, u[i], v[i], J);
+                    EXPECT_NEAR(J[P_GAIN], Ca[i], 2e-5);
+                    for (int q = 0; q < NGEOM; q++)
+                        EXPECT_NEAR(J[q] / p[P_GAIN], da[q][i], 2e-5 + 1e-4 * std::abs(J[q] / p[P_GAIN])) << "quadrature, q " << q;
+                }
                 NormalSums fused, cols;
-                kernel->normalEquations(f, u.data(), v.data(), val.data(), n, ng, fused, ws);
+                kernel->normalEquations(f, u.data(), v.data(), val.data(), n, ng, fused, ws.get(n));
                 kernel->normalFromColumns(f, C.data(), dp, val.data(), n, ng, cols);
                 for (const NormalSums* s : {&fused, &cols})
                 {
