@@ -92,25 +92,25 @@ SUBPIX_CHUNK_INLINE void loadPoints(const CornerFrame& f, const float* u, const 
     }
 }
 
-void evalBatch(const CornerFrame& f, const float* u, const float* v, int n, float* C, float* const* dC,
-               unsigned char* tier, const KernelScratch& sc)
+/** The model at every point: the far ones (exact model) through onFar(i, s), the others chunk by
+chunk through onChunk(idx, i0, cnt, C, d) with the chunk's points idx[i0 .. i0+cnt) (i0.. when idx
+is null), its values C and Jacobian columns d (onChunk may overwrite them). */
+template<typename OnFar, typename OnChunk>
+SUBPIX_CHUNK_INLINE void forEachChunk(const CornerFrame& f, const float* u, const float* v, int n, unsigned char* tier,
+                                      const KernelScratch& sc, OnFar onFar, OnChunk onChunk)
 {
-    FloatChunk du, dv, cC, cd[NGEOM];
-    const int* idxs[2];
-    int counts[2];
+    const int* idxs[2] = {0, 0};
+    int counts[2] = {n, 0};
     if (f.model == CORNER_MODEL_TANH)
     {
-        for (int i = 0; i < n; i++) tier[i] = 1;
-        idxs[0] = 0; counts[0] = n; counts[1] = 0;
+        if (tier) for (int i = 0; i < n; i++) tier[i] = 1;
     }
     else
     {
-        classify(f, u, v, n, tier, sc, counts[0], counts[1], [&](int i, float s) {
-            C[i] = s;
-            for (int q = 0; q < NGEOM; q++) dC[q][i] = 0.f;
-        });
+        classify(f, u, v, n, tier, sc, counts[0], counts[1], onFar);
         idxs[0] = sc.idx1; idxs[1] = sc.idx2;
     }
+    FloatChunk du, dv, C, d[NGEOM];
     for (int pass = 0; pass < 2; pass++)
     {
         const int* idx = idxs[pass];
@@ -119,15 +119,28 @@ void evalBatch(const CornerFrame& f, const float* u, const float* v, int n, floa
         {
             const int cnt = imin(kChunk, m - i0);
             loadPoints(f, u, v, idx, i0, cnt, du, dv);
-            evalChunk(f, f.model == CORNER_MODEL_TANH ? 0 : pass + 1, du, dv, cC, cd);
+            evalChunk(f, f.model == CORNER_MODEL_TANH ? 0 : pass + 1, du, dv, C, d);
+            onChunk(idx, i0, cnt, C, d);
+        }
+    }
+}
+
+void evalBatch(const CornerFrame& f, const float* u, const float* v, int n, float* C, float* const* dC,
+               unsigned char* tier, const KernelScratch& sc)
+{
+    forEachChunk(f, u, v, n, tier, sc,
+        [&](int i, float s) {
+            C[i] = s;
+            for (int q = 0; q < NGEOM; q++) dC[q][i] = 0.f;
+        },
+        [&](const int* idx, int i0, int cnt, FloatChunk& cC, FloatChunk* cd) {
             for (int j = 0; j < cnt; j++)
             {
                 const int i = idx ? idx[i0 + j] : i0 + j;
                 C[i] = cC[j];
                 for (int q = 0; q < NGEOM; q++) dC[q][i] = cd[q][j];
             }
-        }
-    }
+        });
 }
 
 void pixelAverage(const CornerFrame& f, const float* u, const float* v, int n, const float* qx, const float* qy,
@@ -214,33 +227,16 @@ void normalEquations(const CornerFrame& f, const float* u, const float* v, const
     const float lambda = (float)f.p[P_GAIN], kappa = (float)f.p[P_OFFSET];
     ChunkSums cs;
     double farN = 0, farC = 0, farCr = 0, farR = 0, farRR = 0;
-    const int* idxs[2];
-    int counts[2];
-    if (f.model == CORNER_MODEL_TANH)
-    {
-        idxs[0] = 0; counts[0] = n; counts[1] = 0;
-    }
-    else
-    {
-        // far from both edges: C = s = +-1, J = (0.., s, 1); summed in double here
-        const double L = f.p[P_GAIN], K = f.p[P_OFFSET];
-        classify(f, u, v, n, 0, sc, counts[0], counts[1], [&](int i, float s) {
+    // far from both edges: C = s = +-1, J = (0.., s, 1); summed in double here
+    const double L = f.p[P_GAIN], K = f.p[P_OFFSET];
+    forEachChunk(f, u, v, n, 0, sc,
+        [&](int i, float s) {
             const double r = K + L * s - val[i];
             farN += 1; farC += s; farCr += s * r; farR += r; farRR += r * r;
-        });
-        idxs[0] = sc.idx1; idxs[1] = sc.idx2;
-    }
-    FloatChunk du, dv, C, d[NGEOM], g;
-    for (int pass = 0; pass < 2; pass++)
-    {
-        const int* idx = idxs[pass];
-        const int m = counts[pass];
-        for (int i0 = 0; i0 < m; i0 += kChunk)
-        {
-            const int cnt = imin(kChunk, m - i0);
-            loadPoints(f, u, v, idx, i0, cnt, du, dv);
+        },
+        [&](const int* idx, int i0, int cnt, FloatChunk& C, FloatChunk* d) {
+            FloatChunk g;
             for (int j = 0; j < kChunk; j++) g[j] = j < cnt ? val[idx ? idx[i0 + j] : i0 + j] : 0.f;
-            evalChunk(f, f.model == CORNER_MODEL_TANH ? 0 : pass + 1, du, dv, C, d);
             FloatChunk r = kappa + lambda * C - g;
             if (cnt < kChunk)
             {
@@ -251,8 +247,7 @@ void normalEquations(const CornerFrame& f, const float* u, const float* v, const
                 for (int q = 0; q < ng; q++) d[q] = d[q] * valid;
             }
             cs.add(ng, C, d, r, cnt);
-        }
-    }
+        });
     finish(f, cs, ng, n, farN, farC, farCr, farR, farRR, out);
 }
 
