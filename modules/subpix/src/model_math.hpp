@@ -23,15 +23,12 @@ namespace cv { namespace subpix {
 template<typename T> struct MathScalar { typedef T type; };
 
 inline double mathExp(double x) { return std::exp(x); }
-inline float mathExp(float x) { return std::exp(x); }
 inline double mathAbs(double x) { return std::abs(x); }
-inline float mathAbs(float x) { return std::abs(x); }
 inline double mathSqrt(double x) { return std::sqrt(x); }
 inline double mathTanh(double x) { return std::tanh(x); }
 inline double mathMax(double x, double s) { return std::max(x, s); }
 //! x >= 0 ? a : b
 inline double mathSelectNonNeg(double x, double a, double b) { return x >= 0 ? a : b; }
-inline float mathSelectNonNeg(float x, float a, float b) { return x >= 0 ? a : b; }
 //! x > 0 ? a : b
 inline double mathSelectPositive(double x, double a, double b) { return x > 0 ? a : b; }
 
