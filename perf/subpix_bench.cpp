@@ -7,6 +7,8 @@
 //   subpix_bench speed      [--trials N] [--out FILE.md]
 //   subpix_bench pnp        [--trials N] [--out FILE.md]
 //   subpix_bench pose       [--trials N] [--out FILE.md]
+//   subpix_bench lcorner    [--trials N] [--out FILE.md]   (L-corners vs the L-model's CRLB)
+//   subpix_bench features   [--data DIR] [--out FILE.md]   (goodFeaturesToTrack corners on photos)
 //   subpix_bench plot       [--outdir DIR]   (figures from DIR/accuracy.md and DIR/distortion.md)
 //   subpix_bench all        [--trials N] [--outdir DIR]
 #include <opencv2/core.hpp>
@@ -49,6 +51,7 @@ struct Trial
     double alpha, beta; // true edge inclinations (image)
     double gMin, gMax;
     Point origin;       // patch origin in the full image
+    bool lCorner = false; // a corner of one dark square (wedge {chi(alpha) > 0, chi(beta) > 0})
 };
 
 Matx33d eulerToR(double yaw, double pitch, double roll)
@@ -61,8 +64,10 @@ Matx33d eulerToR(double yaw, double pitch, double roll)
 
 //! One trial: random pose and gray levels from Table 1, one random inner corner rendered exactly
 //! (supersampled, PSF, pixel-integrated), noise, 8-bit quantisation, initial corner = truth + U(-1,1).
-Trial makeTrial(RNG& rng, double psf, double noise, const Mat& dist, const Vec3d* fixedT = 0)
+Trial makeTrial(RNG& rng, double psf, double noise, const Mat& dist, const Vec3d* fixedT = 0, bool lCorner = false)
 {
+    // L-corners: one square of the same size (1x1 board: dark on a bright ground), one of its 4 corners
+    const Size board = lCorner ? Size(1, 1) : kBoardSquares;
     for (;;)
     {
         const double yaw = rng.uniform(-CV_PI / 4, CV_PI / 4), pitch = rng.uniform(-CV_PI / 4, CV_PI / 4);
@@ -70,23 +75,38 @@ Trial makeTrial(RNG& rng, double psf, double noise, const Mat& dist, const Vec3d
         Vec3d tc = fixedT ? *fixedT : Vec3d(rng.uniform(-40.0, 40.0), rng.uniform(-30.0, 30.0), rng.uniform(950.0, 1050.0));
         const Matx33d R = eulerToR(yaw, pitch, roll);
         // t places the board centre; the renderer's board frame starts at the board's corner
-        const Vec3d centre(kBoardSquares.width * kSquare / 2, kBoardSquares.height * kSquare / 2, 0);
+        const Vec3d centre(board.width * kSquare / 2, board.height * kSquare / 2, 0);
         const Vec3d t = tc - R * centre;
         Mat rvec; Rodrigues(Mat(R), rvec);
         const Mat tvec = (Mat_<double>(3, 1) << t[0], t[1], t[2]);
-        Mat corners;
-        projectChessboardCorners(corners, cameraMatrix(), dist, rvec, tvec, kBoardSquares, kSquare);
-        const int ni = kBoardSquares.width - 1, nj = kBoardSquares.height - 1;
-        const int i = rng.uniform(1, ni + 1), j = rng.uniform(1, nj + 1);
-        const Vec2d c = corners.at<Vec2d>((j - 1) * ni + (i - 1));
-        // true edge directions: images of the board axes through the corner
-        std::vector<Point3d> obj = {Point3d(i * kSquare, j * kSquare, 0), Point3d(i * kSquare + 0.01, j * kSquare, 0),
-                                    Point3d(i * kSquare, j * kSquare + 0.01, 0)};
+        const int ni = board.width - 1, nj = board.height - 1;
+        const int i = lCorner ? rng.uniform(0, 2) : rng.uniform(1, ni + 1), j = lCorner ? rng.uniform(0, 2) : rng.uniform(1, nj + 1);
+        // the corner and the true edge directions: images of the board axes through the corner
+        // (for an L-corner, towards the inside of the square)
+        const double sx = lCorner && i == 1 ? -0.01 : 0.01, sy = lCorner && j == 1 ? -0.01 : 0.01;
+        std::vector<Point3d> obj = {Point3d(i * kSquare, j * kSquare, 0), Point3d(i * kSquare + sx, j * kSquare, 0),
+                                    Point3d(i * kSquare, j * kSquare + sy, 0)};
         std::vector<Point2d> img;
         projectPoints(obj, rvec, tvec, cameraMatrix(), dist, img);
+        Vec2d c(img[0].x, img[0].y);
+        if (!lCorner)
+        {
+            Mat corners;  // inner corners: the renderer's own projection
+            projectChessboardCorners(corners, cameraMatrix(), dist, rvec, tvec, board, kSquare);
+            c = corners.at<Vec2d>((j - 1) * ni + (i - 1));
+        }
         Trial tr;
         tr.alpha = std::atan2(img[1].y - img[0].y, img[1].x - img[0].x);
         tr.beta = std::atan2(img[2].y - img[0].y, img[2].x - img[0].x);
+        if (lCorner)
+        {
+            // the wedge {chi(alpha) > 0, chi(beta) > 0} is the square: each edge turned by pi when
+            // the other edge's direction is on its negative side; the wedge is dark
+            const Point2d d1 = img[1] - img[0], d2 = img[2] - img[0];
+            if (d2.x * std::sin(tr.alpha) - d2.y * std::cos(tr.alpha) < 0) tr.alpha += CV_PI;
+            if (d1.x * std::sin(tr.beta) - d1.y * std::cos(tr.beta) < 0) tr.beta += CV_PI;
+        }
+        tr.lCorner = lCorner;
         double shear = std::abs(std::remainder(tr.beta - tr.alpha, CV_PI));
         if (shear < CV_PI / 6) continue;  // keep the protocol within the module's documented 30..150 degrees
         tr.gMax = rng.uniform(191.0, 255.0); tr.gMin = rng.uniform(0.0, 63.0);
@@ -96,7 +116,7 @@ Trial makeTrial(RNG& rng, double psf, double noise, const Mat& dist, const Vec3d
         Mat f;
         const char* ss = std::getenv("SUBPIX_BENCH_SUPERSAMPLE");  // diagnostic switch
         renderChessboard(f, Rect(tr.origin, Size(2 * half + 1, 2 * half + 1)), cameraMatrix(), dist, rvec, tvec,
-                         kBoardSquares, kSquare, tr.gMin, tr.gMax, psf, ss ? std::atoi(ss) : 16);
+                         board, kSquare, tr.gMin, tr.gMax, psf, ss ? std::atoi(ss) : 16);
         Mat n(f.size(), CV_32F);
         rng.fill(n, RNG::NORMAL, 0, noise);
         f += n;
@@ -110,13 +130,15 @@ Trial makeTrial(RNG& rng, double psf, double noise, const Mat& dist, const Vec3d
 //! Cramér–Rao bound of the radial position error (sqrt of trace of the 2x2 block of F^-1), exact
 //! model with pixel integration, all 7 parameters unknown (9 with the two edge curvatures, at
 //! curvature 0), noise variance noise^2 + 1/12.
-double crlb(const Trial& tr, double psf, double noise, bool curved = false)
+double crlb(const Trial& tr, double psf, double noise, bool curved = false, int win = kWin)
 {
     const Point c(cvRound(tr.init.x), cvRound(tr.init.y));
     subpix::CornerFrame f;
+    // X: the quadrant ccw from alpha to beta is dark, lambda = (gMax - gMin)/2; L: the wedge is dark
+    const double gain = tr.lCorner ? 0.5 * (tr.gMin - tr.gMax) : 0.5 * (tr.gMax - tr.gMin);
     double p[subpix::NPARAMS] = {tr.truth.x - c.x, tr.truth.y - c.y, tr.alpha, tr.beta, std::max(psf, 0.05), 0, 0,
-                                 0.5 * (tr.gMax - tr.gMin), 0.5 * (tr.gMax + tr.gMin)};
-    if (!f.set(CORNER_MODEL_EXACT, p, 1.203)) return 0;
+                                 gain, 0.5 * (tr.gMax + tr.gMin)};
+    if (!f.set(CORNER_MODEL_EXACT, p, 1.203, tr.lCorner ? CORNER_TYPE_L : CORNER_TYPE_X)) return 0;
     subpix::PixelQuadrature q; q.set(4);
     // the paper's 7 parameters (straight edges): x, y, alpha, beta, sigma, gain, offset (+ curvatures)
     const int idx[9] = {subpix::P_X, subpix::P_Y, subpix::P_ALPHA, subpix::P_BETA, subpix::P_SIGMA, subpix::P_GAIN,
@@ -125,8 +147,8 @@ double crlb(const Trial& tr, double psf, double noise, bool curved = false)
     Eigen::MatrixXd F = Eigen::MatrixXd::Zero(np, np);
     Eigen::VectorXd J(np);
     double Jall[subpix::NPARAMS];
-    for (int v = -kWin; v <= kWin; v++)
-        for (int u = -kWin; u <= kWin; u++)
+    for (int v = -win; v <= win; v++)
+        for (int u = -win; u <= win; u++)
         {
             subpix::modelAt(f, q, u, v, Jall);
             for (int i = 0; i < np; i++) J[i] = Jall[idx[i]];
@@ -289,6 +311,103 @@ std::string distortion(int trials)
 }
 
 double medianOf(std::vector<double> v) { std::sort(v.begin(), v.end()); return v[v.size() / 2]; }
+
+// ---- corners that are not X-corners: the L-corner protocol and general features on photos
+std::string lcorners(int trials)
+{
+    std::ostringstream o;
+    o << header("L-corners: accuracy vs the L-model's Cramér–Rao bound", "subpix_bench lcorner --trials " + std::to_string(trials));
+    o << "The protocol above with a single 20 mm square (one dark square on a bright ground, a 1×1 board) and one of its "
+         "four corners per trial: same camera, poses, gray levels, renders (16×16 supersampling, PSF σ_f, pixel integration), "
+         "noise and 8-bit quantisation, initial corner = truth + U(−1, 1) px, " << trials << " trials per cell, windows "
+         "11×11 (winSize 5) and 31×31 (winSize 15). CRLB: the exact L-model (2Φ₂(h, k; ρ) − 1) with pixel integration, 7 "
+         "parameters unknown, noise variance σ_n² + 1/12, over the same window. cornerSubPixModel is the default call "
+         "(CORNER_TYPE_AUTO); \"as L\" counts the trials it fitted with the L-model, \"grad\" those it handed to the "
+         "gradient fallback. Failures: error > 0.5 px or a reported failure, left out of the RMS.\n\n";
+    o << "| win | σ_f | σ_n | CRLB | cv::cornerSubPix RMS | ×CRLB | fail | cornerSubPixModel RMS | p95 | ×CRLB | fail | as L | grad |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    RNG rng(20260102);
+    for (int win : {5, 15})
+        for (double psf : {0.5, 1.0, 1.5, 2.0, 3.0})
+            for (double noise : {2.0, 5.0, 10.0, 20.0})
+            {
+                Stats sg, sm;
+                double c2 = 0;
+                int asL = 0, grad = 0;
+                for (int k = 0; k < trials; k++)
+                {
+                    const Trial tr = makeTrial(rng, psf, noise, Mat(), 0, true);
+                    const double b = crlb(tr, psf, noise, false, win);
+                    c2 += b * b;
+                    std::vector<Point2f> c(1, Point2f((float)tr.init.x, (float)tr.init.y)), g = c;
+                    cornerSubPix(tr.image, g, Size(win, win), Size(-1, -1), kCrit);
+                    Mat res;
+                    cornerSubPixModelEx(tr.image, c, Size(win, win), Size(-1, -1), kCrit, res);
+                    const int st = (int)res.at<double>(0, CORNER_COL_STATUS), type = (int)res.at<double>(0, CORNER_COL_TYPE);
+                    asL += type == CORNER_TYPE_L; grad += st == CORNER_GRADIENT;
+                    const double eg = std::hypot(g[0].x - tr.truth.x, g[0].y - tr.truth.y);
+                    const double em = std::hypot(c[0].x - tr.truth.x, c[0].y - tr.truth.y);
+                    if (eg > 0.5) sg.failures++; else sg.err.push_back(eg);
+                    if (st >= CORNER_FAILED || em > 0.5) sm.failures++; else sm.err.push_back(em);
+                }
+                const double cr = std::sqrt(c2 / trials);
+                char buf[256];
+                snprintf(buf, sizeof(buf), "| %d | %.1f | %.0f | %.4f | %.4f | %.2f | %d | %.4f | %.4f | %.2f | %d | %d | %d |\n",
+                         win, psf, noise, cr, sg.rms(), sg.rms() / cr, sg.failures, sm.rms(), sm.p95(), sm.rms() / cr,
+                         sm.failures, asL, grad);
+                o << buf;
+                std::cerr << "." << std::flush;
+            }
+    std::cerr << "\n";
+    return o.str();
+}
+
+std::string features(const std::string& dataDir)
+{
+    std::ostringstream o;
+    o << header("General corners on photos (goodFeaturesToTrack, as before optical flow)", "subpix_bench features --data <opencv>/samples/data");
+    o << "goodFeaturesToTrack(gray, 200, 0.01, 10) on OpenCV's sample photos, then cv::cornerSubPix and the default "
+         "cornerSubPixModel with the same corners, window and criteria (eps 1e-4, 100 iterations). No ground truth: the "
+         "table says what each does. \"moved\": corners whose position changed by more than 1e-3 px; X / L / grad: "
+         "corners the model refined as X-corners, as L-corners, or by the gradient fallback (exactly cv::cornerSubPix's "
+         "point); kept: failure statuses (input kept), of which \"moved by cSP\" are corners cv::cornerSubPix moved.\n\n";
+    o << "| photo | win | corners | cornerSubPix moved | median / max shift | model refined | X | L | grad | kept | kept, moved by cSP | model median / max shift |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const char* name : {"building.jpg", "blox.jpg", "pic3.png", "home.jpg"})
+    {
+        const Mat gray = imread(dataDir + "/" + name, IMREAD_GRAYSCALE);
+        if (gray.empty()) { std::cerr << "cannot read " << dataDir << "/" << name << "\n"; continue; }
+        std::vector<Point2f> c0;
+        goodFeaturesToTrack(gray, c0, 200, 0.01, 10);
+        for (int win : {5, 10})
+        {
+            std::vector<Point2f> g = c0, m = c0;
+            cornerSubPix(gray, g, Size(win, win), Size(-1, -1), kCrit);
+            Mat res;
+            cornerSubPixModelEx(gray, m, Size(win, win), Size(-1, -1), kCrit, res);
+            int moved = 0, nx = 0, nl = 0, ng = 0, kept = 0, keptFar = 0;
+            std::vector<double> sg, sm;
+            for (size_t i = 0; i < c0.size(); i++)
+            {
+                const double dg = cv::norm(g[i] - c0[i]), dm = cv::norm(m[i] - c0[i]);
+                if (dg > 1e-3) { moved++; sg.push_back(dg); }
+                const int st = (int)res.at<double>((int)i, CORNER_COL_STATUS), type = (int)res.at<double>((int)i, CORNER_COL_TYPE);
+                if (st >= CORNER_FAILED) { kept++; keptFar += dg > 1e-3; continue; }
+                sm.push_back(dm);
+                nx += type == CORNER_TYPE_X; nl += type == CORNER_TYPE_L; ng += type == CORNER_TYPE_GRADIENT;
+            }
+            const auto mm = [](std::vector<double> v) {
+                if (v.empty()) return std::string("–");
+                std::sort(v.begin(), v.end());
+                return format("%.2f / %.2f", v[v.size() / 2], v.back());
+            };
+            const int n = (int)c0.size();
+            o << "| " << name << " | " << win << " | " << n << " | " << moved << " | " << mm(sg) << " | " << (n - kept) << " | "
+              << nx << " | " << nl << " | " << ng << " | " << kept << " | " << keptFar << " | " << mm(sm) << " |\n";
+        }
+    }
+    return o.str();
+}
 
 std::string speed(int trials)
 {
@@ -679,13 +798,14 @@ int main(int argc, char** argv)
 {
     std::string what = argc > 1 ? argv[1] : "";
     int trials = -1;
-    std::string out, outdir;
+    std::string out, outdir, data;
     for (int i = 2; i < argc; i++)
     {
         const std::string a = argv[i];
         if (a == "--trials" && i + 1 < argc) trials = std::atoi(argv[++i]);
         else if (a == "--out" && i + 1 < argc) out = argv[++i];
         else if (a == "--outdir" && i + 1 < argc) outdir = argv[++i];
+        else if (a == "--data" && i + 1 < argc) data = argv[++i];
         else { std::cerr << "unknown argument " << a << "\n"; return 2; }
     }
     try
@@ -696,6 +816,8 @@ int main(int argc, char** argv)
         else if (what == "pnp") emit(pnp(trials > 0 ? trials : 500), out);
         else if (what == "pose") emit(pose(trials > 0 ? trials : 50), out);
         else if (what == "plot") return plots(outdir.empty() ? std::string("doc/results") : outdir);
+        else if (what == "lcorner") emit(lcorners(trials > 0 ? trials : 100), out);
+        else if (what == "features") emit(features(data.empty() ? std::string("samples/data") : data), out);
         else if (what == "all")
         {
             const std::string d = outdir.empty() ? std::string() : outdir + "/";
@@ -707,7 +829,7 @@ int main(int argc, char** argv)
         }
         else
         {
-            std::cerr << "usage: subpix_bench accuracy|distortion|speed|pnp|pose|plot|all [--trials N] [--out FILE] [--outdir DIR]\n";
+            std::cerr << "usage: subpix_bench accuracy|distortion|speed|pnp|pose|lcorner|features|plot|all [--trials N] [--out FILE] [--outdir DIR] [--data DIR]\n";
             return 2;
         }
     }

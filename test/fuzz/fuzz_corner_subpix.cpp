@@ -59,6 +59,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     prm.initialSigma = fdp.ConsumeBool() ? 1.0 : fuzzDouble(fdp, -1, 20);
     prm.maxShift = fdp.ConsumeBool() ? 0.0 : fuzzDouble(fdp, -1, 20);
     prm.minSNR = fdp.ConsumeBool() ? 1.0 : fuzzDouble(fdp, -1, 10);
+    prm.cornerType = fdp.ConsumeIntegralInRange<int>(-2, 3);
+    prm.gradientFallback = fdp.ConsumeBool();
     const std::vector<Point2f> input = corners;
     const int nc = (int)corners.size();
     Mat res;
@@ -82,9 +84,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         else
         {
             FUZZ_CHECK(std::isfinite(corners[i].x) && std::isfinite(corners[i].y), "non-finite refined corner");
-            FUZZ_CHECK(norm(corners[i] - input[i]) <= maxShift + 1e-3, "refined corner moved farther than maxShift");
+            if (st == CORNER_GRADIENT && prm.maxShift <= 0)  // cv::cornerSubPix's own limit
+                FUZZ_CHECK(std::abs(corners[i].x - input[i].x) <= win.width + 1e-3 &&
+                           std::abs(corners[i].y - input[i].y) <= win.height + 1e-3, "gradient corner moved beyond winSize");
+            else
+                FUZZ_CHECK(norm(corners[i] - input[i]) <= maxShift + 1e-3, "refined corner moved farther than maxShift");
+            FUZZ_CHECK((st == CORNER_GRADIENT) == (res.at<double>(i, CORNER_COL_TYPE) == CORNER_TYPE_GRADIENT), "type column");
         }
-        FUZZ_CHECK(res.at<double>(i, CORNER_COL_ITERATIONS) <= 4 * 100 + 4, "unbounded iterations");
+        // at most two corner types on the window and on its central half, each coarse + fine + curved
+        FUZZ_CHECK(res.at<double>(i, CORNER_COL_ITERATIONS) <= 4 * (3 * 100 + 3), "unbounded iterations");
     }
     return 0;
 }

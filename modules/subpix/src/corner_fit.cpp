@@ -90,12 +90,15 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
         }
     }
     u.resize(n); v.resize(n); val.resize(n); cu.resize(nc); cv.resize(nc); cval.resize(nc);
+    const auto mm = std::minmax_element(val.begin(), val.end());
+    halfRange = n > 0 ? 0.5 * ((double)*mm.second - (double)*mm.first) : 0.0;
     clipped = (int)val.size() < expected;
     return (int)val.size() >= std::max(25, expected / 2);
 }
 
-bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, double* p)  // offset: by value, refined below
+bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, InitialValues& out)  // offset: by value, refined below
 {
+    double* p = out.p;
     // on the coarse grid (every other pixel) when it is large enough: initial values need no more
     const bool sparse = w.cu.size() >= 60;
     const float* U = sparse ? w.cu.data() : w.u.data();
@@ -201,14 +204,16 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     const float sa = (float)std::sin(alpha), ca = (float)std::cos(alpha), sb = (float)std::sin(beta), cb = (float)std::cos(beta);
     const float cx = (float)offset.x, cy = (float)offset.y;  // the refined starting corner
     double s1 = 0, ss = 0, sv = 0, ssv = 0;
+    double qn[4], qs[4], qq[4];  // per quadrant (2 (a > 0) + (b > 0)): count, sum, sum of squares
     for (int pass = 0; pass < 2 && s1 < 10; pass++)
     {
         const float margin = pass == 0 ? 2.f : 0.f;
         // per-row partial sums in float (at most a window row of gray levels), the total in double
         s1 = ss = sv = ssv = 0;
+        for (int q = 0; q < 4; q++) qn[q] = qs[q] = qq[q] = 0;
         for (int m0 = 0; m0 < count; m0 += 64)
         {
-            float f1 = 0, fs = 0, fv = 0, fsv = 0;
+            float f1 = 0, fs = 0, fv = 0, fsv = 0, fn[4] = {0}, fq[4] = {0}, fqq[4] = {0};
             const int m1 = std::min(count, m0 + 64);
             for (int m = m0; m < m1; m++)
             {
@@ -217,8 +222,11 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
                 const float in = (std::abs(a) >= margin && std::abs(b) >= margin) ? 1.f : 0.f;
                 const float sg = (a > 0) == (b > 0) ? in : -in;
                 f1 += in; fs += sg; fv += in * G[m]; fsv += sg * G[m];
+                const int q = 2 * (a > 0) + (b > 0);
+                fn[q] += in; fq[q] += in * G[m]; fqq[q] += in * G[m] * G[m];
             }
             s1 += f1; ss += fs; sv += fv; ssv += fsv;
+            for (int q = 0; q < 4; q++) { qn[q] += fn[q]; qs[q] += fq[q]; qq[q] += fqq[q]; }
         }
     }
     const double det = s1 * s1 - ss * ss;  // sum(s^2) = s1
@@ -245,7 +253,45 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     }
     p[P_GAIN] = lambda; p[P_OFFSET] = kappa;
     p[P_CURV_A] = p[P_CURV_B] = 0;
+    {
+        // noisy orientations can start the edges closer than the model allows (|cos| > 0.925):
+        // open them symmetrically to |cos| = 0.9 and let the fit find the angle
+        const double mid = 0.5 * (p[P_ALPHA] + p[P_BETA]);
+        double d = p[P_BETA] - p[P_ALPHA];
+        if (std::cos(d) > 0.9) d = std::acos(0.9);
+        else if (std::cos(d) < -0.9) d = kPi - std::acos(0.9);
+        p[P_ALPHA] = mid - 0.5 * d; p[P_BETA] = mid + 0.5 * d;
+    }
+    wedgeFromQuadrants(qn, qs, qq, out);
     return true;
+}
+
+void wedgeFromQuadrants(const double* qn, const double* qs, const double* qq, InitialValues& out)
+{
+    // piecewise-constant fits of the pixels far from both edges: the X-corner's two levels
+    // (quadrants 0, 3 against 1, 2) and, for each quadrant, the L-corner's wedge against the rest
+    double n = 0, sum = 0, sq = 0;
+    for (int q = 0; q < 4; q++) { n += qn[q]; sum += qs[q]; sq += qq[q]; }
+    auto explained = [](double na, double sa, double nb, double sb) {  // sum of squares two levels explain
+        return (na > 0 ? sa * sa / na : 0.0) + (nb > 0 ? sb * sb / nb : 0.0);
+    };
+    const double sseX = sq - explained(qn[0] + qn[3], qs[0] + qs[3], qn[1] + qn[2], qs[1] + qs[2]);
+    int best = 0;
+    double sseL = std::numeric_limits<double>::infinity();
+    for (int q = 0; q < 4; q++)
+    {
+        const double e = sq - explained(qn[q], qs[q], n - qn[q], sum - qs[q]);
+        if (e < sseL) { sseL = e; best = q; }
+    }
+    out.preferL = sseL < sseX;
+    // the wedge {chi_a > 0, chi_b > 0} is quadrant `best`: turn each edge by pi where its side is negative
+    std::copy(out.p, out.p + NPARAMS, out.pL);
+    if (!(qn[best] > 0 && n - qn[best] > 0)) { out.preferL = false; return; }
+    if (!(best & 2)) out.pL[P_ALPHA] += kPi;
+    if (!(best & 1)) out.pL[P_BETA] += kPi;
+    const double mw = qs[best] / qn[best], mr = (sum - qs[best]) / (n - qn[best]);
+    out.pL[P_GAIN] = 0.5 * (mw - mr);
+    out.pL[P_OFFSET] = 0.5 * (mw + mr);
 }
 
 //! the pixels one stage of the fit uses (pointers into the WindowData) and the fit's scratch buffers
@@ -388,12 +434,12 @@ struct Stage
 
 /** Levenberg–Marquardt on the pixels idx, from p (updated in place) for at most maxIters steps,
 stopping when the corner moves by less than eps. ne receives the normal equations at the final p. */
-Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, const PixelQuadrature& quad,
+Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shape, const PixelQuadrature& quad,
               Point2d offset, int maxIters, double eps, double* p, Normal& ne, bool curved = false)
 {
     Stage st;
     CornerFrame f;
-    if (!f.set(s.params.model, p, s.params.tanhRho)) { st.status = CORNER_DEGENERATE; return st; }
+    if (!f.set(s.params.model, p, s.params.tanhRho, shape)) { st.status = CORNER_DEGENERATE; return st; }
     accumulate(f, quad, sd, ne, curved);
     st.iterations = 1;
     const double maxSigma = std::max(w.halfW, w.halfH);
@@ -408,7 +454,7 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, const Pi
         const double step2 = delta[P_X] * delta[P_X] + delta[P_Y] * delta[P_Y];
         const double dx = pn[P_X] - offset.x, dy = pn[P_Y] - offset.y;
         const bool inBound = dx * dx + dy * dy <= s.maxShift * s.maxShift;
-        if (step2 <= eps * eps && inBound && f.set(s.params.model, pn, s.params.tanhRho))
+        if (step2 <= eps * eps && inBound && f.set(s.params.model, pn, s.params.tanhRho, shape))
         {
             // converged: a step below eps is taken without evaluating the model again (as
             // cv::cornerSubPix does); ne stays that of the previous point
@@ -418,7 +464,7 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, const Pi
         }
         bool accepted = false;
         if (delta.allFinite() && inBound && pn[P_SIGMA] > 0.1 && pn[P_SIGMA] < maxSigma &&
-            f.set(s.params.model, pn, s.params.tanhRho))
+            f.set(s.params.model, pn, s.params.tanhRho, shape))
         {
             accumulate(f, quad, sd, trial, curved);
             st.iterations++;
@@ -475,24 +521,14 @@ static const double kCoarseEps = 0.005;
 //! a larger one runs the Levenberg–Marquardt iterations on the fine pixels
 static const double kFinalStep = 0.25;
 
-void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, CornerFit& out, StageData& scratch)
+//! the fit's schedule for one corner type from the initial parameters p0 (coarse stage, final step, curved edges, covariance)
+static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int shape, const double* p0, CornerFit& out,
+                     StageData& scratch)
 {
     out = CornerFit();
+    out.type = shape;
     double p[NPARAMS];
-    if (!initialiseCorner(w, offset, s.params.initialSigma, p))
-    {
-        out.status = CORNER_DEGENERATE;
-        return;
-    }
-    {
-        // noisy orientations can start the edges closer than the model allows (|cos| > 0.925):
-        // open them symmetrically to |cos| = 0.9 and let the fit find the angle
-        const double mid = 0.5 * (p[P_ALPHA] + p[P_BETA]);
-        double d = p[P_BETA] - p[P_ALPHA];
-        if (std::cos(d) > 0.9) d = std::acos(0.9);
-        else if (std::cos(d) < -0.9) d = kPi - std::acos(0.9);
-        p[P_ALPHA] = mid - 0.5 * d; p[P_BETA] = mid + 0.5 * d;
-    }
+    std::copy(p0, p0 + NPARAMS, p);
     PixelQuadrature quad;
     quad.set(s.params.pixelQuadrature);
     Normal ne;
@@ -505,7 +541,7 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
     if ((int)w.cu.size() >= 50 && s.maxIters > 1)
     {
         sd.select(w, true);
-        coarse = lmStage(w, sd, s, quad, offset, s.maxIters - 1, std::max(s.eps, kCoarseEps), p, ne);
+        coarse = lmStage(w, sd, s, shape, quad, offset, s.maxIters - 1, std::max(s.eps, kCoarseEps), p, ne);
         if (coarse.status == CORNER_DIVERGED || coarse.status == CORNER_DEGENERATE)
         {
             out.status = coarse.status; out.iterations = coarse.iterations;
@@ -514,7 +550,7 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
     }
     const int fineIters = std::max(1, s.maxIters - std::max(0, coarse.iterations - 1));
     CornerFrame f0;
-    const bool coarseDone = coarse.status == CORNER_CONVERGED && f0.set(s.params.model, p, s.params.tanhRho);
+    const bool coarseDone = coarse.status == CORNER_CONVERGED && f0.set(s.params.model, p, s.params.tanhRho, shape);
     sd.select(w, false);
     Stage fine;
     bool stepped = false;
@@ -531,7 +567,7 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
         CornerFrame fn;
         if (delta.allFinite() && std::hypot(delta[P_X], delta[P_Y]) <= kFinalStep &&
             dx * dx + dy * dy <= s.maxShift * s.maxShift && pn[P_SIGMA] > 0.1 &&
-            fn.set(s.params.model, pn, s.params.tanhRho))
+            fn.set(s.params.model, pn, s.params.tanhRho, shape))
         {
             const double predicted = ne.cost + 2 * ne.g.dot(delta) + delta.dot(ne.A * delta);
             ne.cost = std::max(predicted, 0.0);
@@ -542,7 +578,7 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
         }
     }
     if (!stepped)
-        fine = lmStage(w, sd, s, quad, offset, fineIters, s.eps, p, ne);
+        fine = lmStage(w, sd, s, shape, quad, offset, fineIters, s.eps, p, ne);
     status = fine.status;
     out.iterations = coarse.iterations + fine.iterations;
     const int nFit = sd.n;  // pixels in the cost
@@ -554,7 +590,7 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
         double pc[NPARAMS];
         std::copy(p, p + NPARAMS, pc);
         Normal nc;
-        const Stage cs = lmStage(w, sd, s, quad, offset, fineIters, s.eps, pc, nc, true);
+        const Stage cs = lmStage(w, sd, s, shape, quad, offset, fineIters, s.eps, pc, nc, true);
         out.iterations += cs.iterations;
         const double var = ne.cost / std::max(1, nFit - NPARAMS);
         if ((cs.status == CORNER_CONVERGED || cs.status == CORNER_MAX_ITER) && ne.cost - nc.cost > 13.8 * var)
@@ -564,7 +600,7 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
         }
     }
     CornerFrame f;
-    if (status == CORNER_DEGENERATE || !f.set(s.params.model, p, s.params.tanhRho))
+    if (status == CORNER_DEGENERATE || !f.set(s.params.model, p, s.params.tanhRho, shape))
     {
         out.status = CORNER_DEGENERATE;
         return;
@@ -585,7 +621,11 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
     }
     if (std::abs(p[P_GAIN]) < s.minContrast || std::abs(p[P_GAIN]) < s.params.minSNR * std::sqrt(sigma2))
     {
+        // the model check tells a low contrast (the residual is the window's noise) from a misfit
         out.status = CORNER_LOW_CONTRAST;
+        out.rmse = std::sqrt(ne.cost / std::max(1, N));
+        out.gain = p[P_GAIN];
+        out.pixels = N;
         return;
     }
     // position block of sigma^2 (J^T J)^-1: two solves with the Cholesky factor
@@ -603,10 +643,17 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
         out.status = CORNER_DEGENERATE;
         return;
     }
-    // canonical form: lambda > 0, 0 <= alpha < pi, alpha < beta < alpha + pi
+    // canonical form: lambda > 0, 0 <= alpha < pi, alpha < beta < alpha + pi (X); angles in
+    // [0, 2 pi) and lambda of either sign (L: a half-turn of an edge moves the wedge)
     double alpha = p[P_ALPHA], beta = p[P_BETA], lambda = p[P_GAIN], ca = p[P_CURV_A], cb = p[P_CURV_B];
-    canonicalAngles(alpha, beta, lambda, ca, cb);
-    if (lambda < 0)
+    if (shape == CORNER_TYPE_L)
+    {
+        alpha -= 2 * kPi * std::floor(alpha / (2 * kPi));
+        beta -= 2 * kPi * std::floor(beta / (2 * kPi));
+    }
+    else
+        canonicalAngles(alpha, beta, lambda, ca, cb);
+    if (lambda < 0 && shape != CORNER_TYPE_L)
     {
         // the other quadrant is the bright one: the same corner with the roles of the edges swapped
         std::swap(alpha, beta); std::swap(ca, cb);
@@ -620,6 +667,170 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
     out.gain = lambda; out.offset = p[P_OFFSET];
     out.curvA = ca; out.curvB = cb;
     out.covXX = cov(0, 0); out.covXY = cov(0, 1); out.covYY = cov(1, 1);
+    out.pixels = N;
+    out.shift = std::hypot(p[P_X] - offset.x, p[P_Y] - offset.y);
+}
+
+double windowNoise(const WindowData& w)
+{
+    // Immerkaer's operator, the product of the second differences along x and y: flat and
+    // linear gray levels give 0, blurred edges little (a fourth derivative), white noise of
+    // variance s^2 a response of variance 36 s^2. The median of |response| is robust to the
+    // pixels near the apex: s = median / (0.6745 * 6). On every other pixel of large windows.
+    static thread_local std::vector<float> resp;
+    const int step = (2 * w.halfW + 1) * (2 * w.halfH + 1) >= kNoiseSparsePixels ? 2 : 1;
+    resp.clear();
+    for (int j = -w.halfH; j <= w.halfH; j += step)
+    {
+        const float* r0 = w.row(j - 1); const float* r1 = w.row(j); const float* r2 = w.row(j + 1);
+        for (int i = -w.halfW; i <= w.halfW; i += step)
+        {
+            const float a = r0[i - 1] - 2 * r0[i] + r0[i + 1], b = r1[i - 1] - 2 * r1[i] + r1[i + 1],
+                        c = r2[i - 1] - 2 * r2[i] + r2[i + 1];
+            const float x = a - 2 * b + c;
+            if (std::isfinite(x)) resp.push_back(std::abs(x));
+        }
+    }
+    if (resp.empty()) return 0;
+    std::nth_element(resp.begin(), resp.begin() + resp.size() / 2, resp.end());
+    return resp[resp.size() / 2] / (0.6745 * 6);
+}
+
+//! the fit's RMSE is what the window's noise explains (or below kResidualFloor of the gain)
+static bool residualExplained(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise)
+{
+    // (of the gain, or of the window's own contrast when the gain is larger: a misfit can push
+    // the gain far beyond the gray levels there are)
+    if (fit.rmse <= kResidualFloor * std::min(std::abs(fit.gain), w.halfRange))
+        return true;
+    if (!(noise > 0)) noise = windowNoise(w);
+    const double tau = kResidualNoiseRatio + kResidualNoiseSpread / std::sqrt((double)std::max(fit.pixels, 1));
+    const double level = std::max(std::max(noise, s.quantNoise), kNoiseFloorShare * 2 * std::abs(fit.gain));
+    return fit.rmse <= tau * level;
+}
+
+int modelCheck(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise)
+{
+    if (fit.status == CORNER_LOW_CONTRAST)  // low contrast, or a gain that a misfit drove down
+        return residualExplained(fit, w, s, noise) ? (int)CORNER_LOW_CONTRAST : (int)CORNER_MODEL_MISMATCH;
+    if (fit.status >= CORNER_FAILED)
+        return fit.status;
+    // a sampled image is never sharper than its pixel box (sigma 0.29 px): a blur below
+    // kMinSampledSigma means the fit collapsed onto a few pixels
+    if (s.params.pixelQuadrature <= 1 && fit.sigma < kMinSampledSigma)
+        return CORNER_MODEL_MISMATCH;
+    // a fit held back by the maxShift boundary found no corner inside the window
+    if (fit.shift >= kBoundaryShare * s.maxShift)
+        return CORNER_MODEL_MISMATCH;
+    // residual: explained if below kResidualFloor of the gain whatever the noise (the model's
+    // own approximations, compression), else if within tau(N) of the window's noise level
+    return residualExplained(fit, w, s, noise) ? fit.status : (int)CORNER_MODEL_MISMATCH;
+}
+
+void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, CornerFit& out, StageData& scratch)
+{
+    out = CornerFit();
+    InitialValues init;
+    if (!initialiseCorner(w, offset, s.params.initialSigma, init))
+    {
+        out.status = CORNER_DEGENERATE;
+        return;
+    }
+    // the corner types to try, the one the gray levels suggest first
+    int types[2] = {CORNER_TYPE_X, CORNER_TYPE_L}, ntypes = 2;
+    if (s.params.cornerType != CORNER_TYPE_AUTO) { types[0] = s.params.cornerType; ntypes = 1; }
+    else if (init.preferL) std::swap(types[0], types[1]);
+    double noise = 0;
+    int iterations = 0;
+    for (int t = 0; t < ntypes; t++)
+    {
+        CornerFit fit;
+        fitModel(w, offset, s, types[t], types[t] == CORNER_TYPE_L ? init.pL : init.p, fit, scratch);
+        iterations += fit.iterations;
+        fit.status = modelCheck(fit, w, s, noise);
+        // the first explained fit; when none is, the first type's failure
+        if (t == 0 || fit.status < CORNER_FAILED)
+            out = fit;
+        if (out.status < CORNER_FAILED || out.status == CORNER_LOW_CONTRAST)
+            break;
+    }
+    out.iterations = iterations;
+    out.noise = noise;
+}
+
+bool hasGradientCorner(const WindowData& w)
+{
+    // structure tensor of the central differences over the window: a corner for the gradient
+    // method when its smaller eigenvalue is not negligible (a single edge, or a flat patch, has none)
+    double gxx = 0, gxy = 0, gyy = 0;
+    for (int j = -w.halfH; j <= w.halfH; j++)
+    {
+        const float* r = w.row(j); const float* ru = w.row(j - 1); const float* rd = w.row(j + 1);
+        for (int i = -w.halfW; i <= w.halfW; i++)
+        {
+            const double gx = 0.5 * (r[i + 1] - r[i - 1]), gy = 0.5 * (rd[i] - ru[i]);
+            if (!std::isfinite(gx) || !std::isfinite(gy)) continue;
+            gxx += gx * gx; gxy += gx * gy; gyy += gy * gy;
+        }
+    }
+    const double disc = std::sqrt(0.25 * (gxx - gyy) * (gxx - gyy) + gxy * gxy);
+    const double lmin = 0.5 * (gxx + gyy) - disc, lmax = 0.5 * (gxx + gyy) + disc;
+    return lmax > 0 && lmin > kMinTensorRatio * lmax;
+}
+
+CornerFit refineCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
+                       StageData& scratch, Point2d& c1)
+{
+    CornerFit fit;
+    c1 = c0;
+    if (!(std::isfinite(c0.x) && std::isfinite(c0.y)) || c0.x < 0 || c0.y < 0 || c0.x > img.cols - 1 ||
+        c0.y > img.rows - 1 || !w.load(img, c0, win, zeroZone))
+        return fit;  // CORNER_OUTSIDE
+    fitCorner(w, Point2d(c0.x - w.center.x, c0.y - w.center.y), s, fit, scratch);
+    if (fit.status < CORNER_FAILED)
+    {
+        c1 = Point2d(w.center.x + fit.x, w.center.y + fit.y);
+        return fit;
+    }
+    if (fit.status == CORNER_LOW_CONTRAST)
+        return fit;
+    int iterations = fit.iterations;
+    // a window that reaches past the corner's own edges (a neighbouring corner, curved edges,
+    // uneven light) may be explained in its central part: the fit again on half the window
+    const Size half(std::max(2, win.width / 2), std::max(2, win.height / 2));
+    const Size zzHalf(std::min(zeroZone.width, half.width - 1), std::min(zeroZone.height, half.height - 1));
+    if (fit.status == CORNER_MODEL_MISMATCH && half != win && w.load(img, c0, half, zzHalf))
+    {
+        CornerFit inner;
+        fitCorner(w, Point2d(c0.x - w.center.x, c0.y - w.center.y), s, inner, scratch);
+        iterations += inner.iterations;
+        if (inner.status < CORNER_FAILED)
+        {
+            fit = inner;
+            fit.iterations = iterations;
+            c1 = Point2d(w.center.x + fit.x, w.center.y + fit.y);
+            return fit;
+        }
+        w.load(img, c0, win, zeroZone);  // back to the caller's window
+    }
+    // no model explains the window: the gradient method of cv::cornerSubPix, where the
+    // gradients show a corner (not one edge, not noise). It keeps its own limit (a point that
+    // moves by more than winSize is reset to the input, which counts as no result) unless
+    // CornerModelParams::maxShift is given.
+    Point2d g;
+    if (s.params.gradientFallback && hasGradientCorner(w) &&
+        gradientCorner(img, c0, win, zeroZone, s.criteria, g) && g != c0 &&
+        (s.params.maxShift <= 0 || std::hypot(g.x - c0.x, g.y - c0.y) <= s.params.maxShift))
+    {
+        const double noise = fit.noise;
+        fit = CornerFit();
+        fit.status = CORNER_GRADIENT;
+        fit.type = CORNER_TYPE_GRADIENT;
+        fit.noise = noise;
+        c1 = g;
+    }
+    fit.iterations = iterations;
+    return fit;
 }
 
 }} // namespace cv::subpix
@@ -647,21 +858,18 @@ public:
             double* row = res_ + (size_t)n * CORNER_RESULT_COLS;
             std::fill(row, row + CORNER_RESULT_COLS, 0.0);
             row[CORNER_COL_RMSE] = -1;
-            subpix::CornerFit fit;
-            if (!(std::isfinite(c0.x) && std::isfinite(c0.y)) || c0.x < 0 || c0.y < 0 ||
-                c0.x > img_.cols - 1 || c0.y > img_.rows - 1 || !w.load(img_, c0, win_, zz_))
-                fit.status = CORNER_OUTSIDE;
-            else
-            {
-                const Point2d offset(c0.x - w.center.x, c0.y - w.center.y);
-                subpix::fitCorner(w, offset, s_, fit, scratch);
-            }
+            Point2d c1;
+            const subpix::CornerFit fit = subpix::refineCorner(img_, c0, win_, zz_, s_, w, scratch, c1);
             row[CORNER_COL_STATUS] = fit.status;
             row[CORNER_COL_ITERATIONS] = fit.iterations;
+            row[CORNER_COL_TYPE] = fit.status >= CORNER_FAILED ? -1 : fit.type;
+            row[CORNER_COL_NOISE] = fit.noise;
             if (fit.status >= CORNER_FAILED)
                 continue;  // input position kept
-            const Point2d c1(w.center.x + fit.x, w.center.y + fit.y);
             pts_[n] = c1;
+            row[CORNER_COL_SHIFT] = std::sqrt((c1.x - c0.x) * (c1.x - c0.x) + (c1.y - c0.y) * (c1.y - c0.y));
+            if (fit.status == CORNER_GRADIENT)
+                continue;  // no model columns
             row[CORNER_COL_RMSE] = fit.rmse;
             row[CORNER_COL_SIGMA] = fit.sigma;
             row[CORNER_COL_ALPHA] = fit.alpha;
@@ -673,7 +881,6 @@ public:
             row[CORNER_COL_COV_XX] = fit.covXX;
             row[CORNER_COL_COV_XY] = fit.covXY;
             row[CORNER_COL_COV_YY] = fit.covYY;
-            row[CORNER_COL_SHIFT] = std::sqrt((c1.x - c0.x) * (c1.x - c0.x) + (c1.y - c0.y) * (c1.y - c0.y));
         }
     }
 
@@ -708,6 +915,8 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
     CV_CheckLT(zeroZone.height, winSize.height, "cornerSubPixModel: zeroZone must be smaller than winSize");
     CV_Check(params.model, params.model == CORNER_MODEL_EXACT || params.model == CORNER_MODEL_TANH,
              "cornerSubPixModel: unknown CornerModelParams::model");
+    CV_Check(params.cornerType, params.cornerType >= CORNER_TYPE_AUTO && params.cornerType <= CORNER_TYPE_L,
+             "cornerSubPixModel: CornerModelParams::cornerType must be CORNER_TYPE_AUTO, CORNER_TYPE_X or CORNER_TYPE_L");
     CV_Check(params.model, !params.curvedEdges || params.model == CORNER_MODEL_EXACT,
              "cornerSubPixModel: CornerModelParams::curvedEdges needs CORNER_MODEL_EXACT");
     CV_Check(params.pixelQuadrature, params.pixelQuadrature >= 1 && params.pixelQuadrature <= 4,
@@ -728,10 +937,12 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
 
     subpix::FitSettings s;
     s.params = params;
+    s.criteria = criteria;
     s.maxIters = (criteria.type & TermCriteria::COUNT) ? std::min(std::max(criteria.maxCount, 1), 100) : 100;
     s.eps = (criteria.type & TermCriteria::EPS) ? std::max(criteria.epsilon, 0.0) : 0.0;
     if (!std::isfinite(s.eps)) s.eps = 0;
     s.maxShift = params.maxShift > 0 ? params.maxShift : std::max(2.0, 0.5 * std::min(winSize.width, winSize.height));
+    s.quantNoise = depth == CV_8U || depth == CV_16U ? std::sqrt(1.0 / 12) : 0.0;
     s.minContrast = params.minContrast > 0 ? params.minContrast
                   : depth == CV_8U ? 0.01 * 255 : depth == CV_16U ? 0.01 * 65535 : 0.0;
     s.params.lmMaxRejects = std::max(0, std::min(params.lmMaxRejects, 100));

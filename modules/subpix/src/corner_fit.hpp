@@ -20,6 +20,7 @@ struct WindowData
     std::vector<float> u, v, val;     // the pixels the fit uses
     std::vector<float> cu, cv, cval;  // those with even u and v (the coarse stage)
     bool clipped = false;             // some pixels were outside the image or not finite
+    double halfRange = 0;             // half the range of the gray values (max - min) / 2
 
     //! false when too few pixels are usable (less than half of the window or 25 pixels)
     bool load(const Mat& img, Point2d corner, Size win, Size zeroZone);
@@ -39,16 +40,22 @@ struct PixelQuadrature
 struct FitSettings
 {
     CornerModelParams params;
+    TermCriteria criteria;  // as the caller gave it (the gradient fallback)
     int maxIters = 100;
     double eps = 0;
     double maxShift = 7.5;
     double minContrast = 0;
+    double quantNoise = 0;  // rounding noise of integer depths, 1/sqrt(12) gray levels
 };
 
 struct CornerFit
 {
     int status = CORNER_OUTSIDE;
+    int type = -1;          // CornerType fitted, -1 for none
     int iterations = 0;
+    int pixels = 0;         // pixels in the cost
+    double shift = 0;       // distance from the starting corner (px)
+    double noise = 0;       // the window's noise level, 0 when the check did not need it
     double x = 0, y = 0;  // refined corner, window coordinates
     double rmse = -1, sigma = 0, alpha = 0, beta = 0, gain = 0, offset = 0;
     double covXX = 0, covXY = 0, covYY = 0;
@@ -56,15 +63,64 @@ struct CornerFit
 };
 
 
+//! initial values of the fit
+struct InitialValues
+{
+    double p[NPARAMS] = {0};   // X-corner
+    double pL[NPARAMS] = {0};  // L-corner: the same edges turned so that the wedge is the odd quadrant
+    bool preferL = false;      // the gray levels far from the edges look like a wedge, not a saddle
+};
+
 //! initial parameters (paper Sec. 3.2): corner from the gradients near offset (cornerSubPix's
 //! normal equations, one step), edge angles from the gradient orientations, sigma given,
-//! gain/offset from the gray levels; false for no two edge directions
-bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, double* p);
+//! gain/offset from the gray levels (per corner type); false for no two edge directions
+bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, InitialValues& out);
+//! the L-corner's initial values and the preferred type from the four quadrants' statistics
+//! (counts, sums, sums of squares of the gray levels far from both edges; index 2 (chi_a > 0) + (chi_b > 0))
+void wedgeFromQuadrants(const double* qn, const double* qs, const double* qq, InitialValues& out);
 
 struct StageData;  // scratch buffers of the fit (corner_fit.cpp)
 
-//! Levenberg–Marquardt fit of one window, corner starting at offset (window coordinates)
+//! Levenberg–Marquardt fit of one window, corner starting at offset (window coordinates): the
+//! corner types to try (CornerModelParams::cornerType), each checked by modelCheck()
 void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, CornerFit& out, StageData& scratch);
+
+// ---- the model check: does the fit explain its window?
+//! windows of at least this many pixels estimate their noise on every other pixel
+constexpr int kNoiseSparsePixels = 225;
+//! smallest blur of a fit on pixel centres (the pixel box alone has sigma = 1/sqrt(12) = 0.29 px)
+constexpr double kMinSampledSigma = 0.2;
+//! a fit that ends beyond this share of maxShift from its start is held by the boundary
+constexpr double kBoundaryShare = 0.95;
+//! an RMSE below this share of the gain |lambda| (or of half the window's gray-level range, when
+//! smaller) is explained whatever the noise level
+constexpr double kResidualFloor = 0.05;
+//! otherwise the RMSE may exceed the window's noise level by the factor
+//! kResidualNoiseRatio + kResidualNoiseSpread / sqrt(N) (N pixels): the chi-square spread of the
+//! RMSE and the spread of the median-based noise estimate, with a wide margin
+constexpr double kResidualNoiseRatio = 1.4;
+constexpr double kResidualNoiseSpread = 3.0;
+//! the gradient fallback needs the structure tensor's smaller eigenvalue above this share of the
+//! larger one: a straight edge (even sampled on the pixel grid) or a flat patch has no gradient corner
+constexpr double kMinTensorRatio = 0.01;
+//! the noise level assumed at least this share of the window's gray-level range (noise-free images)
+constexpr double kNoiseFloorShare = 1e-3;
+
+//! the window's gradients point in more than one direction (see kMinTensorRatio)
+bool hasGradientCorner(const WindowData& w);
+//! cv::cornerSubPix of one corner (on the image when it is 8UC1 or 32FC1, else on a 32F gray
+//! patch around it); false when it cannot run or gives a non-finite point
+bool gradientCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const TermCriteria& crit, Point2d& out);
+//! one corner of cornerSubPixModelEx (image coordinates): the fit in the caller's window, then
+//! in half of it when no model explains the whole, then the gradient fallback; c1 the result
+CornerFit refineCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
+                       StageData& scratch, Point2d& c1);
+
+//! the window's noise level (gray levels) from the high-pass residual of its pixels
+double windowNoise(const WindowData& w);
+//! fit.status, or CORNER_MODEL_MISMATCH when the fit does not explain the window; noise is
+//! estimated (windowNoise) when 0 and needed
+int modelCheck(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise);
 
 inline void PixelQuadrature::set(int n)
 {

@@ -32,6 +32,8 @@ struct CornerFrame
     static constexpr double kTail = 4.0;
 
     int model = CORNER_MODEL_EXACT;
+    int shape = CORNER_TYPE_X;               // CORNER_TYPE_X (saddle) or CORNER_TYPE_L (wedge)
+    double bvnWeight = 4;                    // weight of Phi_2 in C_f: 4 (X) or 2 (L)
     double p[NPARAMS] = {0};
     double sa = 0, ca = 1, sb = 1, cb = 0;   // sin/cos of alpha and beta
     double invSigma = 1;
@@ -43,10 +45,13 @@ struct CornerFrame
     double g = 0, dg = 0;                    // 1 - 4 theta1/pi, and d/dtheta1
     double d1 = 1, d2 = 0, dd1 = 0, dd2 = 0; // delta1, delta2 of Eq. 9 and d/dtheta1
 
-    //! false when the shear is too small for the model (|rho| above BivariateNormal::kMaxRho)
-    bool set(int modelType, const double* params, double tanhRho)
+    //! false when the shear is too small for the model (|rho| above BivariateNormal::kMaxRho);
+    //! the L model (a wedge) is always the exact one
+    bool set(int modelType, const double* params, double tanhRho, int cornerShape = CORNER_TYPE_X)
     {
-        model = modelType;
+        shape = cornerShape;
+        model = shape == CORNER_TYPE_L ? (int)CORNER_MODEL_EXACT : modelType;
+        bvnWeight = shape == CORNER_TYPE_L ? 2 : 4;
         for (int i = 0; i < NPARAMS; i++) p[i] = params[i];
         const double alpha = p[P_ALPHA], beta = p[P_BETA];
         sa = std::sin(alpha); ca = std::cos(alpha);
@@ -89,10 +94,18 @@ struct CornerFrame
     same formulas (the *Term templates below) on float chunks of pixels: model_kernel.hpp. */
     inline double eval(double u, double v, double* dC, int* tier = 0) const;
 
-    //! 0: far from both edges, 1: near one edge only, 2: near the apex (both edges)
-    static inline int tierOf(double h, double k)
+    //! 0: far from both edges, 1: near one edge only, 2: near the apex (both edges). For the
+    //! wedge, a point far outside either edge is far (C = -1 there whatever the other edge).
+    inline int tierOf(double h, double k) const
     {
+        if (shape == CORNER_TYPE_L && (h <= -kTail || k <= -kTail)) return 0;
         return (std::abs(h) < kTail) + (std::abs(k) < kTail);
+    }
+    //! C_f far from both edges (tier 0)
+    inline double farValue(double h, double k) const
+    {
+        if (shape == CORNER_TYPE_L) return h > 0 && k > 0 ? 1.0 : -1.0;
+        return (h > 0) == (k > 0) ? 1.0 : -1.0;
     }
 };
 
@@ -116,20 +129,24 @@ template<typename T> SUBPIX_INLINE void edgeTerm(const T& x, T& C, T& dCdx)
     dCdx = S(2) * pdf;
 }
 
-//! near the apex: C_f = 1 - 2 Phi(-h) - 2 Phi(-k) + 4 Phi_2(-h, -k; rho) and dC/dh, dC/dk, dC/drho
+/** near the apex: C_f = 1 - 2 Phi(-h) - 2 Phi(-k) + W Phi_2(-h, -k; rho) and dC/dh, dC/dk, dC/drho,
+with W = 4 for the X-corner (the saddle sgn chi_a sgn chi_b) and W = 2 for the L-corner: the wedge
+{chi_a > 0, chi_b > 0} blurred is Phi_2(h, k; rho) = 1 - Phi(-h) - Phi(-k) + Phi_2(-h, -k; rho),
+so C_f = 2 Phi_2(h, k; rho) - 1 is the same expression with half the weight on Phi_2. */
 template<typename T> SUBPIX_INLINE void apexTerm(const CornerFrame& f, const T& h, const T& k, T& C, T& Ch, T& Ck, T& Cr)
 {
     typedef typename MathScalar<T>::type S;
     T fh, fk, fzh, fzk;
+    const S W = (S)f.bvnWeight, W2 = (S)(0.5 * f.bvnWeight);
     const T Ph = S(1) - mathCdfPdf(h, fh), Pk = S(1) - mathCdfPdf(k, fk);  // Phi(-h), Phi(-k)
     const T L = f.bvn.upperT(h, k, T(Ph * Pk));
-    C = S(1) - S(2) * (Ph + Pk) + S(4) * L;
+    C = S(1) - S(2) * (Ph + Pk) + W * L;
     // dL/dh = -phi(h) Phi((rho h - k)/s), dL/drho = phi_2(h, k; rho) = phi(h) phi((k - rho h)/s)/s
     const S rho = (S)f.rho, is = (S)f.invSrho;
     const T zh = (rho * h - k) * is, zk = (rho * k - h) * is;
-    Ch = S(2) * fh * (S(1) - S(2) * mathCdfPdf(zh, fzh));
-    Ck = S(2) * fk * (S(1) - S(2) * mathCdfPdf(zk, fzk));
-    Cr = (S(4) * is) * fh * fzh;
+    Ch = S(2) * fh * (S(1) - W2 * mathCdfPdf(zh, fzh));
+    Ck = S(2) * fk * (S(1) - W2 * mathCdfPdf(zk, fzk));
+    Cr = (W * is) * fh * fzh;
 }
 
 //! chain rule from (h, k, rho) to (x0, y0, alpha, beta, sigma, c_alpha, c_beta):
@@ -209,7 +226,7 @@ inline double CornerFrame::eval(double u, double v, double* dC, int* tier) const
     const int t = tierOf(h, k);
     if (tier) *tier = t;
     if (t == 0)
-        C = (h > 0) == (k > 0) ? 1.0 : -1.0;
+        C = farValue(h, k);
     else if (t == 1)
     {
         const bool onH = std::abs(h) < kTail;

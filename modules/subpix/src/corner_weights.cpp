@@ -47,7 +47,9 @@ void cornerWeights(InputArray _results, OutputArray _weights, int method, double
     for (int i = 0; i < n; i++)
     {
         const double e = full ? res.at<double>(i, CORNER_COL_RMSE) : res.at<double>(i, 0);
-        const bool refined = !full || res.at<double>(i, CORNER_COL_STATUS) < CORNER_FAILED;
+        // refined by a model fit (the gradient fallback has no fit RMSE)
+        const double st = full ? res.at<double>(i, CORNER_COL_STATUS) : 0.0;
+        const bool refined = !full || (st < CORNER_FAILED && st != CORNER_GRADIENT);
         CV_Check(e, !refined || (std::isfinite(e) && e >= 0), "cornerWeights: RMSE values must be finite and non-negative");
         if (refined) { ok[i] = 1; rmse.push_back(e); }
     }

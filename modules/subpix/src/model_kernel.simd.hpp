@@ -46,7 +46,7 @@ SUBPIX_CHUNK_INLINE void evalChunk(const CornerFrame& f, int pass, const FloatCh
 
 SUBPIX_CHUNK_INLINE int imin(int a, int b) { return a < b ? a : b; }
 
-/** Splits the points by tier (exact model): far ones get C = +-1 through onFar(i, s), the others
+/** Splits the points by tier (exact model, X or L): far ones get C = +-1 through onFar(i, s), the others
 are listed in s.idx1 (n1 points near one edge) and s.idx2 (n2 near the apex). */
 template<typename OnFar>
 SUBPIX_CHUNK_INLINE void classify(const CornerFrame& f, const float* u, const float* v, int n, unsigned char* tier,
@@ -55,6 +55,7 @@ SUBPIX_CHUNK_INLINE void classify(const CornerFrame& f, const float* u, const fl
     const float x0 = (float)f.p[P_X], y0 = (float)f.p[P_Y];
     const float sa = (float)f.sa, ca = (float)f.ca, sb = (float)f.sb, cb = (float)f.cb, is = (float)f.invSigma;
     const float qa = (float)f.p[P_CURV_A], qb = (float)f.p[P_CURV_B], T = (float)CornerFrame::kTail;
+    const bool wedge = f.shape == CORNER_TYPE_L;
     n1 = n2 = 0;
     for (int i0 = 0; i0 < n; i0 += kChunk)
     {
@@ -70,9 +71,11 @@ SUBPIX_CHUNK_INLINE void classify(const CornerFrame& f, const float* u, const fl
         for (int j = 0; j < cnt; j++)
         {
             const int i = i0 + j;
-            const int t = (std::abs(h[j]) < T) + (std::abs(k[j]) < T);
+            // a wedge (L) is -1 far outside either edge, whatever the other
+            const bool outside = wedge && (h[j] <= -T || k[j] <= -T);
+            const int t = outside ? 0 : (std::abs(h[j]) < T) + (std::abs(k[j]) < T);
             if (tier) tier[i] = (unsigned char)t;
-            if (t == 0) onFar(i, (h[j] > 0) == (k[j] > 0) ? 1.f : -1.f);
+            if (t == 0) onFar(i, wedge ? (h[j] > 0 && k[j] > 0 ? 1.f : -1.f) : (h[j] > 0) == (k[j] > 0) ? 1.f : -1.f);
             else if (t == 1) sc.idx1[n1++] = i;
             else sc.idx2[n2++] = i;
         }

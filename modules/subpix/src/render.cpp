@@ -116,8 +116,8 @@ void renderChessboard(OutputArray _image, Rect roi, InputArray _K, InputArray _d
 {
     CV_INSTRUMENT_REGION();
     CV_CheckGT(roi.width, 0, "renderChessboard: empty roi"); CV_CheckGT(roi.height, 0, "renderChessboard: empty roi");
-    CV_CheckGE(boardSquares.width, 2, "renderChessboard: the board needs at least 2x2 squares");
-    CV_CheckGE(boardSquares.height, 2, "renderChessboard: the board needs at least 2x2 squares");
+    CV_CheckGE(boardSquares.width, 1, "renderChessboard: the board needs at least one square");
+    CV_CheckGE(boardSquares.height, 1, "renderChessboard: the board needs at least one square");
     CV_Check(squareSize, squareSize > 0 && std::isfinite(squareSize), "renderChessboard: squareSize must be positive");
     CV_Check(psfSigma, psfSigma >= 0 && psfSigma < 100, "renderChessboard: psfSigma must be in [0, 100)");
     CV_Check(supersample, supersample >= 1 && supersample <= 32, "renderChessboard: supersample must be 1..32");

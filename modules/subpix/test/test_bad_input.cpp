@@ -94,9 +94,11 @@ TEST(Subpix_BadInput, flat_and_low_contrast_patches)
 {
     Mat flat(64, 64, CV_8U, Scalar(128));
     EXPECT_EQ(CORNER_DEGENERATE, refineOne(flat, Point2f(32, 32)));  // no edge at all
+    // pure noise: no model explains it; the gradient method moves the point as cv::cornerSubPix would
     Mat noise(64, 64, CV_8U);
     RNG rng(1); rng.fill(noise, RNG::NORMAL, 128, 10);
-    EXPECT_GE(refineOne(noise, Point2f(32, 32)), CORNER_FAILED);
+    const int stNoise = refineOne(noise, Point2f(32, 32));
+    EXPECT_TRUE(stNoise == CORNER_GRADIENT || stNoise >= CORNER_FAILED) << stNoise;
     CornerScene sc; sc.gMin = 126; sc.gMax = 129; sc.noise = 1;  // contrast of 3 gray levels
     EXPECT_EQ(CORNER_LOW_CONTRAST, refineOne(sc.render(), Point2f(31, 33)));
     Mat fnan(64, 64, CV_32F, Scalar(std::numeric_limits<float>::quiet_NaN()));
@@ -236,10 +238,12 @@ TEST(Subpix_BadInput, table_of_behaviours)
             else
             {
                 const int st = (int)res.at<double>(0, CORNER_COL_STATUS);
-                if (k.expectStatus >= 0) EXPECT_EQ(k.expectStatus, st) << k.what;
-                const char* names[] = {"CORNER_DIVERGED", "CORNER_LOW_CONTRAST", "CORNER_DEGENERATE", "CORNER_OUTSIDE"};
-                behaviour = st >= CORNER_FAILED && st <= CORNER_OUTSIDE ? std::string(names[st - CORNER_FAILED]) + ", input kept"
-                                                                         : "status " + std::to_string(st) + ", refined";
+                if (k.expectStatus >= 0) { EXPECT_EQ(k.expectStatus, st) << k.what; }
+                const char* names[] = {"CORNER_DIVERGED", "CORNER_LOW_CONTRAST", "CORNER_DEGENERATE", "CORNER_OUTSIDE",
+                                       "CORNER_MODEL_MISMATCH"};
+                behaviour = st >= CORNER_FAILED && st <= CORNER_MODEL_MISMATCH ? std::string(names[st - CORNER_FAILED]) + ", input kept"
+                          : st == CORNER_GRADIENT ? std::string("CORNER_GRADIENT, refined by the gradient method of cv::cornerSubPix")
+                                                  : "status " + std::to_string(st) + ", refined";
             }
         }
         catch (const cv::Exception& e)

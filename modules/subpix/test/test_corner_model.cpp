@@ -169,7 +169,7 @@ TEST(Subpix_Model, zero_residual_at_ground_truth)
 }
 
 // curved edges (CornerModelParams::curvedEdges): a window drawn with curvatures is fitted exactly,
-// and the straight model on it is biased
+// and the straight model does not explain it
 TEST(Subpix_Model, curved_edges_recovered)
 {
     const double p[NPARAMS] = {0.37, -0.21, 0.5, 2.1, 1.4, 0.012, -0.008, 80, 120};
@@ -177,7 +177,8 @@ TEST(Subpix_Model, curved_edges_recovered)
     ASSERT_TRUE(f.set(CORNER_MODEL_EXACT, p, 1.203));
     const Mat img = drawModel(f);
     const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-9);
-    std::vector<Point2d> c(1, Point2d(20 + 0.37 + 0.6, 20 - 0.21 - 0.5)), cs = c;
+    const std::vector<Point2d> c0(1, Point2d(20 + 0.37 + 0.6, 20 - 0.21 - 0.5));
+    std::vector<Point2d> c = c0, cs = c0;
     Mat res, resStraight;
     CornerModelParams prm; prm.curvedEdges = true;
     cornerSubPixModelEx(img, c, Size(15, 15), Size(-1, -1), crit, res, prm);
@@ -187,9 +188,11 @@ TEST(Subpix_Model, curved_edges_recovered)
     EXPECT_LT(res.at<double>(0, CORNER_COL_RMSE), 1e-4);
     // the curvatures come back up to the sign convention of the canonical angles
     EXPECT_NEAR(0.012, std::abs(res.at<double>(0, CORNER_COL_CURV_A)) + std::abs(res.at<double>(0, CORNER_COL_CURV_B)) - 0.008, 1e-4);
-    cornerSubPixModelEx(img, cs, Size(15, 15), Size(-1, -1), crit, resStraight);
-    EXPECT_GT(resStraight.at<double>(0, CORNER_COL_RMSE), 100 * res.at<double>(0, CORNER_COL_RMSE));
-    EXPECT_EQ(0.0, resStraight.at<double>(0, CORNER_COL_CURV_A));
+    // straight edges do not explain this window (nor its central half): an honest mismatch
+    CornerModelParams straight; straight.gradientFallback = false;
+    cornerSubPixModelEx(img, cs, Size(15, 15), Size(-1, -1), crit, resStraight, straight);
+    EXPECT_EQ(CORNER_MODEL_MISMATCH, resStraight.at<double>(0, CORNER_COL_STATUS));
+    EXPECT_EQ(c0[0], cs[0]);
     prm.model = CORNER_MODEL_TANH;
     EXPECT_THROW(cornerSubPixModelEx(img, cs, Size(15, 15), Size(-1, -1), crit, res, prm), cv::Exception);
 }

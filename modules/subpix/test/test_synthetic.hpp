@@ -8,8 +8,10 @@
 
 namespace opencv_test { namespace subpix_test {
 
-//! One corner of a 4x4-square board: rotation and shear (angle between the edges, degrees)
-//! set through the pose and the camera skew; the board's inner corner (2, 2) lands on `corner`.
+//! One corner of a board: rotation and shear (angle between the edges, degrees) set through the
+//! pose and the camera skew; the board's corner `node` lands on `corner`. By default the inner
+//! (X) corner (2, 2) of a 4x4-square board; squares = 1x1 and node = (0, 0) gives the L-corner of
+//! one dark square on a bright ground.
 struct CornerScene
 {
     double rotation = 0.3, shearDeg = 90, squarePx = 40, psf = 1.0;
@@ -17,15 +19,27 @@ struct CornerScene
     int depth = CV_8U, supersample = 8;
     Size size = Size(64, 64);
     Point2d corner = Point2d(31.3, 32.6);
+    Size squares = Size(4, 4);
+    Point node = Point(2, 2);
+
+    static CornerScene lCorner()
+    {
+        CornerScene sc;
+        sc.squares = Size(1, 1); sc.node = Point(0, 0);
+        return sc;
+    }
 
     Mat camera() const
     {
         const double f = squarePx;
         const double skew = f / std::tan(shearDeg * CV_PI / 180.0);
-        // camera point of board corner (2, 2) with R = Rz(rotation), t = (0, 0, 1)
+        // camera point of board corner `node` with R = Rz(rotation), t = (0, 0, 1)
         const double c = std::cos(rotation), s = std::sin(rotation);
-        const double x = 2 * c - 2 * s, y = 2 * s + 2 * c;
-        return (Mat_<double>(3, 3) << f, skew, corner.x - (f * x + skew * y), 0, f, corner.y - f * y, 0, 0, 1);
+        const double x = node.x * c - node.y * s, y = node.x * s + node.y * c;
+        Mat K(3, 3, CV_64F, Scalar(0));
+        K.at<double>(0, 0) = f; K.at<double>(0, 1) = skew; K.at<double>(0, 2) = corner.x - (f * x + skew * y);
+        K.at<double>(1, 1) = f; K.at<double>(1, 2) = corner.y - f * y; K.at<double>(2, 2) = 1;
+        return K;
     }
     //! angle between the two edges in the image (degrees, 0..180): the camera skew and the
     //! rotation about the optical axis combine, so shearDeg is exact only for rotation = 0
@@ -38,22 +52,33 @@ struct CornerScene
         if (d > 180) d = 360 - d;
         return d;
     }
-    Mat rvec() const { return (Mat_<double>(3, 1) << 0, 0, rotation); }
-    Mat tvec() const { return (Mat_<double>(3, 1) << 0, 0, 1); }
+    Mat rvec() const { return Mat(Vec3d(0, 0, rotation)); }
+    Mat tvec() const { return Mat(Vec3d(0, 0, 1)); }
 
-    //! the true corner, from the renderer's own projection
+    //! the true corner: the renderer's own projection (inner corners), or the same pinhole
+    //! projection of the node (board outline)
     Point2d truth() const
     {
-        Mat pts;
-        projectChessboardCorners(pts, camera(), noArray(), rvec(), tvec(), Size(4, 4), 1.0);
-        return Point2d(pts.at<Vec2d>(4)[0], pts.at<Vec2d>(4)[1]);  // (2, 2) of the 3x3 inner corners
+        const bool inner = node.x > 0 && node.y > 0 && node.x < squares.width && node.y < squares.height;
+        if (inner)
+        {
+            Mat pts;
+            projectChessboardCorners(pts, camera(), noArray(), rvec(), tvec(), squares, 1.0);
+            return Point2d(pts.at<Vec2d>((node.y - 1) * (squares.width - 1) + node.x - 1));
+        }
+        // R = Rz(rotation), t = (0, 0, 1): the camera point is (R X, 1)
+        const Mat K = camera();
+        const double c = std::cos(rotation), s = std::sin(rotation);
+        const double x = node.x * c - node.y * s, y = node.x * s + node.y * c;
+        return Point2d(K.at<double>(0, 0) * x + K.at<double>(0, 1) * y + K.at<double>(0, 2),
+                       K.at<double>(1, 1) * y + K.at<double>(1, 2));
     }
 
     //! all 9 inner corners of the board, each moved by (dx, dy) from a seeded U(-jitter, jitter)
     std::vector<Point2f> allCorners(double jitter, uint64 seed = 3) const
     {
         Mat truthAll;
-        projectChessboardCorners(truthAll, camera(), noArray(), rvec(), tvec(), Size(4, 4), 1.0);
+        projectChessboardCorners(truthAll, camera(), noArray(), rvec(), tvec(), squares, 1.0);
         RNG rng(seed);
         std::vector<Point2f> c;
         for (int i = 0; i < (int)truthAll.total(); i++)
@@ -66,7 +91,7 @@ struct CornerScene
     Mat renderFloat() const
     {
         Mat img;
-        renderChessboard(img, Rect(Point(0, 0), size), camera(), noArray(), rvec(), tvec(), Size(4, 4), 1.0,
+        renderChessboard(img, Rect(Point(0, 0), size), camera(), noArray(), rvec(), tvec(), squares, 1.0,
                          gMin, gMax, psf, supersample);
         return img;
     }

@@ -51,7 +51,19 @@ The fit of one window (paper Sec. 3.2–3.3, with a schedule of its own):
 2. coarse stage: Levenberg–Marquardt on every other row and column of the window until the corner
    moves by less than max(criteria.epsilon, 0.005 px);
 3. final step: one Gauss–Newton step on all pixels of the window from the coarse solution
-   (Levenberg–Marquardt iterations instead when it would move the corner by more than 0.25 px).
+   (Levenberg–Marquardt iterations instead when it would move the corner by more than 0.25 px);
+4. model check (the fit must explain its window, else #CORNER_MODEL_MISMATCH): the blur is not
+   below the pixel's own (0.2 px), the corner is not held at the maxShift boundary, and the RMSE
+   is below 5 % of the contrast or within \f$1.4 + 3/\sqrt N\f$ of the noise level the window
+   itself shows (the median absolute response of Immerkær's operator, the product of the second
+   differences along x and y, @cite Immerkaer1996);
+5. corner type (#CornerType): the X-corner or the L-corner model first, whichever the gray levels
+   far from both edges suggest (two levels on opposite quadrants, or one quadrant against the
+   other three), the other one when the first does not pass the check; then both again on the
+   central half of the window (a neighbouring corner, curved edges or uneven light at the rim);
+6. gradient fallback: a window that no model explains but whose gradients are not those of a
+   single edge is refined by cv::cornerSubPix itself (#CORNER_GRADIENT, the same point as
+   cv::cornerSubPix, its own shift limit), so the drop-in is never worse than cv::cornerSubPix.
 Pixels farther than 4\f$\sigma\f$ from both edges enter as the ideal step (\f$C_f = \pm1\f$,
 \f$\Phi(-4) = 3\cdot10^{-5}\f$). The per-pixel work runs on 16 pixels at a time, compiled for the
 baseline instruction set and, on x86-64, for AVX2+FMA, chosen at run time (cv::checkHardwareSupport;
@@ -79,23 +91,48 @@ Values below #CORNER_FAILED mean the corner was refined (its position was update
 */
 enum CornerStatus
 {
-    CORNER_CONVERGED    = 0,  //!< converged: the coarse stage's last step moved the corner by less than max(criteria.epsilon, 0.005 px) and the final step was taken (see @ref subpix), or the last Levenberg–Marquardt step moved it by less than criteria.epsilon
+    CORNER_CONVERGED    = 0,  //!< converged: the coarse stage's last step moved the corner by less than max(criteria.epsilon, 0.005 px) and the final step was taken (see @ref subpix), or the last Levenberg–Marquardt step moved it by less than criteria.epsilon; and the model explains the window (see #CORNER_MODEL_MISMATCH)
     CORNER_MAX_ITER     = 1,  //!< refined, but criteria.maxCount iterations were reached before convergence
     CORNER_CLIPPED      = 2,  //!< refined from a window clipped by the image border (fewer pixels)
+    CORNER_GRADIENT     = 3,  //!< refined by the gradient method of cv::cornerSubPix: no corner model explains the window (CornerModelParams::gradientFallback)
     CORNER_FAILED       = 16, //!< first failure code; corners with status >= CORNER_FAILED keep their input position
     CORNER_DIVERGED     = 16, //!< the fit moved farther than the window allows (CornerModelParams::maxShift)
     CORNER_LOW_CONTRAST = 17, //!< flat patch or gain below CornerModelParams::minContrast / minSNR
-    CORNER_DEGENERATE   = 18, //!< no two distinct edge directions (single edge, shear outside ~26°..154°)
-    CORNER_OUTSIDE      = 19  //!< corner not finite, outside the image, or too little of its window inside
+    CORNER_DEGENERATE   = 18, //!< no two distinct edge directions (single edge, shear outside ~26°..154°), and no gradient corner either
+    CORNER_OUTSIDE      = 19, //!< corner not finite, outside the image, or too little of its window inside
+    CORNER_MODEL_MISMATCH = 20 //!< no corner model explains the window (residual well above the window's own noise level, blur below the pixel's, or the corner at the maxShift boundary) and the gradient fallback was off or failed
+};
+
+/** @brief Kind of corner fitted (CornerModelParams::cornerType, result column #CORNER_COL_TYPE).
+
+The X-corner is the saddle where four squares of a chessboard meet,
+\f$C_i = \operatorname{sgn}\chi(\alpha)\operatorname{sgn}\chi(\beta)\f$; the L-corner is the corner
+of a single square, marker or polygon: the wedge \f$\chi(\alpha) > 0, \chi(\beta) > 0\f$ on a
+ground of another level, \f$C_i = 2\,[\chi(\alpha) > 0 \wedge \chi(\beta) > 0] - 1\f$. Blurred,
+\f[
+C_f^L = 2\Phi_2(h, k; \rho) - 1 = 1 - 2\Phi(-h) - 2\Phi(-k) + 2\Phi_2(-h, -k; \rho),
+\f]
+the X-corner's expression with half the weight on \f$\Phi_2\f$ (always the exact form).
+*/
+enum CornerType
+{
+    CORNER_TYPE_AUTO     = -1, //!< parameter only: fit the type the window's gray levels suggest, the other one too when it does not explain the window
+    CORNER_TYPE_X        = 0,  //!< X-corner (chessboard saddle)
+    CORNER_TYPE_L        = 1,  //!< L-corner (wedge: a square's, marker's or polygon's corner)
+    CORNER_TYPE_GRADIENT = 2   //!< result only: refined by the gradient method of cv::cornerSubPix (#CORNER_GRADIENT)
 };
 
 /** @brief Columns of the per-corner result matrix written by cornerSubPixModelEx().
 
 The result is an N×#CORNER_RESULT_COLS matrix of type CV_64FC1, one row per corner. For a failed
-corner (status >= #CORNER_FAILED) every column except status and iterations is 0 and the RMSE is -1.
-Angles are in radians, canonicalised to \f$0 \le \alpha < \pi\f$, \f$\alpha < \beta < \alpha + \pi\f$
-and \f$\lambda > 0\f$ (the quadrant between the edges, counter-clockwise from \f$\alpha\f$ to
-\f$\beta\f$ in image coordinates, is the bright one).
+corner (status >= #CORNER_FAILED) and for a corner refined by the gradient fallback
+(#CORNER_GRADIENT) every model column is 0 and the RMSE is -1; status, iterations, type, noise
+and (for #CORNER_GRADIENT) shift are filled. Angles are in radians. For an X-corner they are
+canonicalised to \f$0 \le \alpha < \pi\f$, \f$\alpha < \beta < \alpha + \pi\f$ and
+\f$\lambda > 0\f$ (the quadrant between the edges, counter-clockwise from \f$\alpha\f$ to
+\f$\beta\f$ in image coordinates, is the bright one). For an L-corner the wedge is
+\f$\chi(\alpha) > 0, \chi(\beta) > 0\f$ with both angles in \f$[0, 2\pi)\f$, and the sign of
+\f$\lambda\f$ tells whether it is bright (> 0) or dark (< 0).
 */
 enum CornerResultColumn
 {
@@ -113,7 +150,9 @@ enum CornerResultColumn
     CORNER_COL_SHIFT      = 11, //!< distance between the input and the refined corner (px)
     CORNER_COL_CURV_A     = 12, //!< curvature \f$c_\alpha\f$ of edge alpha (1/px; 0 unless CornerModelParams::curvedEdges)
     CORNER_COL_CURV_B     = 13, //!< curvature \f$c_\beta\f$ of edge beta
-    CORNER_RESULT_COLS    = 14  //!< number of columns
+    CORNER_COL_TYPE       = 14, //!< #CornerType fitted (#CORNER_TYPE_X, #CORNER_TYPE_L, or #CORNER_TYPE_GRADIENT for the fallback); -1 when nothing was fitted
+    CORNER_COL_NOISE      = 15, //!< noise level \f$\hat\sigma_n\f$ the window itself shows (gray levels; robust high-pass estimate), 0 when it was not needed: the model check compares the RMSE with it
+    CORNER_RESULT_COLS    = 16  //!< number of columns
 };
 
 /** @brief Options of cornerSubPixModelEx(). The defaults are those used by cornerSubPixModel().
@@ -123,7 +162,7 @@ struct CV_EXPORTS_W_SIMPLE CornerModelParams
     CV_WRAP CornerModelParams()
         : model(CORNER_MODEL_EXACT), initialSigma(0.0), tanhRho(1.203), pixelQuadrature(1),
           lmDamping(1e-3), lmMaxRejects(12), maxShift(0.0), minContrast(0.0), minSNR(1.0),
-          curvedEdges(false), useThreads(true)
+          curvedEdges(false), useThreads(true), cornerType(CORNER_TYPE_AUTO), gradientFallback(true)
     {}
     CV_PROP_RW int    model;           //!< #CornerModelType
     CV_PROP_RW double initialSigma;    //!< starting blur \f$\sigma\f$ (px); <= 0: estimated from the window's gradient profile (paper: 1)
@@ -131,11 +170,13 @@ struct CV_EXPORTS_W_SIMPLE CornerModelParams
     CV_PROP_RW int    pixelQuadrature; //!< 1: model sampled at pixel centres (pixel box folded into σ); n = 2..4: n×n Gauss–Legendre points over the pixel
     CV_PROP_RW double lmDamping;       //!< initial Levenberg–Marquardt damping, relative to diag(JᵀJ)
     CV_PROP_RW int    lmMaxRejects;    //!< rejected (cost-increasing) steps allowed in a row before the fit stops
-    CV_PROP_RW double maxShift;        //!< largest allowed distance from the input corner (px); <= 0: half the smaller side of winSize, at least 2
+    CV_PROP_RW double maxShift;        //!< largest allowed distance from the input corner (px); <= 0: half the smaller side of winSize, at least 2 (and for the gradient fallback cv::cornerSubPix's own limit)
     CV_PROP_RW double minContrast;     //!< smallest gain λ accepted (image units); <= 0: 1% of the range of integer depths, 0 for float images
     CV_PROP_RW double minSNR;          //!< smallest ratio λ / σ̂ (gain over residual noise) accepted
     CV_PROP_RW bool   curvedEdges;     //!< exact model only: also fit each edge as a parabola \f$\chi + c\,t^2\f$ through the corner (9 parameters, for strong lens distortion), kept when it lowers the cost significantly (\f$\chi^2_2\f$, p = 0.001)
     CV_PROP_RW bool   useThreads;      //!< refine the corners in parallel (cv::parallel_for_); results do not depend on it
+    CV_PROP_RW int    cornerType;      //!< #CornerType to fit: #CORNER_TYPE_AUTO (X or L per corner), #CORNER_TYPE_X or #CORNER_TYPE_L
+    CV_PROP_RW bool   gradientFallback; //!< refine the corners no model explains by the gradient method of cv::cornerSubPix (#CORNER_GRADIENT); false: keep them (#CORNER_MODEL_MISMATCH)
 };
 
 /** @brief Refines corner locations by fitting a blurred-corner model; a drop-in for cv::cornerSubPix.
@@ -194,7 +235,8 @@ w_i = \begin{cases} 1 & E_i \in [Q_1 - k\,(Q_3 - Q_1),\; Q_3 + k\,(Q_3 - Q_1)] \
 \f]
 (k = whisker; k = 1.5 gives the paper's \f$[2.5Q_1 - 1.5Q_3, 2.5Q_3 - 1.5Q_1]\f$). Quartiles are
 computed by linear interpolation between order statistics (Hyndman–Fan type 7, numpy's default)
-over the corners that were refined. Corners whose status is \f$\ge\f$ #CORNER_FAILED get 0.
+over the corners that were refined by a model fit. Corners whose status is \f$\ge\f$ #CORNER_FAILED
+or #CORNER_GRADIENT (no model explains their window, so they have no fit RMSE) get 0.
 
 @param results Either the N×#CORNER_RESULT_COLS matrix of cornerSubPixModelEx() (status, RMSE and
 covariance are used) or N fit RMSE values (a vector or an N×1 / 1×N matrix, all treated as refined).
@@ -247,7 +289,8 @@ images used by the module's tests, benchmarks and samples.
 The board lies in the plane Z = 0 of its frame: square (i, j) covers
 \f$[i s, (i+1) s] \times [j s, (j+1) s]\f$ with \f$s\f$ = squareSize, it is dark when i + j is
 even, and everything outside the board is bright. Its inner corners are the points
-\f$(i s, j s, 0)\f$, i = 1..boardSquares.width-1, j = 1..boardSquares.height-1. The image is
+\f$(i s, j s, 0)\f$, i = 1..boardSquares.width-1, j = 1..boardSquares.height-1; the corners of
+its outline are L-corners (a 1×1 board is one dark square, four L-corners). The image is
 sampled on a grid of supersample×supersample points per pixel (each point mapped to the board
 through the inverse of the lens distortion and the camera pose), blurred by a Gaussian point
 spread function of standard deviation psfSigma pixels, and integrated over each pixel's area.
@@ -260,7 +303,7 @@ The samples are points, so an edge exactly parallel to the pixel grid is placed 
 @param distCoeffs Distortion coefficients (k1, k2, p1, p2[, k3]) as in cv::projectPoints, or empty.
 @param rvec Rotation (Rodrigues vector) from board to camera frame.
 @param tvec Translation from board to camera frame.
-@param boardSquares Number of squares along x and y.
+@param boardSquares Number of squares along x and y (at least 1).
 @param squareSize Side of a square, in the units of tvec.
 @param gMin Gray level of the dark squares.
 @param gMax Gray level of the bright squares and of the surroundings.

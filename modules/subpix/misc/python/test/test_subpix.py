@@ -42,6 +42,33 @@ class subpix_test(NewOpenCVTests):
         self.assertGreater(res[0, cv.CORNER_COL_GAIN], 60)
         self.assertLess(np.linalg.norm(corners.reshape(2) - truth), 0.1)
 
+    def test_corner_types_and_fallback(self):
+        # one dark square (a 1x1 board): its corner (0, 0) at (30.4, 31.7) is an L-corner
+        f, r = 40.0, 0.4
+        K = np.array([[f, 0, 30.4], [0, f, 31.7], [0, 0, 1]])
+        img = cv.renderChessboard((0, 0, 64, 64), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]),
+                                  (1, 1), 1.0, 40, 210, 1.0, 8)
+        img = np.clip(np.round(img), 0, 255).astype(np.uint8)
+        init = np.array([[[30.9, 31.3]]], np.float32)
+        crit = (cv.TERM_CRITERIA_EPS + cv.TERM_CRITERIA_COUNT, 50, 1e-4)
+        prm = cv.CornerModelParams()
+        self.assertEqual(prm.cornerType, cv.CORNER_TYPE_AUTO)
+        self.assertTrue(prm.gradientFallback)
+        corners, res = cv.cornerSubPixModelEx(img, init.copy(), (8, 8), (-1, -1), crit, params=prm)
+        self.assertEqual(res[0, cv.CORNER_COL_TYPE], cv.CORNER_TYPE_L)
+        self.assertLess(res[0, cv.CORNER_COL_GAIN], 0)  # a dark wedge
+        self.assertLess(np.linalg.norm(corners.reshape(2) - [30.4, 31.7]), 0.02)
+        # forced to the X model, it does not explain the window: the gradient method, or kept
+        prm.cornerType = cv.CORNER_TYPE_X
+        prm.gradientFallback = False
+        corners, res = cv.cornerSubPixModelEx(img, init.copy(), (8, 8), (-1, -1), crit, params=prm)
+        self.assertEqual(res[0, cv.CORNER_COL_STATUS], cv.CORNER_MODEL_MISMATCH)
+        np.testing.assert_array_equal(corners, init)
+        prm.gradientFallback = True
+        corners, res = cv.cornerSubPixModelEx(img, init.copy(), (8, 8), (-1, -1), crit, params=prm)
+        self.assertEqual(res[0, cv.CORNER_COL_STATUS], cv.CORNER_GRADIENT)
+        np.testing.assert_array_equal(corners, cv.cornerSubPix(img, init.copy(), (8, 8), (-1, -1), crit))
+
     def test_bad_input_raises(self):
         img, truth, init = scene()
         crit = (cv.TERM_CRITERIA_COUNT, 10, 0)

@@ -1,0 +1,230 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// Corners that are not chessboard X-corners: the L-corner model, the model check (honest status)
+// and the gradient fallback. A drop-in for cv::cornerSubPix must never be worse than it and never
+// report a fit that does not explain its window as converged.
+#include "test_precomp.hpp"
+
+namespace opencv_test { namespace {
+using namespace subpix_test;
+
+const TermCriteria kCrit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+
+struct Refined
+{
+    Point2f point;
+    int status = -1, type = -2;
+    double rmse = 0, noise = 0;
+};
+
+Refined refine(const Mat& img, Point2f p0, Size win, const CornerModelParams& prm = CornerModelParams())
+{
+    std::vector<Point2f> c(1, p0);
+    Mat res;
+    cornerSubPixModelEx(img, c, win, Size(-1, -1), kCrit, res, prm);
+    EXPECT_EQ(CORNER_RESULT_COLS, res.cols);
+    EXPECT_TRUE(checkRange(res));
+    Refined r;
+    r.point = c[0];
+    r.status = (int)res.at<double>(0, CORNER_COL_STATUS);
+    r.type = (int)res.at<double>(0, CORNER_COL_TYPE);
+    r.rmse = res.at<double>(0, CORNER_COL_RMSE);
+    r.noise = res.at<double>(0, CORNER_COL_NOISE);
+    if (r.status >= CORNER_FAILED) { EXPECT_EQ(p0, c[0]); }  // input kept
+    else { EXPECT_NE(-1, r.type); }
+    return r;
+}
+
+Point2f cornerSubPixOne(const Mat& img, Point2f p0, Size win)
+{
+    std::vector<Point2f> c(1, p0);
+    cornerSubPix(img, c, win, Size(-1, -1), kCrit);
+    return c[0];
+}
+
+// the corner of one square, rendered exactly (sigma 1.5 px, noise 5): fitted as an L-corner,
+// explained, and closer to the truth than cv::cornerSubPix at a small and a large window
+TEST(Subpix_CornerTypes, L_corner_fitted_as_wedge_and_beats_cornerSubPix)
+{
+    for (int win : {5, 15})
+    {
+        RNG rng(7 + win);
+        double e2Model = 0, e2Grad = 0;
+        const int trials = 12;
+        for (int k = 0; k < trials; k++)
+        {
+            CornerScene sc = CornerScene::lCorner();
+            sc.psf = 1.5; sc.noise = 5; sc.rotation = rng.uniform(-CV_PI, CV_PI);
+            sc.shearDeg = rng.uniform(65.0, 115.0);
+            const Point2d truth = sc.truth();
+            const Mat img = sc.render(100 + k);
+            const Point2f p0((float)(truth.x + rng.uniform(-1.0, 1.0)), (float)(truth.y + rng.uniform(-1.0, 1.0)));
+            const Refined r = refine(img, p0, Size(win, win));
+            EXPECT_LT(r.status, CORNER_FAILED) << win << " " << k;
+            EXPECT_EQ(CORNER_TYPE_L, r.type) << win << " " << k;
+            EXPECT_LT(r.rmse, 2.0 * sc.noise) << win << " " << k;
+            const double e = dist(Point2d(r.point), truth);
+            EXPECT_LT(e, win <= 5 ? 0.3 : 0.15) << win << " " << k;
+            e2Model += e * e;
+            const double g = dist(Point2d(cornerSubPixOne(img, p0, Size(win, win))), truth);
+            e2Grad += g * g;
+        }
+        EXPECT_LT(std::sqrt(e2Model / trials), 0.5 * std::sqrt(e2Grad / trials)) << win;
+    }
+}
+
+// a dark wedge on a bright ground and a bright one on a dark ground: the sign of the gain says which
+TEST(Subpix_CornerTypes, L_corner_polarity_in_the_gain)
+{
+    for (bool bright : {false, true})
+    {
+        CornerScene sc = CornerScene::lCorner();
+        sc.noise = 1;
+        if (bright) std::swap(sc.gMin, sc.gMax);
+        const Point2d truth = sc.truth();
+        std::vector<Point2f> c(1, Point2f((float)truth.x + 0.6f, (float)truth.y - 0.4f));
+        Mat res;
+        cornerSubPixModelEx(sc.render(), c, Size(10, 10), Size(-1, -1), kCrit, res);
+        ASSERT_EQ(CORNER_TYPE_L, res.at<double>(0, CORNER_COL_TYPE));
+        EXPECT_LT(dist(Point2d(c[0]), truth), 0.03);
+        const double gain = res.at<double>(0, CORNER_COL_GAIN);
+        EXPECT_NEAR(bright ? 85.0 : -85.0, gain, 3.0);
+        EXPECT_NEAR(125.0, res.at<double>(0, CORNER_COL_OFFSET), 3.0);
+    }
+}
+
+// X-corners stay X-corners (the default's path), and a forced type that does not fit is no fit
+TEST(Subpix_CornerTypes, forced_type_that_does_not_fit_is_not_converged)
+{
+    CornerScene sc; sc.noise = 2;
+    const Mat img = sc.render();
+    const Point2d truth = sc.truth();
+    const Point2f p0((float)truth.x + 0.5f, (float)truth.y - 0.3f);
+    const Refined x = refine(img, p0, Size(10, 10));
+    EXPECT_EQ(CORNER_CONVERGED, x.status);
+    EXPECT_EQ(CORNER_TYPE_X, x.type);
+    CornerModelParams forceL; forceL.cornerType = CORNER_TYPE_L; forceL.gradientFallback = false;
+    EXPECT_EQ(CORNER_MODEL_MISMATCH, refine(img, p0, Size(10, 10), forceL).status);
+    forceL.gradientFallback = true;
+    const Refined g = refine(img, p0, Size(10, 10), forceL);
+    EXPECT_EQ(CORNER_GRADIENT, g.status);
+    EXPECT_EQ(CORNER_TYPE_GRADIENT, g.type);
+    EXPECT_EQ(-1, g.rmse);
+    EXPECT_EQ(cornerSubPixOne(img, p0, Size(10, 10)), g.point);  // exactly cv::cornerSubPix
+    // and an L-corner forced to X
+    CornerScene sl = CornerScene::lCorner(); sl.noise = 2;
+    const Point2d tl = sl.truth();
+    CornerModelParams forceX; forceX.cornerType = CORNER_TYPE_X; forceX.gradientFallback = false;
+    EXPECT_EQ(CORNER_MODEL_MISMATCH, refine(sl.render(), Point2f((float)tl.x + 0.5f, (float)tl.y), Size(10, 10), forceX).status);
+}
+
+//! gray levels of a scene given as a function of the position, 8-bit with seeded noise
+Mat drawScene(const std::function<double(double, double)>& g, double noise, uint64 seed = 5)
+{
+    Mat img(64, 64, CV_32F);
+    for (int y = 0; y < img.rows; y++)
+        for (int x = 0; x < img.cols; x++)
+            img.at<float>(y, x) = (float)g(x, y);
+    Mat n(img.size(), CV_32F);
+    RNG rng(seed);
+    rng.fill(n, RNG::NORMAL, 0, noise);
+    Mat out;
+    Mat(img + n).convertTo(out, CV_8U);
+    return out;
+}
+
+double blurredStep(double d, double sigma) { return 0.5 * (1 + std::erf(d / (std::sqrt(2.0) * sigma))); }
+
+// what cornerSubPix is also called on: no corner model explains these windows, so each is either
+// refined by the gradient method (exactly cv::cornerSubPix's point; required for the T-junction and
+// the blob) or kept with a failure status (required for the flat patch)
+TEST(Subpix_CornerTypes, other_structures_are_never_reported_as_model_fits)
+{
+    const Point2f p0(31.6f, 32.3f);
+    struct Case { const char* name; Mat img; bool gradient; };
+    const Case cases[] = {
+        // T-junction: a dark upper half, two levels below split at x = 31.4
+        {"T-junction", drawScene([](double x, double y) {
+             const double top = blurredStep(31.8 - y, 1.2);
+             return 40 * top + (1 - top) * (120 + 90 * blurredStep(x - 31.4, 1.2));
+         }, 3), true},
+        // a Gaussian blob
+        {"blob", drawScene([](double x, double y) {
+             return 60 + 150 * std::exp(-((x - 31.2) * (x - 31.2) + (y - 32.7) * (y - 32.7)) / (2 * 3.0 * 3.0));
+         }, 3), true},
+        // a single straight edge
+        {"single edge", drawScene([](double x, double y) { return 50 + 150 * blurredStep(x - 31.6 + 0.3 * (y - 32), 1.5); }, 3), false},
+        // no structure at all
+        {"flat", drawScene([](double, double) { return 128.0; }, 0), false},
+    };
+    for (const Case& k : cases)
+        for (int win : {5, 10})
+        {
+            const Refined r = refine(k.img, p0, Size(win, win));
+            EXPECT_NE(CORNER_TYPE_X, r.type) << k.name << " " << win;
+            EXPECT_NE(CORNER_TYPE_L, r.type) << k.name << " " << win;
+            if (k.gradient)
+            {
+                // exactly cv::cornerSubPix's point (it keeps its own limit on the shift)
+                EXPECT_EQ(CORNER_GRADIENT, r.status) << k.name << " " << win;
+                EXPECT_EQ(cornerSubPixOne(k.img, p0, Size(win, win)), r.point) << k.name << " " << win;
+                // with an explicit maxShift, a gradient point beyond it is no result
+                CornerModelParams tight; tight.maxShift = 0.05;
+                EXPECT_GE(refine(k.img, p0, Size(win, win), tight).status, CORNER_FAILED) << k.name << " " << win;
+            }
+            else if (r.status == CORNER_GRADIENT)  // a noisy edge: what cv::cornerSubPix does with it
+                EXPECT_EQ(cornerSubPixOne(k.img, p0, Size(win, win)), r.point) << k.name << " " << win;
+            else
+                EXPECT_GE(r.status, CORNER_FAILED) << k.name << " " << win;
+        }
+    // a texture (smoothed noise): refined by the gradients or kept, never a model fit
+    Mat tex(64, 64, CV_32F);
+    RNG rng(11); rng.fill(tex, RNG::NORMAL, 128, 60);
+    GaussianBlur(tex, tex, Size(0, 0), 2.0);
+    Mat tex8; tex.convertTo(tex8, CV_8U);
+    const Refined t = refine(tex8, p0, Size(10, 10));
+    EXPECT_TRUE(t.status == CORNER_GRADIENT || t.status >= CORNER_FAILED) << t.status;
+}
+
+// an X-corner whose window holds its neighbours (squares of 12 px, window 31x31): refined by the
+// model (in the central part of the window when the whole is not explained), within 0.1 px
+TEST(Subpix_CornerTypes, neighbouring_corners_in_the_window_stay_refined)
+{
+    for (double rot : {0.2, 0.7})
+    {
+        CornerScene sc; sc.squarePx = 12; sc.noise = 2; sc.rotation = rot;
+        const Point2d truth = sc.truth();
+        const Refined r = refine(sc.render(), Point2f((float)truth.x + 0.7f, (float)truth.y - 0.5f), Size(15, 15));
+        EXPECT_LT(r.status, CORNER_FAILED) << rot;
+        EXPECT_EQ(CORNER_TYPE_X, r.type) << rot;
+        EXPECT_LT(dist(Point2d(r.point), truth), 0.1) << rot;
+    }
+}
+
+// the window's own noise level (column CORNER_COL_NOISE) is what the model check compares the
+// RMSE with: within 20 % of the rendered noise
+TEST(Subpix_CornerTypes, noise_level_of_the_window)
+{
+    for (double noise : {8.0, 16.0})
+    {
+        CornerScene sc; sc.noise = noise; sc.psf = 1.5;
+        const Point2d truth = sc.truth();
+        const Refined r = refine(sc.render(3), Point2f((float)truth.x + 0.4f, (float)truth.y + 0.4f), Size(12, 12));
+        EXPECT_EQ(CORNER_TYPE_X, r.type);
+        EXPECT_NEAR(noise, r.noise, 0.2 * noise);
+        EXPECT_NEAR(noise, r.rmse, 0.2 * noise);
+    }
+}
+
+TEST(Subpix_CornerTypes, bad_corner_type_throws)
+{
+    CornerScene sc;
+    std::vector<Point2f> c(1, Point2f(31, 32));
+    Mat res;
+    CornerModelParams prm; prm.cornerType = 2;
+    EXPECT_THROW(cornerSubPixModelEx(sc.render(), c, Size(5, 5), Size(-1, -1), kCrit, res, prm), cv::Exception);
+}
+
+}} // namespace
