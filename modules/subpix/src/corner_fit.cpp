@@ -91,7 +91,9 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
     }
     u.resize(n); v.resize(n); val.resize(n); cu.resize(nc); cv.resize(nc); cval.resize(nc);
     const auto mm = std::minmax_element(val.begin(), val.end());
-    halfRange = n > 0 ? 0.5 * ((double)*mm.second - (double)*mm.first) : 0.0;
+    minValue = n > 0 ? *mm.first : 0.f;
+    maxValue = n > 0 ? *mm.second : 0.f;
+    halfRange = 0.5 * ((double)maxValue - (double)minValue);
     clipped = (int)val.size() < expected;
     return (int)val.size() >= std::max(25, expected / 2);
 }
@@ -709,6 +711,34 @@ static bool residualExplained(const CornerFit& fit, const WindowData& w, const F
     return fit.rmse <= tau * level;
 }
 
+//! the gray levels where the fitted model is flat (farther than kFlatMargin sigmas, at least 1.5 px,
+//! from both edges) are the model's kappa +- lambda, quadrant by quadrant, within kLevelTolerance |lambda|
+static bool levelsExplained(const CornerFit& fit, const WindowData& w)
+{
+    const double sa = std::sin(fit.alpha), ca = std::cos(fit.alpha), sb = std::sin(fit.beta), cb = std::cos(fit.beta);
+    const double margin = std::max(kFlatMargin * fit.sigma, 1.5);
+    double sum[4] = {0, 0, 0, 0};
+    int n[4] = {0, 0, 0, 0};
+    for (size_t m = 0; m < w.val.size(); m++)
+    {
+        const double du = w.u[m] - fit.x, dv = w.v[m] - fit.y;
+        const double a = du * sa - dv * ca, b = du * sb - dv * cb;
+        if (std::abs(a) < margin || std::abs(b) < margin) continue;
+        const int q = 2 * (a > 0) + (b > 0);
+        sum[q] += w.val[m]; n[q]++;
+    }
+    int tested = 0;
+    bool ok = true;
+    for (int q = 0; q < 4; q++)
+    {
+        if (n[q] < kMinFlatPixels) continue;
+        const double s = fit.type == CORNER_TYPE_L ? (q == 3 ? 1.0 : -1.0) : (q == 0 || q == 3 ? 1.0 : -1.0);
+        tested++;
+        ok = ok && std::abs(sum[q] / n[q] - (fit.offset + s * fit.gain)) <= kLevelTolerance * std::abs(fit.gain);
+    }
+    return ok || tested < 3;  // too few flat parts to tell: the residual tests decide
+}
+
 int modelCheck(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise)
 {
     if (fit.status == CORNER_LOW_CONTRAST)  // low contrast, or a gain that a misfit drove down
@@ -721,6 +751,13 @@ int modelCheck(const CornerFit& fit, const WindowData& w, const FitSettings& s, 
         return CORNER_MODEL_MISMATCH;
     // a fit held back by the maxShift boundary found no corner inside the window
     if (fit.shift >= kBoundaryShare * s.maxShift)
+        return CORNER_MODEL_MISMATCH;
+    // the fitted levels are gray levels the window has: a misfit can fake another corner type
+    // with a blur of the window's size and a gain far beyond the window's range
+    if (std::abs(fit.gain) > kMaxGainOverRange * w.halfRange || fit.offset < w.minValue || fit.offset > w.maxValue)
+        return CORNER_MODEL_MISMATCH;
+    // the levels of the fitted corner type where it is flat (a wedge fitted as a saddle, a T-junction)
+    if (!levelsExplained(fit, w))
         return CORNER_MODEL_MISMATCH;
     // residual: explained if below kResidualFloor of the gain whatever the noise (the model's
     // own approximations, compression), else if within tau(N) of the window's noise level

@@ -20,7 +20,8 @@ struct WindowData
     std::vector<float> u, v, val;     // the pixels the fit uses
     std::vector<float> cu, cv, cval;  // those with even u and v (the coarse stage)
     bool clipped = false;             // some pixels were outside the image or not finite
-    double halfRange = 0;             // half the range of the gray values (max - min) / 2
+    float minValue = 0, maxValue = 0; // range of the gray values
+    double halfRange = 0;             // (maxValue - minValue) / 2
 
     //! false when too few pixels are usable (less than half of the window or 25 pixels)
     bool load(const Mat& img, Point2d corner, Size win, Size zeroZone);
@@ -93,8 +94,19 @@ constexpr double kMinSampledSigma = 0.2;
 //! a fit that ends beyond this share of maxShift from its start is held by the boundary
 constexpr double kBoundaryShare = 0.95;
 //! an RMSE below this share of the gain |lambda| (or of half the window's gray-level range, when
-//! smaller) is explained whatever the noise level
-constexpr double kResidualFloor = 0.05;
+//! smaller) is explained whatever the noise level: real photos' good fits leave 7 % (median) to
+//! 16 % (99th percentile) of it, from the real blur, JPEG and uneven light (OpenCV's left*.jpg, right*.jpg)
+constexpr double kResidualFloor = 0.2;
+//! the fitted gain may exceed half the window's gray-level range by this factor (a blur as wide as
+//! the window hides part of the contrast, by 20 % for sigma = 3 px in an 11 x 11 window)
+constexpr double kMaxGainOverRange = 2.0;
+//! the flat parts of the model (for the level test) begin this many sigmas from the edges
+constexpr double kFlatMargin = 2.0;
+//! a quadrant's flat part is tested when it holds at least this many pixels
+constexpr int kMinFlatPixels = 4;
+//! its mean gray level may differ from the model's kappa +- lambda by this share of |lambda|
+//! (blur tails at 2 sigma: 5 %; a brightness ramp of 30 % of the contrast over the window: 30 %)
+constexpr double kLevelTolerance = 0.35;
 //! otherwise the RMSE may exceed the window's noise level by the factor
 //! kResidualNoiseRatio + kResidualNoiseSpread / sqrt(N) (N pixels): the chi-square spread of the
 //! RMSE and the spread of the median-based noise estimate, with a wide margin

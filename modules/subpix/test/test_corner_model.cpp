@@ -169,7 +169,7 @@ TEST(Subpix_Model, zero_residual_at_ground_truth)
 }
 
 // curved edges (CornerModelParams::curvedEdges): a window drawn with curvatures is fitted exactly,
-// and the straight model does not explain it
+// and the straight model explains only the central half of it
 TEST(Subpix_Model, curved_edges_recovered)
 {
     const double p[NPARAMS] = {0.37, -0.21, 0.5, 2.1, 1.4, 0.012, -0.008, 80, 120};
@@ -188,11 +188,19 @@ TEST(Subpix_Model, curved_edges_recovered)
     EXPECT_LT(res.at<double>(0, CORNER_COL_RMSE), 1e-4);
     // the curvatures come back up to the sign convention of the canonical angles
     EXPECT_NEAR(0.012, std::abs(res.at<double>(0, CORNER_COL_CURV_A)) + std::abs(res.at<double>(0, CORNER_COL_CURV_B)) - 0.008, 1e-4);
-    // straight edges do not explain this window (nor its central half): an honest mismatch
+    // straight edges do not explain this window (edges 2.7 px off a line at its rim): the model
+    // check rejects the full window; the central half (0.6 px off) is fitted instead, biased
+    // by less than half a pixel (the check cannot see a bias the residual does not show)
     CornerModelParams straight; straight.gradientFallback = false;
     cornerSubPixModelEx(img, cs, Size(15, 15), Size(-1, -1), crit, resStraight, straight);
-    EXPECT_EQ(CORNER_MODEL_MISMATCH, resStraight.at<double>(0, CORNER_COL_STATUS));
-    EXPECT_EQ(c0[0], cs[0]);
+    ASSERT_LT(resStraight.at<double>(0, CORNER_COL_STATUS), CORNER_FAILED);
+    EXPECT_EQ(0.0, resStraight.at<double>(0, CORNER_COL_CURV_A));
+    EXPECT_GT(resStraight.at<double>(0, CORNER_COL_RMSE), 100 * res.at<double>(0, CORNER_COL_RMSE));
+    EXPECT_LT(cv::norm(cs[0] - Point2d(20.37, 19.79)), 0.5);
+    std::vector<Point2d> cw = c0;
+    straight.cornerType = CORNER_TYPE_X;
+    cornerSubPixModelEx(img, cw, Size(7, 7), Size(-1, -1), crit, resStraight, straight);  // the same fit, asked for directly
+    EXPECT_EQ(cw[0], cs[0]);
     prm.model = CORNER_MODEL_TANH;
     EXPECT_THROW(cornerSubPixModelEx(img, cs, Size(15, 15), Size(-1, -1), crit, res, prm), cv::Exception);
 }

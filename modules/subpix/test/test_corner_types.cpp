@@ -209,7 +209,8 @@ TEST(Subpix_CornerTypes, noise_level_of_the_window)
 {
     for (double noise : {8.0, 16.0})
     {
-        CornerScene sc; sc.noise = noise; sc.psf = 1.5;
+        // a low contrast (gain 20), so that the residual is not below the contrast floor and the check needs the noise
+        CornerScene sc; sc.noise = noise; sc.psf = 1.5; sc.gMin = 110; sc.gMax = 150;
         const Point2d truth = sc.truth();
         const Refined r = refine(sc.render(3), Point2f((float)truth.x + 0.4f, (float)truth.y + 0.4f), Size(12, 12));
         EXPECT_EQ(CORNER_TYPE_X, r.type);

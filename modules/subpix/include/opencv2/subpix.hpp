@@ -54,7 +54,7 @@ The fit of one window (paper Sec. 3.2–3.3, with a schedule of its own):
    (Levenberg–Marquardt iterations instead when it would move the corner by more than 0.25 px);
 4. model check (the fit must explain its window, else #CORNER_MODEL_MISMATCH): the blur is not
    below the pixel's own (0.2 px), the corner is not held at the maxShift boundary, and the RMSE
-   is below 5 % of the contrast or within \f$1.4 + 3/\sqrt N\f$ of the noise level the window
+   is below 20 % of the contrast or within \f$1.4 + 3/\sqrt N\f$ of the noise level the window
    itself shows (the median absolute response of Immerkær's operator, the product of the second
    differences along x and y, @cite Immerkaer1996);
 5. corner type (#CornerType): the X-corner or the L-corner model first, whichever the gray levels
