@@ -9,6 +9,7 @@
 //   subpix_bench pose       [--trials N] [--out FILE.md]
 //   subpix_bench lcorner    [--trials N] [--out FILE.md]   (L-corners vs the L-model's CRLB)
 //   subpix_bench features   [--data DIR] [--out FILE.md]   (goodFeaturesToTrack corners on photos)
+//   subpix_bench markers    [--trials N] [--out FILE.md]   (ArUco and ChArUco corners, bench_markers.cpp)
 //   subpix_bench plot       [--outdir DIR]   (figures from DIR/accuracy.md and DIR/distortion.md)
 //   subpix_bench all        [--trials N] [--outdir DIR]
 #include <opencv2/core.hpp>
@@ -20,6 +21,7 @@
 
 #include <Eigen/Dense>
 #include "corner_fit.hpp"  // the model (value + Jacobian) for the Fisher information
+#include "bench_markers.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -817,6 +819,7 @@ int main(int argc, char** argv)
         else if (what == "pose") emit(pose(trials > 0 ? trials : 50), out);
         else if (what == "plot") return plots(outdir.empty() ? std::string("doc/results") : outdir);
         else if (what == "lcorner") emit(lcorners(trials > 0 ? trials : 100), out);
+        else if (what == "markers") emit(markerStudy(trials > 0 ? trials : 30), out);
         else if (what == "features") emit(features(data.empty() ? std::string("samples/data") : data), out);
         else if (what == "all")
         {
@@ -829,7 +832,7 @@ int main(int argc, char** argv)
         }
         else
         {
-            std::cerr << "usage: subpix_bench accuracy|distortion|speed|pnp|pose|lcorner|features|plot|all [--trials N] [--out FILE] [--outdir DIR] [--data DIR]\n";
+            std::cerr << "usage: subpix_bench accuracy|distortion|speed|pnp|pose|lcorner|features|markers|plot|all [--trials N] [--out FILE] [--outdir DIR] [--data DIR]\n";
             return 2;
         }
     }

@@ -2,6 +2,7 @@
 // none, cv::cornerSubPix, cornerSubPixModel (exact and tanh models).
 //
 //   subpix_calibrate [--board 9x6] [--square 1.0] [--win N] [--out calib.yml] image...|folder
+//   subpix_calibrate --charuco [--views N] [--win N] [--out calib.yml]   (rendered ChArUco views)
 //
 // With no images it uses OpenCV's sample photos samples/data/left*.jpg (9x6 board), looked up in
 // $SUBPIX_DATA, then in the OpenCV source fetched by scripts/fetch_opencv.sh, and renders views of
@@ -14,6 +15,10 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/subpix.hpp>
+#ifdef SUBPIX_HAVE_ARUCO
+#  include <opencv2/aruco.hpp>
+#  include <opencv2/aruco/charuco.hpp>
+#endif
 
 #if defined(__unix__) || defined(__APPLE__)
 #  include <unistd.h>
@@ -92,6 +97,68 @@ std::vector<std::string> renderViews(const std::string& dir, Size board, int cou
     return files;
 }
 
+#ifdef SUBPIX_HAVE_ARUCO
+//! the rendered ChArUco target: 8 x 6 squares of 32 mm (8 cells of 4 mm), 24 mm DICT_4X4_50 markers
+const int kCharucoSquareCells = 8;
+const double kCharucoCell = 0.004;
+Ptr<aruco::CharucoBoard> charucoBoard()
+{
+    return aruco::CharucoBoard::create(8, 6, (float)(kCharucoSquareCells * kCharucoCell),
+                                       (float)((kCharucoSquareCells - 2) * kCharucoCell),
+                                       aruco::getPredefinedDictionary(aruco::DICT_4X4_50));
+}
+
+//! views of the ChArUco board rendered by cv::renderPlanarTarget (the board drawn at one pixel per
+//! cell is the pattern; 1280x960, f = 1100 px, k1 = -0.25, blur 1 px, noise 2), PNG files in dir
+std::vector<std::string> renderCharucoViews(const std::string& dir, int count)
+{
+    Mat K = Mat::eye(3, 3, CV_64F);
+    K.at<double>(0, 0) = K.at<double>(1, 1) = 1100; K.at<double>(0, 2) = 640; K.at<double>(1, 2) = 480;
+    const Mat dist = Mat(Vec<double, 5>(-0.25, 0.05, 0, 0, 0)).t();
+    const Ptr<aruco::CharucoBoard> board = charucoBoard();
+    const Size squares = board->getChessboardSize();
+    Mat pattern;
+    board->draw(Size(squares.width * kCharucoSquareCells, squares.height * kCharucoSquareCells), pattern, 0, 1);
+    RNG rng(2019);
+    std::vector<std::string> files;
+    utils::fs::createDirectories(dir);
+    for (int v = 0; v < count; v++)
+    {
+        const Mat rvec = Mat(Vec3d(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(-0.3, 0.3)));
+        Mat R; Rodrigues(rvec, R);
+        const Vec3d centre(squares.width * 0.016, squares.height * 0.016, 0);
+        const Mat tvec = Mat(Vec3d(rng.uniform(-0.03, 0.03), rng.uniform(-0.03, 0.03), rng.uniform(0.4, 0.5))) - R * Mat(centre);
+        Mat f, img, noise(960, 1280, CV_32F);
+        renderPlanarTarget(f, Rect(0, 0, 1280, 960), K, dist, rvec, tvec, pattern, kCharucoCell, 40, 210, 1.0, 4);
+        rng.fill(noise, RNG::NORMAL, 0, 2);
+        f += noise;
+        f.convertTo(img, CV_8U);
+        const std::string name = format("%s/charuco%02d.png", dir.c_str(), v + 1);
+        imwrite(name, img);
+        files.push_back(name);
+    }
+    return files;
+}
+
+//! ChArUco inner corners of one image (markers, then cv::aruco::interpolateCornersCharuco) and their
+//! board points; false when fewer than 6 are found
+bool detectCharuco(const Mat& img, std::vector<Point2f>& corners, std::vector<Point3f>& obj)
+{
+    const Ptr<aruco::CharucoBoard> board = charucoBoard();
+    std::vector<std::vector<Point2f> > markers;
+    std::vector<int> ids, cids;
+    aruco::detectMarkers(img, board->dictionary, markers, ids);
+    if (ids.empty()) return false;
+    aruco::interpolateCornersCharuco(markers, ids, img, board, corners, cids);
+    obj.clear();
+    for (int id : cids) obj.push_back(board->chessboardCorners[id]);
+    return corners.size() >= 6;
+}
+#endif
+
+//! a ChArUco corner is an eighth of a square from the nearest marker corners (markers of 3/4 square)
+const double kCharucoMarginDiv = 8;
+
 struct Method { const char* name; int kind; };  // kind: 0 none, 1 cornerSubPix, 2 exact, 3 tanh, 4 exact + curved edges, 5 findChessboardCornersSB
 
 //! one panel of the residual figure (paper Fig. 11): reprojection residuals of every corner, a
@@ -126,6 +193,8 @@ int main(int argc, char** argv)
     int win = 0;
     std::string out = "subpix_calibration.yml";
     std::vector<std::string> inputs;
+    bool charuco = false;
+    int views = 12;
     for (int i = 1; i < argc; i++)
     {
         const std::string a = argv[i];
@@ -133,7 +202,14 @@ int main(int argc, char** argv)
         else if (a == "--square" && i + 1 < argc) square = std::atof(argv[++i]);
         else if (a == "--win" && i + 1 < argc) win = std::atoi(argv[++i]);
         else if (a == "--out" && i + 1 < argc) out = argv[++i];
-        else if (a == "-h" || a == "--help") { std::cout << "usage: subpix_calibrate [--board WxH] [--square S] [--win N] [--out FILE] images...|folder\n"; return 0; }
+        else if (a == "--charuco") charuco = true;
+        else if (a == "--views" && i + 1 < argc) views = std::max(3, std::atoi(argv[++i]));
+        else if (a == "-h" || a == "--help")
+        {
+            std::cout << "usage: subpix_calibrate [--board WxH] [--square S] [--win N] [--out FILE] images...|folder\n"
+                         "       subpix_calibrate --charuco [--views N] [--win N] [--out FILE]   (rendered ChArUco views)\n";
+            return 0;
+        }
         else inputs.push_back(a);
     }
     std::vector<std::string> files;
@@ -148,7 +224,19 @@ int main(int argc, char** argv)
         }
         else files.push_back(in);
     }
-    if (inputs.empty())
+    const std::string outDir = out.find('/') == std::string::npos ? std::string(".") : out.substr(0, out.rfind('/'));
+    if (charuco)
+    {
+#ifdef SUBPIX_HAVE_ARUCO
+        if (!inputs.empty()) { std::cerr << "--charuco renders its own views: no image arguments\n"; return 2; }
+        std::cout << "ChArUco: " << views << " views rendered into " << outDir << "/charuco\n";
+        files = renderCharucoViews(outDir + "/charuco", views);
+#else
+        std::cerr << "error: --charuco needs OpenCV's aruco module (not found when this sample was built)\n";
+        return 2;
+#endif
+    }
+    else if (inputs.empty())
     {
         files = defaultImages();
         if (files.empty())
@@ -166,7 +254,11 @@ int main(int argc, char** argv)
     // detection once; every refinement starts from the same detected corners
     std::vector<Mat> images;
     std::vector<std::vector<Point2f> > detected;
+    std::vector<std::vector<Point3f> > objects;  // the board points of each view's corners
     std::vector<std::string> used;
+    std::vector<Point3f> obj;
+    for (int j = 0; j < board.height; j++)
+        for (int i = 0; i < board.width; i++) obj.push_back(Point3f((float)(i * square), (float)(j * square), 0));
     Size imageSize;
     int failures = 0;
     for (const std::string& f : files)
@@ -175,10 +267,14 @@ int main(int argc, char** argv)
         if (img.empty()) { std::cerr << "warning: cannot read " << f << "\n"; failures++; continue; }
         if (imageSize.area() && img.size() != imageSize) { std::cerr << "warning: " << f << " has a different size, skipped\n"; failures++; continue; }
         std::vector<Point2f> c;
-        if (!findChessboardCorners(img, board, c, CALIB_CB_ADAPTIVE_THRESH + CALIB_CB_NORMALIZE_IMAGE))
+        std::vector<Point3f> o = obj;
+#ifdef SUBPIX_HAVE_ARUCO
+        if (charuco && !detectCharuco(img, c, o)) { std::cerr << "warning: no ChArUco corners in " << f << "\n"; failures++; continue; }
+#endif
+        if (!charuco && !findChessboardCorners(img, board, c, CALIB_CB_ADAPTIVE_THRESH + CALIB_CB_NORMALIZE_IMAGE))
         { std::cerr << "warning: no " << board.width << "x" << board.height << " board found in " << f << "\n"; failures++; continue; }
         imageSize = img.size();
-        images.push_back(img); detected.push_back(c); used.push_back(f);
+        images.push_back(img); detected.push_back(c); objects.push_back(o); used.push_back(f);
     }
     if (images.size() < 3)
     {
@@ -186,6 +282,15 @@ int main(int argc, char** argv)
         return 1;
     }
     // window: half the smallest distance between neighbouring corners minus one pixel, at most 15
+    // (ChArUco: within the margin between a corner and the markers, an eighth of a square)
+    if (win <= 0 && charuco)
+    {
+        double dmin = 1e9;
+        for (const std::vector<Point2f>& c : detected)
+            for (size_t i = 0; i < c.size(); i++)
+                for (size_t k = i + 1; k < c.size(); k++) dmin = std::min(dmin, (double)norm(c[i] - c[k]));
+        win = std::max(2, std::min(15, (int)std::floor(dmin / kCharucoMarginDiv)));
+    }
     if (win <= 0)
     {
         double dmin = 1e9;
@@ -199,16 +304,13 @@ int main(int argc, char** argv)
                 }
         win = std::max(2, std::min(15, (int)std::floor(dmin / 2) - 1));  // one pixel of margin for the blur
     }
-    std::cout << used.size() << " views, board " << board.width << "x" << board.height << ", window " << 2 * win + 1
-              << "x" << 2 * win + 1 << " (winSize " << win << ")\n\n";
+    if (charuco) std::cout << used.size() << " views, ChArUco board 8x6 squares";
+    else std::cout << used.size() << " views, board " << board.width << "x" << board.height;
+    std::cout << ", window " << 2 * win + 1 << "x" << 2 * win + 1 << " (winSize " << win << ")\n\n";
 
-    std::vector<Point3f> obj;
-    for (int j = 0; j < board.height; j++)
-        for (int i = 0; i < board.width; i++) obj.push_back(Point3f((float)(i * square), (float)(j * square), 0));
     const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
     const Method methods[] = {{"none", 0}, {"cv::cornerSubPix", 1}, {"cornerSubPixModel EXACT", 2}, {"cornerSubPixModel TANH", 3},
                               {"cornerSubPixModel EXACT curved", 4}, {"findChessboardCornersSB ACCURACY", 5}};
-    const std::string outDir = out.find('/') == std::string::npos ? std::string(".") : out.substr(0, out.rfind('/'));
     utils::fs::createDirectories(outDir);
     std::vector<Mat> panels;
     std::vector<std::vector<double> > perViewRms;  // [method][view], -1 where the method has no corners
@@ -221,6 +323,7 @@ int main(int argc, char** argv)
     Mat bestK, bestD; double bestRms = 1e9; std::string bestName;
     for (const Method& m : methods)
     {
+        if (charuco && m.kind == 5) continue;  // a chessboard detector
         std::vector<std::vector<Point2f> > pts = detected;
         int rejected = 0;
         double ms = 0;  // refinement (and self-check) time, without the overlay figure
@@ -266,12 +369,13 @@ int main(int argc, char** argv)
         if (progress) std::fprintf(stderr, "\r%-50s\r", "");
         // views where the method has corners (findChessboardCornersSB may miss some)
         std::vector<std::vector<Point2f> > kept;
+        std::vector<std::vector<Point3f> > objs;
         std::vector<int> keptIdx;
-        for (size_t v = 0; v < pts.size(); v++) if (usable[v]) { kept.push_back(pts[v]); keptIdx.push_back((int)v); }
+        for (size_t v = 0; v < pts.size(); v++)
+            if (usable[v]) { kept.push_back(pts[v]); objs.push_back(m.kind == 5 ? obj : objects[v]); keptIdx.push_back((int)v); }
         pts.swap(kept);
         perViewRms.push_back(std::vector<double>(usable.size(), -1.0));
         if (pts.size() < 3) { std::printf("| %s | (board found in %zu views only) |\n", m.name, pts.size()); continue; }
-        std::vector<std::vector<Point3f> > objs(pts.size(), obj);
         Mat K, D, stdIn, stdEx, perView;
         std::vector<Mat> rv, tv;
         const double rms = calibrateCamera(objs, pts, imageSize, K, D, rv, tv, stdIn, stdEx, perView);
@@ -279,7 +383,7 @@ int main(int argc, char** argv)
         for (size_t v = 0; v < pts.size(); v++)
         {
             std::vector<Point2f> proj;
-            projectPoints(obj, rv[v], tv[v], K, D, proj);
+            projectPoints(objs[v], rv[v], tv[v], K, D, proj);
             for (size_t i = 0; i < proj.size(); i++) resid.push_back(Point2d(pts[v][i] - proj[i]));
         }
         panels.push_back(residualPanel(m.name, resid));
@@ -293,9 +397,9 @@ int main(int argc, char** argv)
     }
     // per-view RMS reprojection error, one column per method
     std::printf("\nPer-view RMS reprojection error (px)\n\n| view |");
-    for (const Method& m : methods) std::printf(" %s |", m.name);
+    for (const Method& m : methods) if (!(charuco && m.kind == 5)) std::printf(" %s |", m.name);
     std::printf("\n|---|");
-    for (size_t k = 0; k < sizeof(methods) / sizeof(methods[0]); k++) std::printf("---|");
+    for (size_t k = 0; k < perViewRms.size(); k++) std::printf("---|");
     std::printf("\n");
     for (size_t v = 0; v < used.size(); v++)
     {

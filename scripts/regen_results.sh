@@ -12,6 +12,15 @@ mkdir -p "$OUT"
 "$BUILD/perf/subpix_bench" pnp --trials 500 --out "$OUT/pnp.md" >/dev/null
 "$BUILD/perf/subpix_bench" pose --trials 200 --out "$OUT/pose.md" >/dev/null
 SRC=$(bash "$REPO/scripts/fetch_opencv.sh")
+# corners that are not X-corners: L-corners, general features on photos, ArUco and ChArUco
+"$BUILD/perf/subpix_bench" lcorner --trials "${TRIALS:-100}" --out "$OUT/lcorner.md" >/dev/null
+"$BUILD/perf/subpix_bench" features --data "$SRC/samples/data" --out "$OUT/features.md" >/dev/null
+"$BUILD/perf/subpix_bench" markers --trials 30 --out "$OUT/markers.md" >/dev/null
+{ echo "### ChArUco calibration on rendered views"; echo
+  echo "Regenerate: \`subpix_calibrate --charuco --views 12\` (8×6 squares of 32 mm, 24 mm DICT_4X4_50 markers, rendered by"
+  echo "cv::renderPlanarTarget: 1280×960, f = 1100 px, k1 = −0.25, σ_f = 1 px, σ_n = 2; corners from cv::aruco::interpolateCornersCharuco,"
+  echo "then each refinement; window from the corner spacing, an eighth of a square)"; echo
+  "$BUILD/samples/subpix_calibrate" --charuco --views 12 --out "$(mktemp -d)/cal.yml" | sed -n "/^| method/,/^$/p"; } > "$OUT/charuco_calibration.md"
 { echo "### Calibration from OpenCV's samples/data/left*.jpg"; echo
   echo "Regenerate: \`bash scripts/run_main.sh\` (subpix_calibrate on the 13 left*.jpg photos, 9×6 board, window 19×19 from the corner spacing)"; echo
   SUBPIX_DATA="$SRC/samples/data" "$BUILD/samples/subpix_calibrate" --out "$OUT/calibration.yml" | sed -n "/^| method/,/^$/p;/^Per-view/,/^$/p;/^| view/,\$p" | grep -v "^wrote"; } > "$OUT/calibration.md"

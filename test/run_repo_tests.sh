@@ -35,4 +35,16 @@ check "pose_selfcheck: 13 poses, a row per image, PNGs written" "[ $rc -eq 0 ] &
 check "pose_selfcheck: bad calibration file, non-zero exit" "[ $rc -ne 0 ]"
 "$BUILD/perf/subpix_bench" accuracy --trials 3 --out "$work/acc.md" > /dev/null 2>&1; rc=$?
 check "benchmark study runs and writes its table" "[ $rc -eq 0 ] && grep -q 'CRLB' '$work/acc.md'"
+# ChArUco calibration on rendered views: the model's RMS below cv::cornerSubPix's and the detector's own
+"$CAL" --charuco --views 4 --out "$work/charuco/cal.yml" > "$work/charuco.txt" 2>&1; rc=$?
+cat "$work/charuco.txt"
+ch_none=$(awk -F'|' '/^\| none/ {print $3}' "$work/charuco.txt")
+ch_csp=$(awk -F'|' '/^\| cv::cornerSubPix/ {print $3}' "$work/charuco.txt")
+ch_exact=$(awk -F'|' '/^\| cornerSubPixModel EXACT \|/ {print $3}' "$work/charuco.txt")
+check "--charuco: exit 0, 4 rendered views, YAML written" "[ $rc -eq 0 ] && [ -s '$work/charuco/charuco/charuco04.png' ] && grep -q camera_matrix '$work/charuco/cal.yml'"
+check "--charuco: EXACT RMS ($ch_exact) below cornerSubPix ($ch_csp) and interpolateCornersCharuco ($ch_none)" "[ -n '$ch_exact' ] && awk 'BEGIN{exit !($ch_exact < $ch_csp && $ch_exact < $ch_none)}'"
+"$BUILD/perf/subpix_bench" features --data "$SRC/samples/data" --out "$work/features.md" > /dev/null 2>&1; rc=$?
+check "features study: a row per photo and window" "[ $rc -eq 0 ] && [ \$(grep -c '^| [a-z0-9]*\.\(jpg\|png\) |' '$work/features.md') -eq 8 ]"
+"$BUILD/perf/subpix_bench" markers --trials 1 --out "$work/markers.md" > /dev/null 2>&1; rc=$?
+check "markers study runs and writes both tables" "[ $rc -eq 0 ] && grep -q 'NONE + cornerSubPixModel' '$work/markers.md' && grep -q '+ cornerSubPixModel' '$work/markers.md'"
 exit $fail

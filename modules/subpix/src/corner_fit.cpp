@@ -75,6 +75,7 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
     cu.resize(maxN / 2 + halfW + halfH + 2); cv.resize(cu.size()); cval.resize(cu.size());
     float *pu = u.data(), *pv = v.data(), *pg = val.data(), *qu = cu.data(), *qv = cv.data(), *qg = cval.data();
     size_t n = 0, nc = 0;
+    float lo = std::numeric_limits<float>::max(), hi = -lo;
     for (int j = -halfH; j <= halfH; j++)
     {
         const float* r = row(j);
@@ -86,13 +87,13 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
             const float g = r[i];
             if (!std::isfinite(g)) continue;  // outside the image, or a NaN/Inf pixel (or beyond float)
             pu[n] = (float)i; pv[n] = (float)j; pg[n] = g; n++;
+            lo = std::min(lo, g); hi = std::max(hi, g);
             if (evenRow && (i & 1) == 0) { qu[nc] = (float)i; qv[nc] = (float)j; qg[nc] = g; nc++; }
         }
     }
     u.resize(n); v.resize(n); val.resize(n); cu.resize(nc); cv.resize(nc); cval.resize(nc);
-    const auto mm = std::minmax_element(val.begin(), val.end());
-    minValue = n > 0 ? *mm.first : 0.f;
-    maxValue = n > 0 ? *mm.second : 0.f;
+    minValue = n > 0 ? lo : 0.f;
+    maxValue = n > 0 ? hi : 0.f;
     halfRange = 0.5 * ((double)maxValue - (double)minValue);
     clipped = (int)val.size() < expected;
     return (int)val.size() >= std::max(25, expected / 2);
@@ -102,7 +103,7 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
 {
     double* p = out.p;
     // on the coarse grid (every other pixel) when it is large enough: initial values need no more
-    const bool sparse = w.cu.size() >= 60;
+    const bool sparse = w.cu.size() >= kSparseGridPixels;
     const float* U = sparse ? w.cu.data() : w.u.data();
     const float* V = sparse ? w.cv.data() : w.v.data();
     const float* G = sparse ? w.cval.data() : w.val.data();
@@ -205,17 +206,16 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     // 3. gain and offset: regression of the pixels far from both edges on sgn(chi_a) sgn(chi_b)
     const float sa = (float)std::sin(alpha), ca = (float)std::cos(alpha), sb = (float)std::sin(beta), cb = (float)std::cos(beta);
     const float cx = (float)offset.x, cy = (float)offset.y;  // the refined starting corner
-    double s1 = 0, ss = 0, sv = 0, ssv = 0;
-    double qn[4], qs[4], qq[4];  // per quadrant (2 (a > 0) + (b > 0)): count, sum, sum of squares
+    double s1 = 0, ss = 0, sv = 0, ssv = 0, svv = 0;
+    float margin = 2.f;
     for (int pass = 0; pass < 2 && s1 < 10; pass++)
     {
-        const float margin = pass == 0 ? 2.f : 0.f;
+        margin = pass == 0 ? 2.f : 0.f;
         // per-row partial sums in float (at most a window row of gray levels), the total in double
-        s1 = ss = sv = ssv = 0;
-        for (int q = 0; q < 4; q++) qn[q] = qs[q] = qq[q] = 0;
+        s1 = ss = sv = ssv = svv = 0;
         for (int m0 = 0; m0 < count; m0 += 64)
         {
-            float f1 = 0, fs = 0, fv = 0, fsv = 0, fn[4] = {0}, fq[4] = {0}, fqq[4] = {0};
+            float f1 = 0, fs = 0, fv = 0, fsv = 0, fvv = 0;
             const int m1 = std::min(count, m0 + 64);
             for (int m = m0; m < m1; m++)
             {
@@ -223,12 +223,9 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
                 const float a = du * sa - dv * ca, b = du * sb - dv * cb;
                 const float in = (std::abs(a) >= margin && std::abs(b) >= margin) ? 1.f : 0.f;
                 const float sg = (a > 0) == (b > 0) ? in : -in;
-                f1 += in; fs += sg; fv += in * G[m]; fsv += sg * G[m];
-                const int q = 2 * (a > 0) + (b > 0);
-                fn[q] += in; fq[q] += in * G[m]; fqq[q] += in * G[m] * G[m];
+                f1 += in; fs += sg; fv += in * G[m]; fsv += sg * G[m]; fvv += in * G[m] * G[m];
             }
-            s1 += f1; ss += fs; sv += fv; ssv += fsv;
-            for (int q = 0; q < 4; q++) { qn[q] += fn[q]; qs[q] += fq[q]; qq[q] += fqq[q]; }
+            s1 += f1; ss += fs; sv += fv; ssv += fsv; svv += fvv;
         }
     }
     const double det = s1 * s1 - ss * ss;  // sum(s^2) = s1
@@ -264,28 +261,61 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
         else if (std::cos(d) < -0.9) d = kPi - std::acos(0.9);
         p[P_ALPHA] = mid - 0.5 * d; p[P_BETA] = mid + 0.5 * d;
     }
-    wedgeFromQuadrants(qn, qs, qq, out);
+    // the frame of the gray-level regression, for the L-corner's initial values (wedgeInit)
+    out.x0 = cx; out.y0 = cy; out.alpha0 = alpha; out.beta0 = beta; out.margin = margin;
+    // the X-corner's two levels explain the far pixels (RMS about them within kSaddleLevelsFit of
+    // the gain): no need to look at the L-corner first; otherwise compare the two by their levels
+    const double sse = svv - kappa * sv - lambda * ssv;  // least squares: sum g^2 - beta^T X^T g
+    out.preferL = false;
+    out.wedgeDone = false;
+    if (!(sse <= s1 * (kSaddleLevelsFit * lambda) * (kSaddleLevelsFit * lambda)))
+        wedgeInit(w, out);
     return true;
 }
 
-void wedgeFromQuadrants(const double* qn, const double* qs, const double* qq, InitialValues& out)
+void wedgeInit(const WindowData& w, InitialValues& out)
+{
+    // per quadrant 2 (a > 0) + (b > 0): count and sum of the gray levels far from both edges
+    const bool sparse = w.cu.size() >= kSparseGridPixels;
+    const float* U = sparse ? w.cu.data() : w.u.data();
+    const float* V = sparse ? w.cv.data() : w.v.data();
+    const float* G = sparse ? w.cval.data() : w.val.data();
+    const int count = (int)(sparse ? w.cu.size() : w.u.size());
+    const float sa = (float)std::sin(out.alpha0), ca = (float)std::cos(out.alpha0);
+    const float sb = (float)std::sin(out.beta0), cb = (float)std::cos(out.beta0);
+    const float cx = (float)out.x0, cy = (float)out.y0, margin = (float)out.margin;
+    double qn[4] = {0, 0, 0, 0}, qs[4] = {0, 0, 0, 0};
+    for (int m = 0; m < count; m++)
+    {
+        const float du = U[m] - cx, dv = V[m] - cy;
+        const float a = du * sa - dv * ca, b = du * sb - dv * cb;
+        if (std::abs(a) < margin || std::abs(b) < margin) continue;
+        const int q = 2 * (a > 0) + (b > 0);
+        qn[q] += 1; qs[q] += G[m];
+    }
+    wedgeFromQuadrants(qn, qs, out);
+    out.wedgeDone = true;
+}
+
+void wedgeFromQuadrants(const double* qn, const double* qs, InitialValues& out)
 {
     // piecewise-constant fits of the pixels far from both edges: the X-corner's two levels
-    // (quadrants 0, 3 against 1, 2) and, for each quadrant, the L-corner's wedge against the rest
-    double n = 0, sum = 0, sq = 0;
-    for (int q = 0; q < 4; q++) { n += qn[q]; sum += qs[q]; sq += qq[q]; }
-    auto explained = [](double na, double sa, double nb, double sb) {  // sum of squares two levels explain
+    // (quadrants 0, 3 against 1, 2) and, for each quadrant, the L-corner's wedge against the rest;
+    // the better one explains the larger sum of squares (n mean^2 per level)
+    double n = 0, sum = 0;
+    for (int q = 0; q < 4; q++) { n += qn[q]; sum += qs[q]; }
+    auto explained = [](double na, double sa, double nb, double sb) {
         return (na > 0 ? sa * sa / na : 0.0) + (nb > 0 ? sb * sb / nb : 0.0);
     };
-    const double sseX = sq - explained(qn[0] + qn[3], qs[0] + qs[3], qn[1] + qn[2], qs[1] + qs[2]);
+    const double eX = explained(qn[0] + qn[3], qs[0] + qs[3], qn[1] + qn[2], qs[1] + qs[2]);
     int best = 0;
-    double sseL = std::numeric_limits<double>::infinity();
+    double eL = -1;
     for (int q = 0; q < 4; q++)
     {
-        const double e = sq - explained(qn[q], qs[q], n - qn[q], sum - qs[q]);
-        if (e < sseL) { sseL = e; best = q; }
+        const double e = explained(qn[q], qs[q], n - qn[q], sum - qs[q]);
+        if (e > eL) { eL = e; best = q; }
     }
-    out.preferL = sseL < sseX;
+    out.preferL = eL > eX;
     // the wedge {chi_a > 0, chi_b > 0} is quadrant `best`: turn each edge by pi where its side is negative
     std::copy(out.p, out.p + NPARAMS, out.pL);
     if (!(qn[best] > 0 && n - qn[best] > 0)) { out.preferL = false; return; }
@@ -715,18 +745,28 @@ static bool residualExplained(const CornerFit& fit, const WindowData& w, const F
 //! from both edges) are the model's kappa +- lambda, quadrant by quadrant, within kLevelTolerance |lambda|
 static bool levelsExplained(const CornerFit& fit, const WindowData& w)
 {
-    const double sa = std::sin(fit.alpha), ca = std::cos(fit.alpha), sb = std::sin(fit.beta), cb = std::cos(fit.beta);
-    const double margin = std::max(kFlatMargin * fit.sigma, 1.5);
-    double sum[4] = {0, 0, 0, 0};
-    int n[4] = {0, 0, 0, 0};
-    for (size_t m = 0; m < w.val.size(); m++)
+    // on the coarse grid (every other pixel) when it is large enough: means need no more
+    const bool sparse = w.cu.size() >= kSparseGridPixels;
+    const float* U = sparse ? w.cu.data() : w.u.data();
+    const float* V = sparse ? w.cv.data() : w.v.data();
+    const float* G = sparse ? w.cval.data() : w.val.data();
+    const int count = (int)(sparse ? w.cu.size() : w.u.size());
+    const float sa = (float)std::sin(fit.alpha), ca = (float)std::cos(fit.alpha);
+    const float sb = (float)std::sin(fit.beta), cb = (float)std::cos(fit.beta);
+    const float margin = (float)std::max(kFlatMargin * fit.sigma, 1.5), x0 = (float)fit.x, y0 = (float)fit.y;
+    // counts and sums of the far pixels, on the positive side of a, of b and of both (masks: the
+    // loop vectorises); the quadrants 2 (a > 0) + (b > 0) follow
+    float nf = 0, na = 0, nb = 0, nab = 0, gf = 0, ga = 0, gb = 0, gab = 0;
+    for (int m = 0; m < count; m++)
     {
-        const double du = w.u[m] - fit.x, dv = w.v[m] - fit.y;
-        const double a = du * sa - dv * ca, b = du * sb - dv * cb;
-        if (std::abs(a) < margin || std::abs(b) < margin) continue;
-        const int q = 2 * (a > 0) + (b > 0);
-        sum[q] += w.val[m]; n[q]++;
+        const float du = U[m] - x0, dv = V[m] - y0;
+        const float a = du * sa - dv * ca, b = du * sb - dv * cb;
+        const float far = (std::abs(a) >= margin && std::abs(b) >= margin) ? 1.f : 0.f;
+        const float ia = a > 0 ? far : 0.f, ib = b > 0 ? far : 0.f, iab = b > 0 ? ia : 0.f, g = G[m];
+        nf += far; na += ia; nb += ib; nab += iab; gf += far * g; ga += ia * g; gb += ib * g; gab += iab * g;
     }
+    const double n[4] = {nf - na - nb + nab, nb - nab, na - nab, nab};
+    const double sum[4] = {gf - ga - gb + gab, gb - gab, ga - gab, gab};
     int tested = 0;
     bool ok = true;
     for (int q = 0; q < 4; q++)
@@ -781,6 +821,7 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
     int iterations = 0;
     for (int t = 0; t < ntypes; t++)
     {
+        if (types[t] == CORNER_TYPE_L && !init.wedgeDone) wedgeInit(w, init);
         CornerFit fit;
         fitModel(w, offset, s, types[t], types[t] == CORNER_TYPE_L ? init.pL : init.p, fit, scratch);
         iterations += fit.iterations;

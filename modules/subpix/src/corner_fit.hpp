@@ -70,21 +70,33 @@ struct InitialValues
     double p[NPARAMS] = {0};   // X-corner
     double pL[NPARAMS] = {0};  // L-corner: the same edges turned so that the wedge is the odd quadrant
     bool preferL = false;      // the gray levels far from the edges look like a wedge, not a saddle
+    bool wedgeDone = false;    // pL and preferL are set (wedgeInit)
+    // the frame of the initial gray-level regression: corner, edge angles, distance from the edges
+    double x0 = 0, y0 = 0, alpha0 = 0, beta0 = 0, margin = 0;
 };
 
 //! initial parameters (paper Sec. 3.2): corner from the gradients near offset (cornerSubPix's
 //! normal equations, one step), edge angles from the gradient orientations, sigma given,
 //! gain/offset from the gray levels (per corner type); false for no two edge directions
 bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, InitialValues& out);
+//! the L-corner's initial values (pL, preferL) from the four quadrants' gray levels
+void wedgeInit(const WindowData& w, InitialValues& out);
 //! the L-corner's initial values and the preferred type from the four quadrants' statistics
-//! (counts, sums, sums of squares of the gray levels far from both edges; index 2 (chi_a > 0) + (chi_b > 0))
-void wedgeFromQuadrants(const double* qn, const double* qs, const double* qq, InitialValues& out);
+//! (counts and sums of the gray levels far from both edges; index 2 (chi_a > 0) + (chi_b > 0))
+void wedgeFromQuadrants(const double* qn, const double* qs, InitialValues& out);
 
 struct StageData;  // scratch buffers of the fit (corner_fit.cpp)
 
 //! Levenberg–Marquardt fit of one window, corner starting at offset (window coordinates): the
 //! corner types to try (CornerModelParams::cornerType), each checked by modelCheck()
 void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, CornerFit& out, StageData& scratch);
+
+//! initial values and the model check use the coarse grid (every other row and column) when it
+//! has at least this many pixels
+constexpr size_t kSparseGridPixels = 60;
+//! the initial X-corner levels explain the far pixels when their RMS about them is within this
+//! share of the gain (the L-corner is then not looked at first)
+constexpr double kSaddleLevelsFit = 0.3;
 
 // ---- the model check: does the fit explain its window?
 //! windows of at least this many pixels estimate their noise on every other pixel

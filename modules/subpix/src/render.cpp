@@ -110,21 +110,17 @@ void projectChessboardCorners(OutputArray _corners, InputArray K, InputArray dis
     out.copyTo(_corners);
 }
 
-void renderChessboard(OutputArray _image, Rect roi, InputArray _K, InputArray _dist, InputArray _rvec,
-                      InputArray _tvec, Size boardSquares, double squareSize, double gMin, double gMax,
-                      double psfSigma, int supersample)
-{
-    CV_INSTRUMENT_REGION();
-    CV_CheckGT(roi.width, 0, "renderChessboard: empty roi"); CV_CheckGT(roi.height, 0, "renderChessboard: empty roi");
-    CV_CheckGE(boardSquares.width, 1, "renderChessboard: the board needs at least one square");
-    CV_CheckGE(boardSquares.height, 1, "renderChessboard: the board needs at least one square");
-    CV_Check(squareSize, squareSize > 0 && std::isfinite(squareSize), "renderChessboard: squareSize must be positive");
-    CV_Check(psfSigma, psfSigma >= 0 && psfSigma < 100, "renderChessboard: psfSigma must be in [0, 100)");
-    CV_Check(supersample, supersample >= 1 && supersample <= 32, "renderChessboard: supersample must be 1..32");
-    CV_Check(gMin, std::abs(gMin) < 1e30 && std::abs(gMax) < 1e30, "renderChessboard: gray levels must be finite and below 1e30 (float image)");
-    const BoardCamera cam(_K, _dist, _rvec, _tvec);
-    const double boardW = boardSquares.width * squareSize, boardH = boardSquares.height * squareSize;
+namespace {
 
+/** The planar target seen by the camera: each supersample mapped through the inverse lens
+distortion and pose onto the plane Z = 0, where cell(i, j) (the cell [i s, (i+1) s) x [j s, (j+1) s),
+0 <= i < cells.width, 0 <= j < cells.height) says whether it is dark; the rest of the plane is
+bright. Then the Gaussian PSF and the integration over each pixel's area. */
+template<typename IsDark>
+void renderTarget(OutputArray _image, Rect roi, const BoardCamera& cam, Size cells, double cellSize, double gMin,
+                  double gMax, double psfSigma, int supersample, IsDark isDark)
+{
+    const double boardW = cells.width * cellSize, boardH = cells.height * cellSize;
     // supersampled grid over the roi plus a margin for the PSF
     const int S = supersample;
     const int margin = psfSigma > 0 ? (int)std::ceil(4 * psfSigma) + 1 : 0;
@@ -146,8 +142,8 @@ void renderChessboard(OutputArray _image, Rect roi, InputArray _K, InputArray _d
                     const double X = b[0] / b[2], Y = b[1] / b[2];
                     if (X >= 0 && X < boardW && Y >= 0 && Y < boardH)
                     {
-                        const long i = (long)std::floor(X / squareSize), j = (long)std::floor(Y / squareSize);
-                        value = ((i + j) % 2 == 0) ? gMin : gMax;
+                        const long i = (long)std::floor(X / cellSize), j = (long)std::floor(Y / cellSize);
+                        value = isDark(i, j) ? gMin : gMax;
                     }
                 }
                 out[c] = (float)value;
@@ -161,6 +157,43 @@ void renderChessboard(OutputArray _image, Rect roi, InputArray _K, InputArray _d
     if (S > 1) resize(hi, lo, ext.size(), 0, 0, INTER_AREA);
     else lo = hi;
     lo(Rect(margin, margin, roi.width, roi.height)).copyTo(_image);
+}
+
+} // namespace
+
+//! the arguments both renderers share (fn: the function's name, a string literal)
+#define SUBPIX_CHECK_RENDER_ARGS(fn) \
+    CV_Check(roi.width, roi.width > 0 && roi.height > 0, fn ": empty roi"); \
+    CV_Check(cellSize, cellSize > 0 && std::isfinite(cellSize), fn ": the square or cell size must be positive"); \
+    CV_Check(psfSigma, psfSigma >= 0 && psfSigma < 100, fn ": psfSigma must be in [0, 100)"); \
+    CV_Check(supersample, supersample >= 1 && supersample <= 32, fn ": supersample must be 1..32"); \
+    CV_Check(gMin, std::abs(gMin) < 1e30 && std::abs(gMax) < 1e30, fn ": gray levels must be finite and below 1e30 (float image)")
+
+void renderChessboard(OutputArray _image, Rect roi, InputArray _K, InputArray _dist, InputArray _rvec,
+                      InputArray _tvec, Size boardSquares, double squareSize, double gMin, double gMax,
+                      double psfSigma, int supersample)
+{
+    CV_INSTRUMENT_REGION();
+    const double cellSize = squareSize;
+    SUBPIX_CHECK_RENDER_ARGS("renderChessboard");
+    CV_CheckGE(boardSquares.width, 1, "renderChessboard: the board needs at least one square");
+    CV_CheckGE(boardSquares.height, 1, "renderChessboard: the board needs at least one square");
+    const BoardCamera cam(_K, _dist, _rvec, _tvec);
+    renderTarget(_image, roi, cam, boardSquares, squareSize, gMin, gMax, psfSigma, supersample,
+                 [](long i, long j) { return (i + j) % 2 == 0; });
+}
+
+void renderPlanarTarget(OutputArray _image, Rect roi, InputArray _K, InputArray _dist, InputArray _rvec,
+                        InputArray _tvec, InputArray _pattern, double cellSize, double gMin, double gMax,
+                        double psfSigma, int supersample)
+{
+    CV_INSTRUMENT_REGION();
+    SUBPIX_CHECK_RENDER_ARGS("renderPlanarTarget");
+    const Mat pattern = _pattern.getMat();
+    CV_Check(pattern.type(), pattern.type() == CV_8UC1 && !pattern.empty(), "renderPlanarTarget: pattern must be a non-empty CV_8UC1 matrix");
+    const BoardCamera cam(_K, _dist, _rvec, _tvec);
+    renderTarget(_image, roi, cam, pattern.size(), cellSize, gMin, gMax, psfSigma, supersample,
+                 [&](long i, long j) { return pattern.at<uchar>((int)j, (int)i) < 128; });
 }
 
 } // namespace cv

@@ -219,6 +219,35 @@ TEST(Subpix_CornerTypes, noise_level_of_the_window)
     }
 }
 
+// the planar-target renderer draws a chessboard pattern exactly as renderChessboard does, and the
+// corners of a marker-like pattern where the cell grid puts them
+TEST(Subpix_Render, planar_target_equals_chessboard_and_places_corners)
+{
+    CornerScene sc;
+    Mat pattern(4, 4, CV_8U);
+    for (int j = 0; j < 4; j++)
+        for (int i = 0; i < 4; i++) pattern.at<uchar>(j, i) = (i + j) % 2 == 0 ? 0 : 255;
+    Mat a, b;
+    renderChessboard(a, Rect(0, 0, 64, 64), sc.camera(), noArray(), sc.rvec(), sc.tvec(), Size(4, 4), 1.0, 40, 210, 1.0, 8);
+    renderPlanarTarget(b, Rect(0, 0, 64, 64), sc.camera(), noArray(), sc.rvec(), sc.tvec(), pattern, 1.0, 40, 210, 1.0, 8);
+    EXPECT_EQ(0, cv::norm(a, b, NORM_INF));
+    // a dark 3x3-cell square with a bright centre cell, cells of 1/3: its outer corner (0, 0) is an
+    // L-corner at the position sc.truth() gives for node (0, 0) of a board of unit squares
+    Mat ring(3, 3, CV_8U, Scalar(0));
+    ring.at<uchar>(1, 1) = 255;
+    CornerScene sl = CornerScene::lCorner();
+    sl.squarePx = 60;
+    Mat img, img8;
+    renderPlanarTarget(img, Rect(0, 0, 64, 64), sl.camera(), noArray(), sl.rvec(), sl.tvec(), ring, 1.0 / 3, 40, 210, 1.0, 8);
+    img.convertTo(img8, CV_8U);
+    const Point2d truth = sl.truth();
+    const Refined r = refine(img8, Point2f((float)truth.x + 0.5f, (float)truth.y - 0.5f), Size(8, 8));
+    EXPECT_EQ(CORNER_TYPE_L, r.type);
+    EXPECT_LT(dist(Point2d(r.point), truth), 0.02);
+    EXPECT_THROW(renderPlanarTarget(img, Rect(0, 0, 64, 64), sl.camera(), noArray(), sl.rvec(), sl.tvec(), Mat(), 1.0, 40, 210, 1.0, 8),
+                 cv::Exception);
+}
+
 TEST(Subpix_CornerTypes, bad_corner_type_throws)
 {
     CornerScene sc;

@@ -315,6 +315,33 @@ CV_EXPORTS_W void renderChessboard(OutputArray image, Rect roi, InputArray camer
                                    Size boardSquares, double squareSize, double gMin, double gMax,
                                    double psfSigma, int supersample = 8);
 
+/** @brief Renders any planar target made of square cells (ArUco markers, ChArUco boards, a
+chessboard) seen by a pinhole camera with lens distortion, exactly as renderChessboard() does.
+
+The cell (i, j) of the pattern covers \f$[i s, (i+1) s] \times [j s, (j+1) s]\f$ of the plane Z = 0
+of the target's frame (s = cellSize; i the column, j the row of the pattern) and is dark (gMin)
+where the pattern is below 128, bright (gMax) elsewhere; the plane outside the pattern is bright.
+A marker image drawn with one pixel per bit (cv::aruco::drawMarker with sidePixels = bits + 2, or a
+ChArUco board drawn at an integer number of pixels per bit) is such a pattern, so every corner of
+it has an exact position: the cell-grid point \f$(i s, j s, 0)\f$ projected with the same camera.
+
+@param image Output CV_32FC1 image of size roi.size(), no noise.
+@param roi See renderChessboard().
+@param cameraMatrix See renderChessboard().
+@param distCoeffs See renderChessboard().
+@param rvec Rotation (Rodrigues vector) from the target's frame to the camera frame.
+@param tvec Translation from the target's frame to the camera frame.
+@param pattern CV_8UC1 matrix of the cells (row j, column i).
+@param cellSize Side of a cell, in the units of tvec.
+@param gMin Gray level of the dark cells.
+@param gMax Gray level of the bright cells and of the surroundings.
+@param psfSigma See renderChessboard().
+@param supersample See renderChessboard().
+ */
+CV_EXPORTS_W void renderPlanarTarget(OutputArray image, Rect roi, InputArray cameraMatrix, InputArray distCoeffs,
+                                     InputArray rvec, InputArray tvec, InputArray pattern, double cellSize,
+                                     double gMin, double gMax, double psfSigma, int supersample = 8);
+
 /** @brief Inner corners of the board rendered by renderChessboard(), projected with the same camera
 model: the exact ground truth of the synthetic images.
 
