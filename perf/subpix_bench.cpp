@@ -326,8 +326,10 @@ std::string lcorners(int trials)
          "parameters unknown, noise variance σ_n² + 1/12, over the same window. cornerSubPixModel is the default call "
          "(CORNER_TYPE_AUTO); \"as L\" counts the trials it fitted with the L-model, \"grad\" those it handed to the "
          "gradient fallback. Failures: error > 0.5 px or a reported failure, left out of the RMS.\n\n";
-    o << "| win | σ_f | σ_n | CRLB | cv::cornerSubPix RMS | ×CRLB | fail | cornerSubPixModel RMS | p95 | ×CRLB | fail | as L | grad |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    o << "\"fail at CRLB\" is the number of failures an unbiased estimator at the bound would have: "
+         "trials × exp(−0.5² / CRLB²) for an isotropic Gaussian error of RMS CRLB.\n\n";
+    o << "| win | σ_f | σ_n | CRLB | fail at CRLB | cv::cornerSubPix RMS | ×CRLB | fail | cornerSubPixModel RMS | p95 | ×CRLB | fail | as L | grad |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     RNG rng(20260102);
     for (int win : {5, 15})
         for (double psf : {0.5, 1.0, 1.5, 2.0, 3.0})
@@ -354,9 +356,9 @@ std::string lcorners(int trials)
                 }
                 const double cr = std::sqrt(c2 / trials);
                 char buf[256];
-                snprintf(buf, sizeof(buf), "| %d | %.1f | %.0f | %.4f | %.4f | %.2f | %d | %.4f | %.4f | %.2f | %d | %d | %d |\n",
-                         win, psf, noise, cr, sg.rms(), sg.rms() / cr, sg.failures, sm.rms(), sm.p95(), sm.rms() / cr,
-                         sm.failures, asL, grad);
+                snprintf(buf, sizeof(buf), "| %d | %.1f | %.0f | %.4f | %.1f | %.4f | %.2f | %d | %.4f | %.4f | %.2f | %d | %d | %d |\n",
+                         win, psf, noise, cr, trials * std::exp(-0.25 / (cr * cr)), sg.rms(), sg.rms() / cr, sg.failures,
+                         sm.rms(), sm.p95(), sm.rms() / cr, sm.failures, asL, grad);
                 o << buf;
                 std::cerr << "." << std::flush;
             }

@@ -68,6 +68,17 @@ std::vector<std::string> defaultImages()
     return std::vector<std::string>();
 }
 
+//! a rendered view with Gaussian noise (seeded), 8 bits, written as dir/prefixNN.png
+std::string saveView(const Mat& render, RNG& rng, double noise, const std::string& dir, const char* prefix, int index)
+{
+    Mat n(render.size(), CV_32F), img;
+    rng.fill(n, RNG::NORMAL, 0, noise);
+    Mat(render + n).convertTo(img, CV_8U);
+    const std::string name = format("%s/%s%02d.png", dir.c_str(), prefix, index);
+    imwrite(name, img);
+    return name;
+}
+
 //! fallback data: views of a board rendered by cv::renderChessboard (640x480, f = 520 px, k1 = -0.25,
 //! blur 1 px, noise 2 gray levels), written as PNG files into dir
 std::vector<std::string> renderViews(const std::string& dir, Size board, int count)
@@ -85,14 +96,9 @@ std::vector<std::string> renderViews(const std::string& dir, Size board, int cou
         // board centre about 0.4 m in front of the camera, squares of 25 mm
         const Mat centre = (Mat_<double>(3, 1) << squares.width * 0.0125, squares.height * 0.0125, 0);
         const Mat tvec = (Mat_<double>(3, 1) << rng.uniform(-0.03, 0.03), rng.uniform(-0.03, 0.03), rng.uniform(0.38, 0.45)) - R * centre;
-        Mat f, img, noise(480, 640, CV_32F);
+        Mat f;
         renderChessboard(f, Rect(0, 0, 640, 480), K, dist, rvec, tvec, squares, 0.025, 40, 210, 1.0, 4);
-        rng.fill(noise, RNG::NORMAL, 0, 2);
-        f += noise;
-        f.convertTo(img, CV_8U);
-        const std::string name = format("%s/rendered%02d.png", dir.c_str(), v + 1);
-        imwrite(name, img);
-        files.push_back(name);
+        files.push_back(saveView(f, rng, 2, dir, "rendered", v + 1));
     }
     return files;
 }
@@ -128,14 +134,9 @@ std::vector<std::string> renderCharucoViews(const std::string& dir, int count)
         Mat R; Rodrigues(rvec, R);
         const Vec3d centre(squares.width * 0.016, squares.height * 0.016, 0);
         const Mat tvec = Mat(Vec3d(rng.uniform(-0.03, 0.03), rng.uniform(-0.03, 0.03), rng.uniform(0.4, 0.5))) - R * Mat(centre);
-        Mat f, img, noise(960, 1280, CV_32F);
+        Mat f;
         renderPlanarTarget(f, Rect(0, 0, 1280, 960), K, dist, rvec, tvec, pattern, kCharucoCell, 40, 210, 1.0, 4);
-        rng.fill(noise, RNG::NORMAL, 0, 2);
-        f += noise;
-        f.convertTo(img, CV_8U);
-        const std::string name = format("%s/charuco%02d.png", dir.c_str(), v + 1);
-        imwrite(name, img);
-        files.push_back(name);
+        files.push_back(saveView(f, rng, 2, dir, "charuco", v + 1));
     }
     return files;
 }

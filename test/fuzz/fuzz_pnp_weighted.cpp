@@ -1,4 +1,4 @@
-// libFuzzer target: solvePnPWeighted, cornerWeights, renderChessboard and projectChessboardCorners
+// libFuzzer target: solvePnPWeighted, cornerWeights, renderChessboard, renderPlanarTarget and projectChessboardCorners
 // on structured random inputs. Properties: no crash or sanitizer report, a cv::Exception or false
 // for bad input, a finite pose when it reports success; boxplot weights are 0 or 1; renders of the
 // requested size with values between the gray levels (or an exception).
@@ -73,6 +73,23 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         FUZZ_CHECK(lo >= std::min(gmin, gmax) - 1e-3 * std::abs(gmax - gmin) - 1e-3 && hi <= std::max(gmin, gmax) + 1e-3 * std::abs(gmax - gmin) + 1e-3, "render outside the gray levels");
         projectChessboardCorners(pts, K, dist, rvec.empty() ? Mat(Vec3d(0.1, 0.2, 0.3)) : rvec, tvec.empty() ? Mat(Vec3d(0, 0, 2)) : tvec, sq, 0.1);
         FUZZ_CHECK(checkRange(pts), "non-finite projected corner");
+    }
+    catch (const cv::Exception& e)
+    {
+        FUZZ_CHECK(!e.msg.empty(), "exception without message");
+    }
+    // the planar-target renderer: a fuzzed pattern of cells (empty, any size up to 6 x 6)
+    try
+    {
+        const Rect roi(fdp.ConsumeIntegralInRange<int>(-50, 50), fdp.ConsumeIntegralInRange<int>(-50, 50),
+                       fdp.ConsumeIntegralInRange<int>(-2, 48), fdp.ConsumeIntegralInRange<int>(-2, 48));
+        Mat pattern(fdp.ConsumeIntegralInRange<int>(0, 6), fdp.ConsumeIntegralInRange<int>(0, 6), CV_8U);
+        for (int i = 0; i < (int)pattern.total(); i++) pattern.data[i] = fdp.ConsumeIntegral<uchar>();
+        const double gmin = fuzzDouble(fdp, 0, 100), gmax = fuzzDouble(fdp, 100, 255);
+        Mat out;
+        renderPlanarTarget(out, roi, K, dist, rvec.empty() ? Mat(Vec3d(0.1, 0.2, 0.3)) : rvec, tvec.empty() ? Mat(Vec3d(0, 0, 2)) : tvec,
+                           pattern, fuzzDouble(fdp, -1, 1), gmin, gmax, fuzzDouble(fdp, -1, 3), fdp.ConsumeIntegralInRange<int>(-1, 4));
+        FUZZ_CHECK(out.rows == roi.height && out.cols == roi.width && out.type() == CV_32F, "planar render size");
     }
     catch (const cv::Exception& e)
     {

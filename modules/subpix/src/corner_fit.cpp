@@ -103,11 +103,9 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
 {
     double* p = out.p;
     // on the coarse grid (every other pixel) when it is large enough: initial values need no more
-    const bool sparse = w.cu.size() >= kSparseGridPixels;
-    const float* U = sparse ? w.cu.data() : w.u.data();
-    const float* V = sparse ? w.cv.data() : w.v.data();
-    const float* G = sparse ? w.cval.data() : w.val.data();
-    const int count = (int)(sparse ? w.cu.size() : w.u.size());
+    const PixelSet px = w.pixels(w.cu.size() >= kSparseGridPixels);
+    const float* U = px.u; const float* V = px.v; const float* G = px.g;
+    const int count = px.n;
 
     // 1. Sobel gradients (smooth across the derivative, robust to noise)
     struct Grad { float i, j, gx, gy, mag2; };
@@ -273,26 +271,31 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     return true;
 }
 
+void quadrantLevels(const WindowData& w, double x0, double y0, double alpha, double beta, double margin,
+                    double n[4], double sum[4])
+{
+    const PixelSet px = w.pixels(w.cu.size() >= kSparseGridPixels);
+    const float sa = (float)std::sin(alpha), ca = (float)std::cos(alpha), sb = (float)std::sin(beta), cb = (float)std::cos(beta);
+    const float cx = (float)x0, cy = (float)y0, mg = (float)margin;
+    // counts and sums of the far pixels, on the positive side of a, of b and of both (masks: the
+    // loop vectorises); the quadrants follow
+    float nf = 0, na = 0, nb = 0, nab = 0, gf = 0, ga = 0, gb = 0, gab = 0;
+    for (int m = 0; m < px.n; m++)
+    {
+        const float du = px.u[m] - cx, dv = px.v[m] - cy;
+        const float a = du * sa - dv * ca, b = du * sb - dv * cb;
+        const float far = (std::abs(a) >= mg && std::abs(b) >= mg) ? 1.f : 0.f;
+        const float ia = a > 0 ? far : 0.f, ib = b > 0 ? far : 0.f, iab = b > 0 ? ia : 0.f, g = px.g[m];
+        nf += far; na += ia; nb += ib; nab += iab; gf += far * g; ga += ia * g; gb += ib * g; gab += iab * g;
+    }
+    n[0] = nf - na - nb + nab; n[1] = nb - nab; n[2] = na - nab; n[3] = nab;
+    sum[0] = gf - ga - gb + gab; sum[1] = gb - gab; sum[2] = ga - gab; sum[3] = gab;
+}
+
 void wedgeInit(const WindowData& w, InitialValues& out)
 {
-    // per quadrant 2 (a > 0) + (b > 0): count and sum of the gray levels far from both edges
-    const bool sparse = w.cu.size() >= kSparseGridPixels;
-    const float* U = sparse ? w.cu.data() : w.u.data();
-    const float* V = sparse ? w.cv.data() : w.v.data();
-    const float* G = sparse ? w.cval.data() : w.val.data();
-    const int count = (int)(sparse ? w.cu.size() : w.u.size());
-    const float sa = (float)std::sin(out.alpha0), ca = (float)std::cos(out.alpha0);
-    const float sb = (float)std::sin(out.beta0), cb = (float)std::cos(out.beta0);
-    const float cx = (float)out.x0, cy = (float)out.y0, margin = (float)out.margin;
-    double qn[4] = {0, 0, 0, 0}, qs[4] = {0, 0, 0, 0};
-    for (int m = 0; m < count; m++)
-    {
-        const float du = U[m] - cx, dv = V[m] - cy;
-        const float a = du * sa - dv * ca, b = du * sb - dv * cb;
-        if (std::abs(a) < margin || std::abs(b) < margin) continue;
-        const int q = 2 * (a > 0) + (b > 0);
-        qn[q] += 1; qs[q] += G[m];
-    }
+    double qn[4], qs[4];
+    quadrantLevels(w, out.x0, out.y0, out.alpha0, out.beta0, out.margin, qn, qs);
     wedgeFromQuadrants(qn, qs, out);
     out.wedgeDone = true;
 }
@@ -340,10 +343,8 @@ struct StageData
     //! all pixels of the window, or the coarse grid
     void select(const WindowData& w, bool coarse)
     {
-        u = coarse ? w.cu.data() : w.u.data();
-        v = coarse ? w.cv.data() : w.v.data();
-        val = coarse ? w.cval.data() : w.val.data();
-        n = (int)(coarse ? w.cu.size() : w.u.size());
+        const PixelSet px = w.pixels(coarse);
+        u = px.u; v = px.v; val = px.g; n = px.n;
     }
 };
 
@@ -745,28 +746,8 @@ static bool residualExplained(const CornerFit& fit, const WindowData& w, const F
 //! from both edges) are the model's kappa +- lambda, quadrant by quadrant, within kLevelTolerance |lambda|
 static bool levelsExplained(const CornerFit& fit, const WindowData& w)
 {
-    // on the coarse grid (every other pixel) when it is large enough: means need no more
-    const bool sparse = w.cu.size() >= kSparseGridPixels;
-    const float* U = sparse ? w.cu.data() : w.u.data();
-    const float* V = sparse ? w.cv.data() : w.v.data();
-    const float* G = sparse ? w.cval.data() : w.val.data();
-    const int count = (int)(sparse ? w.cu.size() : w.u.size());
-    const float sa = (float)std::sin(fit.alpha), ca = (float)std::cos(fit.alpha);
-    const float sb = (float)std::sin(fit.beta), cb = (float)std::cos(fit.beta);
-    const float margin = (float)std::max(kFlatMargin * fit.sigma, 1.5), x0 = (float)fit.x, y0 = (float)fit.y;
-    // counts and sums of the far pixels, on the positive side of a, of b and of both (masks: the
-    // loop vectorises); the quadrants 2 (a > 0) + (b > 0) follow
-    float nf = 0, na = 0, nb = 0, nab = 0, gf = 0, ga = 0, gb = 0, gab = 0;
-    for (int m = 0; m < count; m++)
-    {
-        const float du = U[m] - x0, dv = V[m] - y0;
-        const float a = du * sa - dv * ca, b = du * sb - dv * cb;
-        const float far = (std::abs(a) >= margin && std::abs(b) >= margin) ? 1.f : 0.f;
-        const float ia = a > 0 ? far : 0.f, ib = b > 0 ? far : 0.f, iab = b > 0 ? ia : 0.f, g = G[m];
-        nf += far; na += ia; nb += ib; nab += iab; gf += far * g; ga += ia * g; gb += ib * g; gab += iab * g;
-    }
-    const double n[4] = {nf - na - nb + nab, nb - nab, na - nab, nab};
-    const double sum[4] = {gf - ga - gb + gab, gb - gab, ga - gab, gab};
+    double n[4], sum[4];
+    quadrantLevels(w, fit.x, fit.y, fit.alpha, fit.beta, std::max(kFlatMargin * fit.sigma, 1.5), n, sum);
     int tested = 0;
     bool ok = true;
     for (int q = 0; q < 4; q++)

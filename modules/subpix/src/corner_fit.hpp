@@ -11,6 +11,15 @@
 
 namespace cv { namespace subpix {
 
+//! pixels of a window: coordinates and gray values (pointers into a WindowData)
+struct PixelSet
+{
+    const float* u;
+    const float* v;
+    const float* g;
+    int n;
+};
+
 //! Gray values of one window; pixel coordinates relative to the window centre (an image pixel).
 struct WindowData
 {
@@ -25,6 +34,12 @@ struct WindowData
 
     //! false when too few pixels are usable (less than half of the window or 25 pixels)
     bool load(const Mat& img, Point2d corner, Size win, Size zeroZone);
+    //! the coarse grid (every other row and column) or all the pixels the fit uses
+    PixelSet pixels(bool coarse) const
+    {
+        return coarse ? PixelSet{cu.data(), cv.data(), cval.data(), (int)cu.size()}
+                      : PixelSet{u.data(), v.data(), val.data(), (int)u.size()};
+    }
     //! gray value at (i, j), |i| <= halfW + 1, |j| <= halfH + 1
     const float* row(int j) const { return buf.data() + (size_t)(j + halfH + 1) * stride + (halfW + 1); }
     float at(int i, int j) const { return row(j)[i]; }
@@ -79,6 +94,10 @@ struct InitialValues
 //! normal equations, one step), edge angles from the gradient orientations, sigma given,
 //! gain/offset from the gray levels (per corner type); false for no two edge directions
 bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, InitialValues& out);
+//! count n[q] and sum[q] of the gray levels farther than margin from both edges through (x0, y0)
+//! with inclinations alpha, beta, per quadrant q = 2 (chi_a > 0) + (chi_b > 0) (coarse grid when large)
+void quadrantLevels(const WindowData& w, double x0, double y0, double alpha, double beta, double margin,
+                    double n[4], double sum[4]);
 //! the L-corner's initial values (pL, preferL) from the four quadrants' gray levels
 void wedgeInit(const WindowData& w, InitialValues& out);
 //! the L-corner's initial values and the preferred type from the four quadrants' statistics

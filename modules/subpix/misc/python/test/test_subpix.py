@@ -69,6 +69,15 @@ class subpix_test(NewOpenCVTests):
         self.assertEqual(res[0, cv.CORNER_COL_STATUS], cv.CORNER_GRADIENT)
         np.testing.assert_array_equal(corners, cv.cornerSubPix(img, init.copy(), (8, 8), (-1, -1), crit))
 
+    def test_planar_target_renderer(self):
+        # a chessboard pattern of cells renders exactly as renderChessboard
+        f, r = 40.0, 0.3
+        K = np.array([[f, 0, 12.0], [0, f, 9.0], [0, 0, 1]])
+        pattern = np.array([[0 if (i + j) % 2 == 0 else 255 for i in range(4)] for j in range(4)], np.uint8)
+        a = cv.renderChessboard((0, 0, 64, 64), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]), (4, 4), 1.0, 40, 210, 1.0, 4)
+        b = cv.renderPlanarTarget((0, 0, 64, 64), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]), pattern, 1.0, 40, 210, 1.0, 4)
+        np.testing.assert_array_equal(a, b)
+
     def test_bad_input_raises(self):
         img, truth, init = scene()
         crit = (cv.TERM_CRITERIA_COUNT, 10, 0)
