@@ -785,7 +785,7 @@ int modelCheck(const CornerFit& fit, const WindowData& w, const FitSettings& s, 
     return residualExplained(fit, w, s, noise) ? fit.status : (int)CORNER_MODEL_MISMATCH;
 }
 
-void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, CornerFit& out, StageData& scratch)
+void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int type, CornerFit& out, StageData& scratch)
 {
     out = CornerFit();
     InitialValues init;
@@ -794,26 +794,12 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, Corner
         out.status = CORNER_DEGENERATE;
         return;
     }
-    // the corner types to try, the one the gray levels suggest first
-    int types[2] = {CORNER_TYPE_X, CORNER_TYPE_L}, ntypes = 2;
-    if (s.params.cornerType != CORNER_TYPE_AUTO) { types[0] = s.params.cornerType; ntypes = 1; }
-    else if (init.preferL) std::swap(types[0], types[1]);
+    // the type the gray levels far from the edges suggest, unless one is asked for
+    if (type == CORNER_TYPE_AUTO) type = init.preferL ? CORNER_TYPE_L : CORNER_TYPE_X;
+    if (type == CORNER_TYPE_L && !init.wedgeDone) wedgeInit(w, init);
+    fitModel(w, offset, s, type, type == CORNER_TYPE_L ? init.pL : init.p, out, scratch);
     double noise = 0;
-    int iterations = 0;
-    for (int t = 0; t < ntypes; t++)
-    {
-        if (types[t] == CORNER_TYPE_L && !init.wedgeDone) wedgeInit(w, init);
-        CornerFit fit;
-        fitModel(w, offset, s, types[t], types[t] == CORNER_TYPE_L ? init.pL : init.p, fit, scratch);
-        iterations += fit.iterations;
-        fit.status = modelCheck(fit, w, s, noise);
-        // the first explained fit; when none is, the first type's failure
-        if (t == 0 || fit.status < CORNER_FAILED)
-            out = fit;
-        if (out.status < CORNER_FAILED || out.status == CORNER_LOW_CONTRAST)
-            break;
-    }
-    out.iterations = iterations;
+    out.status = modelCheck(out, w, s, noise);
     out.noise = noise;
 }
 
@@ -845,7 +831,8 @@ CornerFit refineCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, cons
     if (!(std::isfinite(c0.x) && std::isfinite(c0.y)) || c0.x < 0 || c0.y < 0 || c0.x > img.cols - 1 ||
         c0.y > img.rows - 1 || !w.load(img, c0, win, zeroZone))
         return fit;  // CORNER_OUTSIDE
-    fitCorner(w, Point2d(c0.x - w.center.x, c0.y - w.center.y), s, fit, scratch);
+    // the type the window suggests (or the one asked for) on the caller's window
+    fitCorner(w, Point2d(c0.x - w.center.x, c0.y - w.center.y), s, s.params.cornerType, fit, scratch);
     if (fit.status < CORNER_FAILED)
     {
         c1 = Point2d(w.center.x + fit.x, w.center.y + fit.y);
@@ -854,24 +841,32 @@ CornerFit refineCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, cons
     if (fit.status == CORNER_LOW_CONTRAST)
         return fit;
     int iterations = fit.iterations;
-    // a window that reaches past the corner's own edges (a neighbouring corner, curved edges,
-    // uneven light) may be explained in its central part: the fit again on half the window
+    // then, while no fit explains its window: the same type on the central half of the window
+    // (a neighbouring corner, curved edges or uneven light at the rim), and the other type on the
+    // whole window and on its half; the first failure is the one reported
     const Size half(std::max(2, win.width / 2), std::max(2, win.height / 2));
     const Size zzHalf(std::min(zeroZone.width, half.width - 1), std::min(zeroZone.height, half.height - 1));
-    if (fit.status == CORNER_MODEL_MISMATCH && half != win && w.load(img, c0, half, zzHalf))
+    const bool autoType = s.params.cornerType == CORNER_TYPE_AUTO;
+    const int first = fit.type >= 0 ? fit.type : (int)s.params.cornerType;  // -1: no start (init failed)
+    const int other = first == CORNER_TYPE_X ? (int)CORNER_TYPE_L : first == CORNER_TYPE_L ? (int)CORNER_TYPE_X : -2;
+    const struct { int type; bool half; } tries[] = {{first, true}, {other, false}, {other, true}};
+    const int ntries = autoType && other != -2 ? 3 : 1;
+    for (int t = 0; t < ntries; t++)
     {
-        CornerFit inner;
-        fitCorner(w, Point2d(c0.x - w.center.x, c0.y - w.center.y), s, inner, scratch);
-        iterations += inner.iterations;
-        if (inner.status < CORNER_FAILED)
+        if (tries[t].half && half == win) continue;
+        if (!w.load(img, c0, tries[t].half ? half : win, tries[t].half ? zzHalf : zeroZone)) continue;
+        CornerFit next;
+        fitCorner(w, Point2d(c0.x - w.center.x, c0.y - w.center.y), s, tries[t].type, next, scratch);
+        iterations += next.iterations;
+        if (next.status < CORNER_FAILED)
         {
-            fit = inner;
+            fit = next;
             fit.iterations = iterations;
             c1 = Point2d(w.center.x + fit.x, w.center.y + fit.y);
             return fit;
         }
-        w.load(img, c0, win, zeroZone);  // back to the caller's window
     }
+    w.load(img, c0, win, zeroZone);  // back to the caller's window
     // no model explains the window: the gradient method of cv::cornerSubPix, where the
     // gradients show a corner (not one edge, not noise). It keeps its own limit (a point that
     // moves by more than winSize is reset to the input, which counts as no result) unless

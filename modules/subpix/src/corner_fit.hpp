@@ -106,9 +106,9 @@ void wedgeFromQuadrants(const double* qn, const double* qs, InitialValues& out);
 
 struct StageData;  // scratch buffers of the fit (corner_fit.cpp)
 
-//! Levenberg–Marquardt fit of one window, corner starting at offset (window coordinates): the
-//! corner types to try (CornerModelParams::cornerType), each checked by modelCheck()
-void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, CornerFit& out, StageData& scratch);
+//! Levenberg–Marquardt fit of one window, corner starting at offset (window coordinates), of the
+//! given CornerType (CORNER_TYPE_AUTO: the one the window's gray levels suggest), checked by modelCheck()
+void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int type, CornerFit& out, StageData& scratch);
 
 //! initial values and the model check use the coarse grid (every other row and column) when it
 //! has at least this many pixels
@@ -154,8 +154,8 @@ bool hasGradientCorner(const WindowData& w);
 //! cv::cornerSubPix of one corner (on the image when it is 8UC1 or 32FC1, else on a 32F gray
 //! patch around it); false when it cannot run or gives a non-finite point
 bool gradientCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const TermCriteria& crit, Point2d& out);
-//! one corner of cornerSubPixModelEx (image coordinates): the fit in the caller's window, then
-//! in half of it when no model explains the whole, then the gradient fallback; c1 the result
+//! one corner of cornerSubPixModelEx (image coordinates): the suggested type in the caller's
+//! window, then on its central half, then the other type on both, then the gradient fallback; c1 the result
 CornerFit refineCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
                        StageData& scratch, Point2d& c1);
 

@@ -201,6 +201,10 @@ TEST(Subpix_BadInput, table_of_behaviours)
     Mat edge(64, 64, CV_32F);
     for (int y = 0; y < 64; y++) for (int x = 0; x < 64; x++) edge.at<float>(y, x) = (float)(120 + 80 * std::erf((x - 31.6 + 0.3 * (y - 32)) / 1.5));
     Mat nanImg(64, 64, CV_32F, Scalar(nan));
+    Mat lImg = CornerScene::lCorner().render(), blob(64, 64, CV_32F);
+    for (int y = 0; y < 64; y++) for (int x = 0; x < 64; x++) blob.at<float>(y, x) = (float)(60 + 150 * std::exp(-((x - 31.2) * (x - 31.2) + (y - 32.7) * (y - 32.7)) / 18.0));
+    CornerModelParams forceX; forceX.cornerType = CORNER_TYPE_X; forceX.gradientFallback = false;
+    const Point2f lStart((float)CornerScene::lCorner().truth().x + 0.5f, (float)CornerScene::lCorner().truth().y - 0.4f);
     std::vector<Case> cases = {
         {"empty image", refine(Mat(), Size(5, 5), Size(-1, -1), def), true, -1},
         {"depth CV_8S", refine(Mat(64, 64, CV_8S, Scalar(0)), Size(5, 5), Size(-1, -1), def), true, -1},
@@ -218,6 +222,8 @@ TEST(Subpix_BadInput, table_of_behaviours)
         {"contrast of 3 gray levels", [&](std::vector<Point2f>& c, Mat& r) { c[0] = Point2f(31, 33); refine(lowc, Size(10, 10), Size(-1, -1), def)(c, r); }, false, CORNER_LOW_CONTRAST},
         {"single edge, no corner", [&](std::vector<Point2f>& c, Mat& r) { c[0] = Point2f(32, 32); refine(edge, Size(10, 10), Size(-1, -1), def)(c, r); }, false, CORNER_DEGENERATE},
         {"all pixels NaN", [&](std::vector<Point2f>& c, Mat& r) { c[0] = Point2f(32, 32); refine(nanImg, Size(10, 10), Size(-1, -1), def)(c, r); }, false, CORNER_OUTSIDE},
+        {"L-corner with cornerType = CORNER_TYPE_X and gradientFallback = false", [&](std::vector<Point2f>& c, Mat& r) { c[0] = lStart; refine(lImg, Size(10, 10), Size(-1, -1), forceX)(c, r); }, false, CORNER_MODEL_MISMATCH},
+        {"a blob: no corner model explains it", [&](std::vector<Point2f>& c, Mat& r) { c[0] = Point2f(31.6f, 32.3f); refine(blob, Size(10, 10), Size(-1, -1), def)(c, r); }, false, CORNER_GRADIENT},
         {"empty corner list", [&](std::vector<Point2f>& c, Mat& r) { c.clear(); refine(img, Size(10, 10), Size(-1, -1), def)(c, r); }, false, -1},
     };
     std::ostringstream md;

@@ -57,10 +57,11 @@ The fit of one window (paper Sec. 3.2–3.3, with a schedule of its own):
    is below 20 % of the contrast or within \f$1.4 + 3/\sqrt N\f$ of the noise level the window
    itself shows (the median absolute response of Immerkær's operator, the product of the second
    differences along x and y, @cite Immerkaer1996);
-5. corner type (#CornerType): the X-corner or the L-corner model first, whichever the gray levels
-   far from both edges suggest (two levels on opposite quadrants, or one quadrant against the
-   other three), the other one when the first does not pass the check; then both again on the
-   central half of the window (a neighbouring corner, curved edges or uneven light at the rim);
+5. corner type (#CornerType) and window: the X-corner or the L-corner model, whichever the gray
+   levels far from both edges suggest (two levels on opposite quadrants, or one quadrant against
+   the other three); when it does not pass the check, the same type on the central half of the
+   window (a neighbouring corner, curved edges or uneven light at the rim), then the other type on
+   the whole window and on its half;
 6. gradient fallback: a window that no model explains but whose gradients are not those of a
    single edge is refined by cv::cornerSubPix itself (#CORNER_GRADIENT, the same point as
    cv::cornerSubPix, its own shift limit), so the drop-in is never worse than cv::cornerSubPix.
