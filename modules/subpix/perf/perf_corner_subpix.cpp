@@ -16,8 +16,8 @@ static void boardScene(int type, Mat& img, std::vector<Point2f>& init)
 {
     const Size squares(10, 7);
     const double sq = 48;
-    const Mat K = (Mat_<double>(3, 3) << sq, 0, sq, 0, sq, sq, 0, 0, 1);
-    const Mat rvec = (Mat_<double>(3, 1) << 0.05, -0.08, 0.1), tvec = (Mat_<double>(3, 1) << 0.3, 0.2, 1.05);
+    const Mat K = Mat(Matx33d(sq, 0, sq, 0, sq, sq, 0, 0, 1));
+    const Mat rvec = Mat(Vec3d(0.05, -0.08, 0.1)), tvec = Mat(Vec3d(0.3, 0.2, 1.05));
     Mat f;
     renderChessboard(f, Rect(0, 0, 12 * 48, 9 * 48), K, noArray(), rvec, tvec, squares, 1.0, 30, 220, 1.2, 4);
     Mat n(f.size(), CV_32F);

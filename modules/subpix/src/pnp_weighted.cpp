@@ -6,15 +6,17 @@
 // paper Eq. 15), or its whitened form for 2x2 image covariances.
 #include "precomp.hpp"
 #include "opencv2/opencv_modules.hpp"
-#if defined(HAVE_OPENCV_3D)
+#if defined(HAVE_OPENCV_GEOMETRY)      // 5.x: solvePnP, undistortPoints, Rodrigues
+#  include "opencv2/geometry.hpp"
+#elif defined(HAVE_OPENCV_3D)          // 5.0 pre-releases
 #  include "opencv2/3d.hpp"
-#elif defined(HAVE_OPENCV_CALIB3D)
+#elif defined(HAVE_OPENCV_CALIB3D)     // 4.x
 #  include "opencv2/calib3d.hpp"
 #endif
 
 namespace cv {
 
-#if defined(HAVE_OPENCV_3D) || defined(HAVE_OPENCV_CALIB3D)
+#if defined(HAVE_OPENCV_GEOMETRY) || defined(HAVE_OPENCV_3D) || defined(HAVE_OPENCV_CALIB3D)
 
 namespace {
 
@@ -257,7 +259,7 @@ bool solvePnPWeighted(InputArray _obj, InputArray _img, InputArray _K, InputArra
 
 bool solvePnPWeighted(InputArray, InputArray, InputArray, InputArray, InputArray, OutputArray, OutputArray, bool, TermCriteria)
 {
-    CV_Error(Error::StsNotImplemented, "solvePnPWeighted needs OpenCV's calib3d (4.x) or 3d (5.x) module");
+    CV_Error(Error::StsNotImplemented, "solvePnPWeighted needs OpenCV's calib3d (4.x) or geometry (5.x) module");
 }
 
 #endif

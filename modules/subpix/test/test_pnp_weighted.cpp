@@ -36,7 +36,7 @@ static double rotErrDeg(const Vec3d& a, const Vec3d& b)
 
 TEST(Subpix_PnPWeighted, exact_pose_at_zero_noise)
 {
-    const Mat dist = (Mat_<double>(1, 5) << -0.2, 0.05, 0.001, -0.002, 0);
+    const Mat dist = Mat(Vec<double, 5>(-0.2, 0.05, 0.001, -0.002, 0)).t();
     for (bool planar : {true, false})
         for (const Mat& d : {Mat(), dist})
         {

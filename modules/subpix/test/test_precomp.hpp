@@ -17,7 +17,9 @@ namespace opencv_test { using namespace cv; }
 #else
 #  include "opencv2/ts.hpp"
 #  include "opencv2/opencv_modules.hpp"
-#  ifdef HAVE_OPENCV_CALIB3D
+#  if defined(HAVE_OPENCV_GEOMETRY)
+#    include "opencv2/geometry.hpp"
+#  elif defined(HAVE_OPENCV_CALIB3D)
 #    include "opencv2/calib3d.hpp"
 #  endif
 #endif
