@@ -5,6 +5,7 @@
 //   subpix_bench accuracy   [--trials N] [--out FILE.md]
 //   subpix_bench distortion [--trials N] [--out FILE.md]
 //   subpix_bench speed      [--trials N] [--out FILE.md]
+//   subpix_bench windows    [--out FILE.md]   (the speed study's window-size table alone)
 //   subpix_bench pnp        [--trials N] [--out FILE.md]
 //   subpix_bench pose       [--trials N] [--out FILE.md]
 //   subpix_bench lcorner    [--trials N] [--out FILE.md]   (L-corners vs the L-model's CRLB)
@@ -20,8 +21,10 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <Eigen/Dense>
-#include "corner_fit.hpp"  // the model (value + Jacobian) for the Fisher information
+#include "corner_fit.hpp"    // the model (value + Jacobian) for the Fisher information
+#include "model_kernel.hpp"  // one kernel pass (the speed study's floor)
 #include "bench_markers.hpp"
+#include "perf_scenes.hpp"  // boards shared with opencv_perf_subpix
 
 #include <algorithm>
 #include <cctype>
@@ -413,6 +416,118 @@ std::string features(const std::string& dataDir)
     return o.str();
 }
 
+using subpix_scenes::BoardScene;
+using subpix_scenes::boardScene;
+
+double rmsError(const std::vector<Point2f>& a, const std::vector<Point2f>& truth, Point2f shift = Point2f())
+{
+    double s = 0;
+    for (size_t i = 0; i < a.size(); i++) { const Point2f d = a[i] + shift - truth[i]; s += d.dot(d); }
+    return std::sqrt(s / std::max<size_t>(1, a.size()));
+}
+
+//! time of one kernel pass (model values, Jacobian and normal equations) over all pixels of a
+//! (2 win + 1)^2 window, a corner of sigma 1.5 at its centre with edges 60 degrees and 150 degrees
+//! (the median of 21 repetitions of 200 passes)
+double kernelPassMicros(int win, int model)
+{
+    std::vector<float> u, v, g;
+    for (int j = -win; j <= win; j++)
+        for (int i = -win; i <= win; i++) { u.push_back((float)i); v.push_back((float)j); g.push_back(125.f + (i * j > 0 ? 90.f : -90.f)); }
+    double p[subpix::NPARAMS] = {0.3, -0.2, CV_PI / 3, 5 * CV_PI / 6, 1.5, 0, 0, 90, 125};
+    subpix::CornerFrame f;
+    f.set(model, p, 1.203);
+    subpix::BatchWorkspace ws;
+    const subpix::KernelScratch sc = ws.get((int)u.size());
+    subpix::NormalSums sums;
+    const subpix::ModelKernel& k = subpix::modelKernel();
+    std::vector<double> reps;
+    for (int r = 0; r < 21; r++)
+    {
+        const auto t0 = std::chrono::steady_clock::now();
+        for (int q = 0; q < 200; q++) k.normalEquations(f, u.data(), v.data(), g.data(), (int)u.size(), subpix::P_CURV_A, sums, sc);
+        reps.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / 200);
+    }
+    return medianOf(reps);
+}
+
+//! the window-size table: one call on a 300-corner board per method, single thread, median of
+//! 9 alternating runs; time per corner and RMS error
+std::string windowSpeed()
+{
+    std::ostringstream o;
+    o << "\nWindow sizes callers pass (OpenCV's calibrate.py 5, stereo_calib 11, lkdemo 10): one call on all corners of a "
+         "20×15-corner board (64 px squares, mild perspective, σ_f = 1.5, σ_n = 5, 8 bit, initial corners truth + U(−1, 1) px), "
+         "single thread, eps 1e-4 and 100 iterations, time per corner = median of 9 runs alternating between the methods (3 for find4QuadCornerSubpix); "
+         "RMS error against the exact corners (find4QuadCornerSubpix shifted by −0.5 px to OpenCV's pixel-centre convention; "
+         "its region is winSize).\n\n"
+         "| winSize | window | cv::cornerSubPix µs | cornerSubPixModel µs | ratio | find4QuadCornerSubpix µs | "
+         "cornerSubPix RMS px | model RMS px | find4Quad RMS px | model failures |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    const int prevThreads = getNumThreads();
+    setNumThreads(1);
+    RNG rng(300);
+    const BoardScene b = boardScene(Size(20, 15), 64, 1.5, 5, rng);
+    const int n = (int)b.init.size();
+    struct Passes { int win; double mean, cspMicros; };
+    std::vector<Passes> passes;
+    for (int win : {2, 3, 5, 7, 11, 15})
+    {
+        std::vector<double> reps[3];
+        std::vector<Point2f> out[3];
+        Mat res;
+        for (int r = 0; r < 9; r++)
+            for (int m = 0; m < 3; m++)
+            {
+                if (m == 2 && r >= 3) continue;  // find4QuadCornerSubpix: ms per corner, 3 runs
+                std::vector<Point2f> c = b.init;
+                const auto t0 = std::chrono::steady_clock::now();
+                if (m == 0) cornerSubPix(b.image, c, Size(win, win), Size(-1, -1), kCrit);
+                else if (m == 1) cornerSubPixModelEx(b.image, c, Size(win, win), Size(-1, -1), kCrit, res);
+                else find4QuadCornerSubpix(b.image, c, Size(win, win));
+                reps[m].push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / n);
+                out[m] = c;
+            }
+        int fails = 0;
+        double iters = 0;
+        for (int i = 0; i < n; i++)
+        {
+            fails += res.at<double>(i, CORNER_COL_STATUS) >= CORNER_FAILED;
+            iters += res.at<double>(i, CORNER_COL_ITERATIONS);
+        }
+        const double t[3] = {medianOf(reps[0]), medianOf(reps[1]), medianOf(reps[2])};
+        char buf[256];
+        snprintf(buf, sizeof(buf), "| %d | %d×%d | %.1f | %.1f | %.2f× | %.1f | %.4f | %.4f | %.4f | %d |\n", win, 2 * win + 1,
+                 2 * win + 1, t[0], t[1], t[1] / t[0], t[2], rmsError(out[0], b.truth), rmsError(out[1], b.truth),
+                 rmsError(out[2], b.truth, Point2f(-0.5f, -0.5f)), fails);
+        o << buf;
+        passes.push_back({win, iters / n, t[0]});
+    }
+    // the floor: one kernel pass per window, and the passes a fit takes (the iterations column:
+    // one pass each, those of the coarse stage on every other row and column of windows from 15 x 15)
+    o << "\nThe floor: one pass of the model kernel (" << subpix::modelKernel().name << ": values, Jacobian and normal "
+         "equations of all pixels of the window; σ = 1.5 px, the corner at the centre) and the passes the default call "
+         "takes per corner on the board above (mean of the iterations column; windows from 15×15 run their coarse stage "
+         "on every other row and column, a quarter of the pixels).\n\n"
+         "| winSize | pixels | exact pass µs | tanh pass µs | passes per corner | cv::cornerSubPix µs per corner |\n|---|---|---|---|---|---|\n";
+    for (size_t k = 0; k < passes.size(); k++)
+        o << format("| %d | %d | %.2f | %.2f | %.2f | %.1f |\n", passes[k].win, (2 * passes[k].win + 1) * (2 * passes[k].win + 1),
+                    kernelPassMicros(passes[k].win, CORNER_MODEL_EXACT), kernelPassMicros(passes[k].win, CORNER_MODEL_TANH),
+                    passes[k].mean, passes[k].cspMicros);
+    // the detector with its own refinement, for scale
+    std::vector<double> reps;
+    std::vector<Point2f> sb;
+    for (int r = 0; r < 3; r++)
+    {
+        const auto t0 = std::chrono::steady_clock::now();
+        findChessboardCornersSB(b.image, Size(20, 15), sb, CALIB_CB_ACCURACY);
+        reps.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / n);
+    }
+    o << "\nfindChessboardCornersSB(CALIB_CB_ACCURACY) on the same image (detection and refinement): "
+      << format("%.1f µs per corner", medianOf(reps)) << (sb.size() == b.truth.size() ? "" : " (board not found)") << ".\n";
+    setNumThreads(prevThreads);
+    return o.str();
+}
+
 std::string speed(int trials)
 {
     std::ostringstream o;
@@ -453,18 +568,10 @@ std::string speed(int trials)
     const Size boards[] = {Size(9, 6), Size(20, 15)};
     for (Size inner : boards)
     {
-        const Size squares(inner.width + 1, inner.height + 1);
-        const double sq = 40;  // px per square at unit depth
-        const Size imgSize((squares.width + 2) * (int)sq, (squares.height + 2) * (int)sq);
-        const Mat K = (Mat_<double>(3, 3) << sq, 0, sq, 0, sq, sq, 0, 0, 1);
-        const Mat rvec = (Mat_<double>(3, 1) << 0.05, -0.08, 0.1), tvec = (Mat_<double>(3, 1) << 0.3, 0.2, 1.05);
-        Mat f, img;
-        renderChessboard(f, Rect(Point(0, 0), imgSize), K, noArray(), rvec, tvec, squares, 1.0, 30, 220, 1.2, 4);
-        Mat n(f.size(), CV_32F); rng.fill(n, RNG::NORMAL, 0, 3); f += n; f.convertTo(img, CV_8U);
-        Mat truth; projectChessboardCorners(truth, K, noArray(), rvec, tvec, squares, 1.0);
-        std::vector<Point2f> c0;
-        for (int i = 0; i < (int)truth.total(); i++)
-            c0.push_back(Point2f((float)truth.at<Vec2d>(i)[0] + rng.uniform(-1.f, 1.f), (float)truth.at<Vec2d>(i)[1] + rng.uniform(-1.f, 1.f)));
+        const BoardScene b = boardScene(inner, 40, 1.2, 3, rng);
+        const std::vector<Point2f>& c0 = b.init;
+        const Mat& img = b.image;
+        const Size imgSize = img.size();
         double ms[2];
         for (int th = 0; th < 2; th++)
         {
@@ -485,6 +592,7 @@ std::string speed(int trials)
                  imgSize.height, ms[0], ms[1], ms[0] / ms[1]);
         o << buf;
     }
+    o << windowSpeed();
     return o.str();
 }
 
@@ -817,6 +925,7 @@ int main(int argc, char** argv)
         if (what == "accuracy") emit(accuracy(trials > 0 ? trials : 100), out);
         else if (what == "distortion") emit(distortion(trials > 0 ? trials : 100), out);
         else if (what == "speed") emit(speed(trials > 0 ? trials : 200), out);
+        else if (what == "windows") emit(windowSpeed(), out);
         else if (what == "pnp") emit(pnp(trials > 0 ? trials : 500), out);
         else if (what == "pose") emit(pose(trials > 0 ? trials : 50), out);
         else if (what == "plot") return plots(outdir.empty() ? std::string("doc/results") : outdir);
@@ -834,7 +943,7 @@ int main(int argc, char** argv)
         }
         else
         {
-            std::cerr << "usage: subpix_bench accuracy|distortion|speed|pnp|pose|lcorner|features|markers|plot|all [--trials N] [--out FILE] [--outdir DIR] [--data DIR]\n";
+            std::cerr << "usage: subpix_bench accuracy|distortion|speed|windows|pnp|pose|lcorner|features|markers|plot|all [--trials N] [--out FILE] [--outdir DIR] [--data DIR]\n";
             return 2;
         }
     }

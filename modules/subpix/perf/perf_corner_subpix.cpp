@@ -11,25 +11,13 @@ CV_ENUM(RefineMethod, METHOD_CORNERSUBPIX, METHOD_EXACT, METHOD_TANH)
 typedef tuple<RefineMethod, int, MatType> RefineParams;
 typedef TestBaseWithParam<RefineParams> CornerRefine;
 
-// a 9x6-corner board rendered exactly (cv::renderChessboard), noise 3, corners 1 px off
+// a 9x6-corner board (perf_scenes.hpp: 48 px squares, sigma 1.2, noise 3), corners 1 px off
 static void boardScene(int type, Mat& img, std::vector<Point2f>& init)
 {
-    const Size squares(10, 7);
-    const double sq = 48;
-    const Mat K = Mat(Matx33d(sq, 0, sq, 0, sq, sq, 0, 0, 1));
-    const Mat rvec = Mat(Vec3d(0.05, -0.08, 0.1)), tvec = Mat(Vec3d(0.3, 0.2, 1.05));
-    Mat f;
-    renderChessboard(f, Rect(0, 0, 12 * 48, 9 * 48), K, noArray(), rvec, tvec, squares, 1.0, 30, 220, 1.2, 4);
-    Mat n(f.size(), CV_32F);
     RNG rng(5);
-    rng.fill(n, RNG::NORMAL, 0, 3);
-    f += n;
-    f.convertTo(img, type, CV_MAT_DEPTH(type) == CV_32F ? 1.0 / 255 : 1.0);
-    Mat truth;
-    projectChessboardCorners(truth, K, noArray(), rvec, tvec, squares, 1.0);
-    init.clear();
-    for (int i = 0; i < (int)truth.total(); i++)
-        init.push_back(Point2f((float)truth.at<Vec2d>(i)[0] + rng.uniform(-1.f, 1.f), (float)truth.at<Vec2d>(i)[1] + rng.uniform(-1.f, 1.f)));
+    const subpix_scenes::BoardScene b = subpix_scenes::boardScene(Size(9, 6), 48, 1.2, 3, rng);
+    b.image.convertTo(img, type, CV_MAT_DEPTH(type) == CV_32F ? 1.0 / 255 : 1.0);
+    init = b.init;
 }
 
 PERF_TEST_P(CornerRefine, board_9x6,
@@ -136,6 +124,68 @@ PERF_TEST_P(CornerRefineFallback, fallback_path, testing::Values(5, 10))
         cornerSubPixModelEx(img, corners, Size(win, win), Size(-1, -1), crit, res, prm);
     }
     SANITY_CHECK_NOTHING();
+}
+
+enum { REFINER_CORNERSUBPIX = 0, REFINER_MODEL = 1, REFINER_FIND4QUAD = 2 };
+CV_ENUM(Refiner, REFINER_CORNERSUBPIX, REFINER_MODEL, REFINER_FIND4QUAD)
+
+typedef tuple<Refiner, int, bool> WindowParams;  // refiner, winSize, all threads (else one)
+typedef TestBaseWithParam<WindowParams> CornerRefineWindow;
+
+//! the 20x15 inner corners of perf_scenes.hpp's board (64 px squares, sigma 1.5, noise 5)
+static const subpix_scenes::BoardScene& board20x15()
+{
+    static const subpix_scenes::BoardScene b = [] { RNG rng(300); return subpix_scenes::boardScene(Size(20, 15), 64, 1.5, 5, rng); }();
+    return b;
+}
+
+//! the windows callers pass (OpenCV's calibrate.py 5, stereo_calib 11, lkdemo 10), one call on a
+//! 300-corner board, OpenCV's own refiners beside cornerSubPixModel; single-threaded rows
+//! (cv::setNumThreads(1)) beside the parallel ones
+PERF_TEST_P(CornerRefineWindow, board_20x15,
+            testing::Combine(Refiner::all(), testing::Values(2, 3, 5, 7, 11, 15), testing::Bool()))
+{
+    const int refiner = get<0>(GetParam()), win = get<1>(GetParam());
+    const bool parallel = get<2>(GetParam());
+#ifndef SUBPIX_PERF_HAVE_CHESSBOARD
+    if (refiner == REFINER_FIND4QUAD) throw SkipTestException("find4QuadCornerSubpix needs calib3d");
+#endif
+    const subpix_scenes::BoardScene& b = board20x15();
+    const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+    const int threads = getNumThreads();
+    setNumThreads(parallel ? -1 : 1);
+    std::vector<Point2f> corners;
+    TEST_CYCLE()
+    {
+        corners = b.init;
+        if (refiner == REFINER_CORNERSUBPIX) cornerSubPix(b.image, corners, Size(win, win), Size(-1, -1), crit);
+        else if (refiner == REFINER_MODEL) cornerSubPixModel(b.image, corners, Size(win, win), Size(-1, -1), crit);
+#ifdef SUBPIX_PERF_HAVE_CHESSBOARD
+        else find4QuadCornerSubpix(b.image, corners, Size(win, win));
+#endif
+    }
+    setNumThreads(threads);
+    SANITY_CHECK_NOTHING();
+}
+
+typedef TestBaseWithParam<bool> ChessboardAccuracy;
+
+//! OpenCV's detector with its own sub-pixel refinement on the same board (all threads or one)
+PERF_TEST_P(ChessboardAccuracy, board_20x15_findChessboardCornersSB, testing::Bool())
+{
+#ifndef SUBPIX_PERF_HAVE_CHESSBOARD
+    throw SkipTestException("findChessboardCornersSB needs calib3d");
+#else
+    const subpix_scenes::BoardScene& b = board20x15();
+    const int threads = getNumThreads();
+    setNumThreads(GetParam() ? -1 : 1);
+    std::vector<Point2f> corners;
+    bool found = false;
+    TEST_CYCLE() found = findChessboardCornersSB(b.image, Size(20, 15), corners, CALIB_CB_ACCURACY);
+    setNumThreads(threads);
+    ASSERT_TRUE(found);
+    SANITY_CHECK_NOTHING();
+#endif
 }
 
 }} // namespace

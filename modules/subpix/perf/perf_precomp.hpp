@@ -7,6 +7,12 @@
 #include "opencv2/ts.hpp"
 #include "opencv2/imgproc.hpp"
 #include "opencv2/subpix.hpp"
+#include "opencv2/opencv_modules.hpp"
+#ifdef HAVE_OPENCV_CALIB3D  // OpenCV 4.x: find4QuadCornerSubpix, findChessboardCornersSB
+#  include "opencv2/calib3d.hpp"
+#  define SUBPIX_PERF_HAVE_CHESSBOARD 1
+#endif
+#include "perf_scenes.hpp"
 
 namespace opencv_test {
 using namespace perf;

@@ -266,7 +266,10 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     const double sse = svv - kappa * sv - lambda * ssv;  // least squares: sum g^2 - beta^T X^T g
     out.preferL = false;
     out.wedgeDone = false;
-    if (!(sse <= s1 * (kSaddleLevelsFit * lambda) * (kSaddleLevelsFit * lambda)))
+    // (in windows smaller than 11 x 11 levels that had to include the blurred pixels, margin 0,
+    // tell neither: the X-corner first, the drop-in's usual case; see kMinLevelsHalfWindow)
+    const bool levelsTell = margin > 0 || std::min(w.halfW, w.halfH) >= kMinLevelsHalfWindow;
+    if (levelsTell && !(sse <= s1 * (kSaddleLevelsFit * lambda) * (kSaddleLevelsFit * lambda)))
         wedgeInit(w, out);
     return true;
 }
@@ -522,7 +525,11 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shap
             continue;
         }
         rejects = 0;
-        mu = std::max(mu * 0.1, 1e-10);
+        // damping by the gain ratio (Nielsen 1999): the actual over the predicted decrease of the
+        // cost; a poor ratio (a step that overshoots along a curved valley) raises the damping
+        const double predicted = -(2 * ne.g.dot(delta) + delta.dot(ne.A * delta));
+        const double ratio = predicted > 0 ? (ne.cost - trial.cost) / predicted : 0.0;
+        mu = std::max(mu * std::max(1.0 / 3, 1 - std::pow(2 * ratio - 1, 3)), 1e-10);
         for (int i = 0; i < NPARAMS; i++) p[i] = pn[i];
         ne = trial;
         if (step2 <= eps * eps)
@@ -550,6 +557,9 @@ void canonicalAngles(double& alpha, double& beta, double& lambda, double& ca, do
 
 //! the coarse stage (a quarter of the pixels) runs until the corner moves by less than this (px)
 static const double kCoarseEps = 0.005;
+//! the coarse stage runs on every other row and column when those hold at least this many pixels
+//! (those of a 15 x 15 window are 49, of a 17 x 17 one 81), else on all pixels
+static const size_t kCoarseGridPixels = 50;
 //! the final step from the coarse solution is taken on the linearised model up to this size (px);
 //! a larger one runs the Levenberg–Marquardt iterations on the fine pixels
 static const double kFinalStep = 0.25;
@@ -569,12 +579,15 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
     // coarse stage on a quarter of the pixels (every other row and column) until the corner
     // moves by less than kCoarseEps, then the fine stage on all pixels (those beyond
     // CornerFrame::kTail sigmas of both edges enter the normal equations as the ideal step)
+    // Small windows (a coarse grid below kCoarseGridPixels) run the coarse stage on all pixels: its
+    // last step, below kCoarseEps, is the final step (taken without evaluating the model again).
     StageData& sd = scratch;
-    Stage coarse;
-    if ((int)w.cu.size() >= 50 && s.maxIters > 1)
+    const bool sparse = w.cu.size() >= kCoarseGridPixels;
+    Stage coarse, fine;
+    if (s.maxIters > 1 || !sparse)
     {
-        sd.select(w, true);
-        coarse = lmStage(w, sd, s, shape, quad, offset, s.maxIters - 1, std::max(s.eps, kCoarseEps), p, ne);
+        sd.select(w, sparse);
+        coarse = lmStage(w, sd, s, shape, quad, offset, sparse ? s.maxIters - 1 : s.maxIters, std::max(s.eps, kCoarseEps), p, ne);
         if (coarse.status == CORNER_DIVERGED || coarse.status == CORNER_DEGENERATE)
         {
             out.status = coarse.status; out.iterations = coarse.iterations;
@@ -583,10 +596,10 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
     }
     const int fineIters = std::max(1, s.maxIters - std::max(0, coarse.iterations - 1));
     CornerFrame f0;
-    const bool coarseDone = coarse.status == CORNER_CONVERGED && f0.set(s.params.model, p, s.params.tanhRho, shape);
+    const bool coarseDone = sparse && coarse.status == CORNER_CONVERGED && f0.set(s.params.model, p, s.params.tanhRho, shape);
     sd.select(w, false);
-    Stage fine;
-    bool stepped = false;
+    bool stepped = !sparse;
+    if (!sparse) { fine = coarse; coarse = Stage(); }
     if (coarseDone)
     {
         // the coarse solution is within a few hundredths of a pixel of the optimum over the fine

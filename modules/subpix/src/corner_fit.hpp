@@ -116,6 +116,10 @@ constexpr size_t kSparseGridPixels = 60;
 //! the initial X-corner levels explain the far pixels when their RMS about them is within this
 //! share of the gain (the L-corner is then not looked at first)
 constexpr double kSaddleLevelsFit = 0.3;
+//! in windows of half-size below this (5 x 5, 7 x 7, 9 x 9) the gray levels of a blurred corner
+//! tell a wedge from a saddle only far from the edges (2 px): else the X-corner is fitted first
+//! (at winSize 2 and 3, sigma 1.5 px, L-corner fits of X-corners passed the model check 1 px off)
+constexpr int kMinLevelsHalfWindow = 5;
 
 // ---- the model check: does the fit explain its window?
 //! windows of at least this many pixels estimate their noise on every other pixel

@@ -6,6 +6,7 @@
 // and the gradient fallback. A drop-in for cv::cornerSubPix must never be worse than it and never
 // report a fit that does not explain its window as converged.
 #include "test_precomp.hpp"
+#include "../perf/perf_scenes.hpp"  // the perf tests' board
 
 namespace opencv_test { namespace {
 using namespace subpix_test;
@@ -246,6 +247,36 @@ TEST(Subpix_Render, planar_target_equals_chessboard_and_places_corners)
     EXPECT_LT(dist(Point2d(r.point), truth), 0.02);
     EXPECT_THROW(renderPlanarTarget(img, Rect(0, 0, 64, 64), sl.camera(), noArray(), sl.rvec(), sl.tvec(), Mat(), 1.0, 40, 210, 1.0, 8),
                  cv::Exception);
+}
+
+// The smallest windows callers pass (5x5 and 7x7 at sigma 1.5: the flat parts of the quadrants
+// hardly show): every corner of an X-corner board is an X-corner fit or cv::cornerSubPix's own
+// point, none is fitted as a wedge, no model fit ends more than 0.5 px off, and the model's RMS
+// error is below cv::cornerSubPix's.
+TEST(Subpix_CornerTypes, smallest_windows_fit_board_corners_as_x)
+{
+    RNG rng(300);
+    const subpix_scenes::BoardScene b = subpix_scenes::boardScene(Size(20, 15), 64, 1.5, 5, rng);
+    const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+    for (int win : {2, 3})
+    {
+        std::vector<Point2f> m = b.init, g = b.init;
+        Mat res;
+        cornerSubPixModelEx(b.image, m, Size(win, win), Size(-1, -1), crit, res);
+        cornerSubPix(b.image, g, Size(win, win), Size(-1, -1), crit);
+        double em = 0, eg = 0;
+        for (size_t i = 0; i < m.size(); i++)
+        {
+            const int st = (int)res.at<double>((int)i, CORNER_COL_STATUS), type = (int)res.at<double>((int)i, CORNER_COL_TYPE);
+            const double e = cv::norm(m[i] - b.truth[i]);
+            EXPECT_NE(type, (int)CORNER_TYPE_L) << "win " << win << ", corner " << i;
+            if (st < CORNER_FAILED && st != CORNER_GRADIENT)
+                EXPECT_LT(e, 0.5) << "win " << win << ", corner " << i;
+            const double eg1 = cv::norm(g[i] - b.truth[i]);
+            em += e * e; eg += eg1 * eg1;
+        }
+        EXPECT_LT(em, eg) << "win " << win;
+    }
 }
 
 TEST(Subpix_CornerTypes, bad_corner_type_throws)

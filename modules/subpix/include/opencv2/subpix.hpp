@@ -48,10 +48,12 @@ The fit of one window (paper Sec. 3.2–3.3, with a schedule of its own):
    \f$\alpha, \beta\f$ from the two peaks of the histogram of gradient orientations,
    \f$\lambda, \kappa\f$ by regression of the gray levels far from both edges, \f$\sigma\f$ from the
    gradient profile (\f$\sum|g| / \sum|g|^2 = \sqrt\pi\,\sigma/\lambda\f$ across a blurred step);
-2. coarse stage: Levenberg–Marquardt on every other row and column of the window until the corner
-   moves by less than max(criteria.epsilon, 0.005 px);
+2. coarse stage: Levenberg–Marquardt (damping by the gain ratio, @cite Nielsen1999) on every other
+   row and column of the window until the corner moves by less than max(criteria.epsilon, 0.005 px);
 3. final step: one Gauss–Newton step on all pixels of the window from the coarse solution
    (Levenberg–Marquardt iterations instead when it would move the corner by more than 0.25 px);
+   windows up to 15×15 (whose every other row and column hold fewer than 50 pixels) run the coarse
+   stage on all pixels instead, and its last step is the final one;
 4. model check (the fit must explain its window, else #CORNER_MODEL_MISMATCH): the blur is not
    below the pixel's own (0.2 px), the corner is not held at the maxShift boundary, and the RMSE
    is below 20 % of the contrast or within \f$1.4 + 3/\sqrt N\f$ of the noise level the window
