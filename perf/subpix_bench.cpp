@@ -3,7 +3,8 @@
 // and speed as a ratio to cv::cornerSubPix measured in the same run on the same corners.
 //
 //   subpix_bench accuracy   [--trials N] [--out FILE.md]
-//   subpix_bench distortion [--trials N] [--out FILE.md]
+//   subpix_bench distortion [--trials N] [--out FILE.md]   (with the lens given: the straightened fit)
+//   subpix_bench fisheye    [--trials N] [--out FILE.md]   (cv::fisheye lens, field angles 0..80 degrees)
 //   subpix_bench speed      [--trials N] [--out FILE.md]
 //   subpix_bench windows    [--out FILE.md]   (the speed study's window-size table alone)
 //   subpix_bench pnp        [--trials N] [--out FILE.md]
@@ -57,6 +58,8 @@ struct Trial
     double gMin, gMax;
     Point origin;       // patch origin in the full image
     bool lCorner = false; // a corner of one dark square (wedge {chi(alpha) > 0, chi(beta) > 0})
+    Mat K, dist;          // the camera of the patch (principal point in patch coordinates)
+    bool fisheye = false;
 };
 
 Matx33d eulerToR(double yaw, double pitch, double roll)
@@ -67,12 +70,79 @@ Matx33d eulerToR(double yaw, double pitch, double roll)
     return Rz * Ry * Rx;
 }
 
+//! the camera of a study: the paper's pinhole (with the distortion of the sweep) or the fisheye lens
+struct Camera
+{
+    Mat K, dist;
+    bool fisheye = false;
+    Size size = Size(2592, 1944);
+};
+Camera paperCamera(const Mat& dist) { Camera c; c.K = cameraMatrix(); c.dist = dist; return c; }
+
+//! the rest of a trial once the pose and the corner (i, j) are drawn: the corner and its true edge
+//! directions, gray levels, the render of the patch around it, noise, quantisation, initial corner;
+//! false when the pose is outside the protocol (shear, image border)
+bool finishTrial(RNG& rng, const Camera& cam, const Mat& rvec, const Mat& tvec, Size board, int i, int j, bool lCorner,
+                 double psf, double noise, Trial& tr)
+{
+    const int ni = board.width - 1;
+    // the corner and the true edge directions: images of the board axes through the corner
+    // (for an L-corner, towards the inside of the square)
+    const double sx = lCorner && i == 1 ? -0.01 : 0.01, sy = lCorner && j == 1 ? -0.01 : 0.01;
+    std::vector<Point3d> obj = {Point3d(i * kSquare, j * kSquare, 0), Point3d(i * kSquare + sx, j * kSquare, 0),
+                                Point3d(i * kSquare, j * kSquare + sy, 0)};
+    std::vector<Point2d> img;
+    if (cam.fisheye) fisheye::projectPoints(obj, img, rvec, tvec, cam.K, cam.dist);
+    else projectPoints(obj, rvec, tvec, cam.K, cam.dist, img);
+    Vec2d c(img[0].x, img[0].y);
+    if (!lCorner)
+    {
+        Mat corners;  // inner corners: the renderer's own projection
+        projectChessboardCorners(corners, cam.K, cam.dist, rvec, tvec, board, kSquare, cam.fisheye);
+        c = corners.at<Vec2d>((j - 1) * ni + (i - 1));
+    }
+    tr.alpha = std::atan2(img[1].y - img[0].y, img[1].x - img[0].x);
+    tr.beta = std::atan2(img[2].y - img[0].y, img[2].x - img[0].x);
+    if (lCorner)
+    {
+        // the wedge {chi(alpha) > 0, chi(beta) > 0} is the square: each edge turned by pi when
+        // the other edge's direction is on its negative side; the wedge is dark
+        const Point2d d1 = img[1] - img[0], d2 = img[2] - img[0];
+        if (d2.x * std::sin(tr.alpha) - d2.y * std::cos(tr.alpha) < 0) tr.alpha += CV_PI;
+        if (d1.x * std::sin(tr.beta) - d1.y * std::cos(tr.beta) < 0) tr.beta += CV_PI;
+    }
+    tr.lCorner = lCorner;
+    double shear = std::abs(std::remainder(tr.beta - tr.alpha, CV_PI));
+    if (shear < CV_PI / 6) return false;  // keep the protocol within the module's documented 30..150 degrees
+    tr.gMax = rng.uniform(191.0, 255.0); tr.gMin = rng.uniform(0.0, 63.0);
+    const int half = 24;
+    tr.origin = Point(cvRound(c[0]) - half, cvRound(c[1]) - half);
+    if (tr.origin.x < 0 || tr.origin.y < 0 || tr.origin.x + 2 * half + 1 > cam.size.width ||
+        tr.origin.y + 2 * half + 1 > cam.size.height) return false;
+    Mat f;
+    const char* ss = std::getenv("SUBPIX_BENCH_SUPERSAMPLE");  // diagnostic switch
+    renderChessboard(f, Rect(tr.origin, Size(2 * half + 1, 2 * half + 1)), cam.K, cam.dist, rvec, tvec,
+                     board, kSquare, tr.gMin, tr.gMax, psf, ss ? std::atoi(ss) : 16, cam.fisheye);
+    Mat n(f.size(), CV_32F);
+    rng.fill(n, RNG::NORMAL, 0, noise);
+    f += n;
+    f.convertTo(tr.image, CV_8U);
+    tr.truth = Point2d(c[0] - tr.origin.x, c[1] - tr.origin.y);
+    tr.init = tr.truth + Point2d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+    // the camera of the patch: the principal point moved by the patch's origin
+    tr.K = cam.K.clone();
+    tr.K.at<double>(0, 2) -= tr.origin.x; tr.K.at<double>(1, 2) -= tr.origin.y;
+    tr.dist = cam.dist; tr.fisheye = cam.fisheye;
+    return true;
+}
+
 //! One trial: random pose and gray levels from Table 1, one random inner corner rendered exactly
 //! (supersampled, PSF, pixel-integrated), noise, 8-bit quantisation, initial corner = truth + U(-1,1).
 Trial makeTrial(RNG& rng, double psf, double noise, const Mat& dist, const Vec3d* fixedT = 0, bool lCorner = false)
 {
     // L-corners: one square of the same size (1x1 board: dark on a bright ground), one of its 4 corners
     const Size board = lCorner ? Size(1, 1) : kBoardSquares;
+    const Camera cam = paperCamera(dist);
     for (;;)
     {
         const double yaw = rng.uniform(-CV_PI / 4, CV_PI / 4), pitch = rng.uniform(-CV_PI / 4, CV_PI / 4);
@@ -86,49 +156,50 @@ Trial makeTrial(RNG& rng, double psf, double noise, const Mat& dist, const Vec3d
         const Mat tvec = (Mat_<double>(3, 1) << t[0], t[1], t[2]);
         const int ni = board.width - 1, nj = board.height - 1;
         const int i = lCorner ? rng.uniform(0, 2) : rng.uniform(1, ni + 1), j = lCorner ? rng.uniform(0, 2) : rng.uniform(1, nj + 1);
-        // the corner and the true edge directions: images of the board axes through the corner
-        // (for an L-corner, towards the inside of the square)
-        const double sx = lCorner && i == 1 ? -0.01 : 0.01, sy = lCorner && j == 1 ? -0.01 : 0.01;
-        std::vector<Point3d> obj = {Point3d(i * kSquare, j * kSquare, 0), Point3d(i * kSquare + sx, j * kSquare, 0),
-                                    Point3d(i * kSquare, j * kSquare + sy, 0)};
-        std::vector<Point2d> img;
-        projectPoints(obj, rvec, tvec, cameraMatrix(), dist, img);
-        Vec2d c(img[0].x, img[0].y);
-        if (!lCorner)
-        {
-            Mat corners;  // inner corners: the renderer's own projection
-            projectChessboardCorners(corners, cameraMatrix(), dist, rvec, tvec, board, kSquare);
-            c = corners.at<Vec2d>((j - 1) * ni + (i - 1));
-        }
         Trial tr;
-        tr.alpha = std::atan2(img[1].y - img[0].y, img[1].x - img[0].x);
-        tr.beta = std::atan2(img[2].y - img[0].y, img[2].x - img[0].x);
-        if (lCorner)
-        {
-            // the wedge {chi(alpha) > 0, chi(beta) > 0} is the square: each edge turned by pi when
-            // the other edge's direction is on its negative side; the wedge is dark
-            const Point2d d1 = img[1] - img[0], d2 = img[2] - img[0];
-            if (d2.x * std::sin(tr.alpha) - d2.y * std::cos(tr.alpha) < 0) tr.alpha += CV_PI;
-            if (d1.x * std::sin(tr.beta) - d1.y * std::cos(tr.beta) < 0) tr.beta += CV_PI;
-        }
-        tr.lCorner = lCorner;
-        double shear = std::abs(std::remainder(tr.beta - tr.alpha, CV_PI));
-        if (shear < CV_PI / 6) continue;  // keep the protocol within the module's documented 30..150 degrees
-        tr.gMax = rng.uniform(191.0, 255.0); tr.gMin = rng.uniform(0.0, 63.0);
-        const int half = 24;
-        tr.origin = Point(cvRound(c[0]) - half, cvRound(c[1]) - half);
-        if (tr.origin.x < 0 || tr.origin.y < 0 || tr.origin.x + 2 * half + 1 > 2592 || tr.origin.y + 2 * half + 1 > 1944) continue;
-        Mat f;
-        const char* ss = std::getenv("SUBPIX_BENCH_SUPERSAMPLE");  // diagnostic switch
-        renderChessboard(f, Rect(tr.origin, Size(2 * half + 1, 2 * half + 1)), cameraMatrix(), dist, rvec, tvec,
-                         board, kSquare, tr.gMin, tr.gMax, psf, ss ? std::atoi(ss) : 16);
-        Mat n(f.size(), CV_32F);
-        rng.fill(n, RNG::NORMAL, 0, noise);
-        f += n;
-        f.convertTo(tr.image, CV_8U);
-        tr.truth = Point2d(c[0] - tr.origin.x, c[1] - tr.origin.y);
-        tr.init = tr.truth + Point2d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
-        return tr;
+        if (finishTrial(rng, cam, rvec, tvec, board, i, j, lCorner, psf, noise, tr)) return tr;
+    }
+}
+
+// ---- the fisheye sweep's lens: cv::fisheye, f = 2000 px, a 180-degree field (image circle of
+// radius 3190 px on a 6400 x 6400 sensor); theta_d = theta (1 + k1 theta^2 + ... + k4 theta^8)
+const double kFisheyeF = 2000, kFisheyeK[4] = {0.02, -0.004, 0.0005, -0.00003};
+const double kFisheyeDistance = 700;  // mm from the camera to the board centre (57 px squares facing it)
+
+Camera fisheyeCamera()
+{
+    Camera c;
+    c.K = (Mat_<double>(3, 3) << kFisheyeF, 0, 3200, 0, kFisheyeF, 3200, 0, 0, 1);
+    c.dist = (Mat_<double>(1, 4) << kFisheyeK[0], kFisheyeK[1], kFisheyeK[2], kFisheyeK[3]);
+    c.fisheye = true;
+    c.size = Size(6400, 6400);
+    return c;
+}
+
+//! a fisheye trial: the board centre at field angle theta (random azimuth), facing the camera and
+//! then turned by the protocol's yaw, pitch and roll (+-45 degrees)
+Trial makeFisheyeTrial(RNG& rng, double psf, double noise, double theta)
+{
+    const Camera cam = fisheyeCamera();
+    for (;;)
+    {
+        const double phi = rng.uniform(0.0, 2 * CV_PI);
+        const double yaw = rng.uniform(-CV_PI / 4, CV_PI / 4), pitch = rng.uniform(-CV_PI / 4, CV_PI / 4);
+        const double roll = rng.uniform(-CV_PI / 4, CV_PI / 4);
+        const Vec3d d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+        // facing: the board's z axis along the ray d (its x axis in the plane of d and the camera's x)
+        Vec3d e1 = Vec3d(1, 0, 0) - d[0] * d;
+        e1 *= 1.0 / norm(e1);
+        const Vec3d e2 = d.cross(e1);
+        const Matx33d F(e1[0], e2[0], d[0], e1[1], e2[1], d[1], e1[2], e2[2], d[2]);
+        const Matx33d R = F * eulerToR(yaw, pitch, roll);
+        const Vec3d centre(kBoardSquares.width * kSquare / 2, kBoardSquares.height * kSquare / 2, 0);
+        const Vec3d t = kFisheyeDistance * d - R * centre;
+        Mat rvec; Rodrigues(Mat(R), rvec);
+        const Mat tvec = (Mat_<double>(3, 1) << t[0], t[1], t[2]);
+        const int i = rng.uniform(1, kBoardSquares.width), j = rng.uniform(1, kBoardSquares.height);
+        Trial tr;
+        if (finishTrial(rng, cam, rvec, tvec, kBoardSquares, i, j, false, psf, noise, tr)) return tr;
     }
 }
 
@@ -164,9 +235,10 @@ double crlb(const Trial& tr, double psf, double noise, bool curved = false, int 
     return std::sqrt(Fi(0, 0) + Fi(1, 1));
 }
 
-enum Method { M_CORNERSUBPIX = 0, M_EXACT, M_TANH, M_CURVED, M_COUNT };
-const char* kMethodName[M_COUNT] = {"cv::cornerSubPix", "cornerSubPixModel EXACT", "cornerSubPixModel TANH",
-                                    "EXACT + curvedEdges"};
+//! the methods of every study, then (M_LENS, the lens studies only) the default call given the lens
+enum Method { M_CORNERSUBPIX = 0, M_EXACT, M_TANH, M_CURVED, M_COUNT, M_LENS = M_COUNT, M_WITH_LENS };
+const char* kMethodName[M_WITH_LENS] = {"cv::cornerSubPix", "cornerSubPixModel EXACT", "cornerSubPixModel TANH",
+                                        "EXACT + curvedEdges", "cornerSubPixModel + lens"};
 
 const TermCriteria kCrit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
 
@@ -183,6 +255,7 @@ bool refine(Method m, const Trial& tr, Point2d& out, bool threads = false)
         prm.model = m == M_TANH ? CORNER_MODEL_TANH : CORNER_MODEL_EXACT;
         prm.curvedEdges = m == M_CURVED;
         prm.useThreads = threads;
+        if (m == M_LENS) { prm.cameraMatrix = tr.K; prm.distCoeffs = tr.dist; prm.fisheye = tr.fisheye; }
         if (const char* q = std::getenv("SUBPIX_BENCH_QUADRATURE")) prm.pixelQuadrature = std::atoi(q);  // diagnostic switch
         Mat res;
         cornerSubPixModelEx(tr.image, c, Size(kWin, kWin), Size(-1, -1), kCrit, res, prm);
@@ -207,19 +280,21 @@ struct Stats
     }
 };
 
-//! runs all methods on the same trials; errors > 0.5 px or reported failures count as failures
-//! (and are left out of RMS/p95, so that a few failures do not hide the accuracy of the rest)
-void runCell(RNG& rng, int trials, double psf, double noise, const Mat& dist, const Vec3d* t, Stats st[M_COUNT], double& crlbRms,
-             double* crlbCurvedRms = 0)
+//! runs the methods below `methods` on the same trials (from make()); errors > 0.5 px or reported
+//! failures count as failures (and are left out of RMS/p95, so that a few failures do not hide the
+//! accuracy of the rest)
+template<class MakeTrial>
+void runTrials(int trials, double psf, double noise, int methods, MakeTrial make, Stats* st, double& crlbRms,
+               double* crlbCurvedRms)
 {
     double c2 = 0, cc2 = 0;
     for (int k = 0; k < trials; k++)
     {
-        const Trial tr = makeTrial(rng, psf, noise, dist, t);
+        const Trial tr = make();
         const double b = crlb(tr, psf, noise);
         c2 += b * b;
         if (crlbCurvedRms) { const double bc = crlb(tr, psf, noise, true); cc2 += bc * bc; }
-        for (int m = 0; m < M_COUNT; m++)
+        for (int m = 0; m < methods; m++)
         {
             Point2d r;
             const bool ok = refine((Method)m, tr, r);
@@ -230,6 +305,13 @@ void runCell(RNG& rng, int trials, double psf, double noise, const Mat& dist, co
     }
     crlbRms = std::sqrt(c2 / trials);
     if (crlbCurvedRms) *crlbCurvedRms = std::sqrt(cc2 / trials);
+}
+
+//! the paper's camera with distortion dist (board centre at *t, or random)
+void runCell(RNG& rng, int trials, double psf, double noise, const Mat& dist, const Vec3d* t, Stats* st, double& crlbRms,
+             double* crlbCurvedRms = 0, int methods = M_COUNT)
+{
+    runTrials(trials, psf, noise, methods, [&]() { return makeTrial(rng, psf, noise, dist, t); }, st, crlbRms, crlbCurvedRms);
 }
 
 std::string header(const std::string& title, const std::string& cmd)
@@ -278,6 +360,30 @@ std::string accuracy(int trials)
     return o.str();
 }
 
+//! one row of a lens sweep: the methods' RMS and failures, the lens fit against CRLB 7 and the curved fit against CRLB 9
+std::string lensRow(const std::string& label, const Stats* st, double cr, double cr9)
+{
+    char buf[128];
+    snprintf(buf, sizeof(buf), "| %s | %.4f | %.4f | ", label.c_str(), cr, cr9);
+    std::string o = buf;
+    for (int m = 0; m < M_WITH_LENS; m++)
+    {
+        snprintf(buf, sizeof(buf), "%.4f | %d | ", st[m].rms(), st[m].failures);
+        o += buf;
+    }
+    snprintf(buf, sizeof(buf), "%.2f | %.2f |\n", st[M_CURVED].rms() / cr9, st[M_LENS].rms() / cr);
+    return o + buf;
+}
+
+std::string lensHeader(const char* first)
+{
+    std::string o = std::string("| ") + first + " | CRLB 7 | CRLB 9 | ";
+    for (int m = 0; m < M_WITH_LENS; m++) o += std::string(kMethodName[m]) + " RMS | fail | ";
+    o += "curvedEdges ÷ CRLB 9 | lens ÷ CRLB 7 |\n|---|---|---|";
+    for (int m = 0; m < M_WITH_LENS; m++) o += "---|---|";
+    return o + "---|---|\n";
+}
+
 std::string distortion(int trials)
 {
     std::ostringstream o;
@@ -286,29 +392,42 @@ std::string distortion(int trials)
          "(first-order radial distortion on normalised coordinates). RMS radial error in px over " << trials << " trials. "
          "CRLB 7: straight edges at the true tangent directions (it ignores the curvature of the distorted edges); "
          "CRLB 9: the two edge curvatures also unknown, the bound of any unbiased estimator from the window that does "
-         "not know the distortion (EXACT + curvedEdges fits those 9 parameters).\n\n";
-    o << "| k1 | CRLB 7 | CRLB 9 | ";
-    for (int m = 0; m < M_COUNT; m++) o << kMethodName[m] << " RMS | fail | ";
-    o << "curvedEdges ÷ CRLB 9 |\n|---|---|---|";
-    for (int m = 0; m < M_COUNT; m++) o << "---|---|";
-    o << "---|\n";
+         "not know the distortion (EXACT + curvedEdges fits those 9 parameters). \"+ lens\": the default call given "
+         "the lens (CornerModelParams::cameraMatrix and distCoeffs), which fits straight edges in the straightened frame: "
+         "its bound is CRLB 7.\n\n";
+    o << lensHeader("k1");
     RNG rng(9);
     const Vec3d t(115, 80, 1000);
     for (int k1 = -5; k1 <= 5; k1++)
     {
         const Mat dist = (Mat_<double>(1, 5) << k1, 0, 0, 0, 0);
-        Stats st[M_COUNT]; double cr, cr9;
-        runCell(rng, trials, 1.5, 2, dist, &t, st, cr, &cr9);
-        char buf[128];
-        snprintf(buf, sizeof(buf), "| %d | %.4f | %.4f | ", k1, cr, cr9);
-        o << buf;
-        for (int m = 0; m < M_COUNT; m++)
-        {
-            snprintf(buf, sizeof(buf), "%.4f | %d | ", st[m].rms(), st[m].failures);
-            o << buf;
-        }
-        snprintf(buf, sizeof(buf), "%.2f |\n", st[M_CURVED].rms() / cr9);
-        o << buf;
+        Stats st[M_WITH_LENS]; double cr, cr9;
+        runCell(rng, trials, 1.5, 2, dist, &t, st, cr, &cr9, M_WITH_LENS);
+        o << lensRow(std::to_string(k1), st, cr, cr9);
+        std::cerr << "." << std::flush;
+    }
+    std::cerr << "\n";
+    return o.str();
+}
+
+std::string fisheyeSweep(int trials)
+{
+    std::ostringstream o;
+    o << header("Fisheye sweep (cv::fisheye lens, field angle of the corner)", "subpix_bench fisheye --trials " + std::to_string(trials));
+    o << "A 180° lens of cv::fisheye's model: f = " << kFisheyeF << " px, k = (" << kFisheyeK[0] << ", " << kFisheyeK[1] << ", "
+      << kFisheyeK[2] << ", " << kFisheyeK[3] << "), the image circle of radius 3190 px. The 10×8 board of 20 mm squares "
+         "with its centre " << kFisheyeDistance << " mm away at field angle θ (random azimuth), facing the camera and turned "
+         "by the protocol's yaw, pitch and roll (±45°); σ_f = 1.5, σ_n = 2 gray levels, window 31×31, other settings as "
+         "above (16×16 supersampled renders through the lens, " << trials << " trials per row). CRLB 7 and 9 as in the "
+         "distortion sweep; \"+ lens\": the default call given the lens (CornerModelParams::fisheye).\n\n";
+    o << lensHeader("θ (°)");
+    RNG rng(180);
+    for (int deg : {0, 20, 40, 60, 70, 80})
+    {
+        Stats st[M_WITH_LENS]; double cr, cr9;
+        const double theta = deg * CV_PI / 180;
+        runTrials(trials, 1.5, 2, M_WITH_LENS, [&]() { return makeFisheyeTrial(rng, 1.5, 2, theta); }, st, cr, &cr9);
+        o << lensRow(std::to_string(deg), st, cr, cr9);
         std::cerr << "." << std::flush;
     }
     std::cerr << "\n";
@@ -880,13 +999,15 @@ int plots(const std::string& dir)
     imwrite(dir + "/accuracy.png", a);
     std::vector<double> x;
     std::vector<Series> ser = {{"cv::cornerSubPix", red, {}}, {"EXACT", blue, {}}, {"EXACT + curvedEdges", violet, {}},
-                               {"CRLB, straight edges", black, {}}, {"CRLB, curved edges (9 parameters)", Scalar(128, 128, 128), {}}};
-    // columns: k1, CRLB 7, CRLB 9, then RMS and failures per method, curvedEdges / CRLB 9
+                               {"CRLB, straight edges", black, {}}, {"CRLB, curved edges (9 parameters)", Scalar(128, 128, 128), {}},
+                               {"EXACT + lens", green, {}}};
+    // columns: k1, CRLB 7, CRLB 9, then RMS and failures per method (the lens fit last), the ratios
     for (const std::vector<double>& r : dis)
-        if (r.size() >= 12)
+        if (r.size() >= 15)
         {
             x.push_back(r[0]);
             ser[0].y.push_back(r[3]); ser[1].y.push_back(r[5]); ser[2].y.push_back(r[9]); ser[3].y.push_back(r[1]); ser[4].y.push_back(r[2]);
+            ser[5].y.push_back(r[11]);
         }
     imwrite(dir + "/distortion.png", plotPanel("RMS radial error (px), orange: 0.010 target", "k1", x, ser, false, 0, 0.06, 0.010));
     std::cerr << "wrote " << dir << "/accuracy.png, " << dir << "/distortion.png\n";
@@ -924,6 +1045,7 @@ int main(int argc, char** argv)
     {
         if (what == "accuracy") emit(accuracy(trials > 0 ? trials : 100), out);
         else if (what == "distortion") emit(distortion(trials > 0 ? trials : 100), out);
+        else if (what == "fisheye") emit(fisheyeSweep(trials > 0 ? trials : 100), out);
         else if (what == "speed") emit(speed(trials > 0 ? trials : 200), out);
         else if (what == "windows") emit(windowSpeed(), out);
         else if (what == "pnp") emit(pnp(trials > 0 ? trials : 500), out);
@@ -937,13 +1059,14 @@ int main(int argc, char** argv)
             const std::string d = outdir.empty() ? std::string() : outdir + "/";
             emit(accuracy(trials > 0 ? trials : 100), d.empty() ? "" : d + "accuracy.md");
             emit(distortion(trials > 0 ? trials : 100), d.empty() ? "" : d + "distortion.md");
+            emit(fisheyeSweep(trials > 0 ? trials : 100), d.empty() ? "" : d + "fisheye.md");
             emit(speed(trials > 0 ? 2 * trials : 200), d.empty() ? "" : d + "speed.md");
             emit(pnp(trials > 0 ? 5 * trials : 500), d.empty() ? "" : d + "pnp.md");
             emit(pose(trials > 0 ? trials / 2 : 50), d.empty() ? "" : d + "pose.md");
         }
         else
         {
-            std::cerr << "usage: subpix_bench accuracy|distortion|speed|windows|pnp|pose|lcorner|features|markers|plot|all [--trials N] [--out FILE] [--outdir DIR] [--data DIR]\n";
+            std::cerr << "usage: subpix_bench accuracy|distortion|fisheye|speed|windows|pnp|pose|lcorner|features|markers|plot|all [--trials N] [--out FILE] [--outdir DIR] [--data DIR]\n";
             return 2;
         }
     }

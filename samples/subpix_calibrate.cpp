@@ -1,7 +1,11 @@
 // Calibrates a camera from chessboard photos with several corner refinements and compares them:
 // none, cv::cornerSubPix, cornerSubPixModel (exact and tanh models).
 //
-//   subpix_calibrate [--board 9x6] [--square 1.0] [--win N] [--out calib.yml] image...|folder
+//   subpix_calibrate [--board 9x6] [--square 1.0] [--win N] [--model standard|rational|fisheye] [--out calib.yml] image...|folder
+//
+// The model refinements run in rounds: refine, leave out the corners the self-check (cornerWeights)
+// rejects, calibrate; then refine again with the calibrated lens (CornerModelParams::cameraMatrix,
+// distCoeffs, fisheye) and recalibrate, until the RMS stops falling.
 //   subpix_calibrate --charuco [--views N] [--win N] [--out calib.yml]   (rendered ChArUco views)
 //
 // With no images it uses OpenCV's sample photos samples/data/left*.jpg (9x6 board), looked up in
@@ -24,7 +28,9 @@
 #  include <unistd.h>
 #endif
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -185,6 +191,88 @@ Mat residualPanel(const std::string& name, const std::vector<Point2d>& res)
     return panel;
 }
 
+// ---- calibration with the lens model of --model, and the rounds of the model methods
+enum LensModel { LENS_STANDARD = 0, LENS_RATIONAL, LENS_FISHEYE };
+//! at most this many rounds (refine, self-check, calibrate), each after the first with the lens
+//! of the previous one; a round that does not lower the RMS by kMinRmsGain (relative) ends them
+const int kMaxRounds = 5;
+const double kMinRmsGain = 0.001;
+
+struct Calibration
+{
+    double rms = -1;          // RMS reprojection error over all corners (px); -1: failed
+    Mat K, D, stdIn, perView; // stdIn NaN where the model gives none (fisheye)
+    std::vector<Mat> rv, tv;
+};
+
+//! per-view lists of any length; cv::calibrateCamera (standard, rational) or cv::fisheye::calibrate
+Calibration calibrate(const std::vector<std::vector<Point3f> >& obj, const std::vector<std::vector<Point2f> >& pts,
+                      Size size, int lens)
+{
+    Calibration c;
+    try
+    {
+        if (lens != LENS_FISHEYE)
+        {
+            Mat stdEx;
+            c.rms = calibrateCamera(obj, pts, size, c.K, c.D, c.rv, c.tv, c.stdIn, stdEx, c.perView,
+                                    lens == LENS_RATIONAL ? CALIB_RATIONAL_MODEL : 0);
+            return c;
+        }
+        fisheye::calibrate(obj, pts, size, c.K, c.D, c.rv, c.tv, fisheye::CALIB_RECOMPUTE_EXTRINSIC | fisheye::CALIB_FIX_SKEW,
+                           TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-12));
+        // RMS and per-view RMS as cv::calibrateCamera reports them
+        c.perView = Mat((int)pts.size(), 1, CV_64F);
+        double sum = 0; size_t n = 0;
+        for (size_t v = 0; v < pts.size(); v++)
+        {
+            std::vector<Point2f> proj;
+            fisheye::projectPoints(obj[v], proj, c.rv[v], c.tv[v], c.K, c.D);
+            double e = 0;
+            for (size_t i = 0; i < proj.size(); i++) { const Point2f d = proj[i] - pts[v][i]; e += d.dot(d); }
+            c.perView.at<double>((int)v) = std::sqrt(e / std::max<size_t>(1, proj.size()));
+            sum += e; n += proj.size();
+        }
+        c.rms = std::sqrt(sum / std::max<size_t>(1, n));
+        c.stdIn = Mat(8, 1, CV_64F, Scalar(std::numeric_limits<double>::quiet_NaN()));
+    }
+    catch (const cv::Exception& e)
+    {
+        std::cerr << "warning: calibration failed: " << e.what() << "\n";
+        c.rms = -1;
+    }
+    return c;
+}
+
+//! the corners of view v projected with the calibration
+void projectView(const Calibration& c, int v, const std::vector<Point3f>& obj, int lens, std::vector<Point2f>& proj)
+{
+    if (lens == LENS_FISHEYE) fisheye::projectPoints(obj, proj, c.rv[v], c.tv[v], c.K, c.D);
+    else projectPoints(obj, c.rv[v], c.tv[v], c.K, c.D, proj);
+}
+
+//! "value±std" (the value alone where the calibration gives no std)
+std::string withStd(double value, double sd, int digits)
+{
+    return std::isfinite(sd) ? format("%.*f±%.*f", digits, value, digits, sd) : format("%.*f", digits, value);
+}
+
+//! per-corner quality overlay: boxplot weight 1 green, 0 red, failed grey, with the fit RMSE
+void writeOverlay(const Mat& img, const std::vector<Point2f>& pts, const Mat& res, const Mat& w, const std::string& path)
+{
+    Mat overlay;
+    cvtColor(img, overlay, COLOR_GRAY2BGR);
+    for (int i = 0; i < res.rows; i++)
+    {
+        const bool failed = res.at<double>(i, CORNER_COL_STATUS) >= CORNER_FAILED;
+        const Scalar col = failed ? Scalar(128, 128, 128) : w.at<double>(i) > 0 ? Scalar(0, 200, 0) : Scalar(0, 0, 255);
+        circle(overlay, pts[i], 6, col, 2, LINE_AA);
+        putText(overlay, format("%.1f", res.at<double>(i, CORNER_COL_RMSE)), pts[i] + Point2f(7, -7),
+                FONT_HERSHEY_SIMPLEX, 0.35, col, 1, LINE_AA);
+    }
+    imwrite(path, overlay);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -196,6 +284,7 @@ int main(int argc, char** argv)
     std::vector<std::string> inputs;
     bool charuco = false;
     int views = 12;
+    int lensModel = LENS_STANDARD;
     for (int i = 1; i < argc; i++)
     {
         const std::string a = argv[i];
@@ -204,10 +293,18 @@ int main(int argc, char** argv)
         else if (a == "--win" && i + 1 < argc) win = std::atoi(argv[++i]);
         else if (a == "--out" && i + 1 < argc) out = argv[++i];
         else if (a == "--charuco") charuco = true;
+        else if (a == "--model" && i + 1 < argc)
+        {
+            const std::string mdl = argv[++i];
+            if (mdl == "standard") lensModel = LENS_STANDARD;
+            else if (mdl == "rational") lensModel = LENS_RATIONAL;
+            else if (mdl == "fisheye") lensModel = LENS_FISHEYE;
+            else { std::cerr << "bad --model (standard, rational or fisheye)\n"; return 2; }
+        }
         else if (a == "--views" && i + 1 < argc) views = std::max(3, std::atoi(argv[++i]));
         else if (a == "-h" || a == "--help")
         {
-            std::cout << "usage: subpix_calibrate [--board WxH] [--square S] [--win N] [--out FILE] images...|folder\n"
+            std::cout << "usage: subpix_calibrate [--board WxH] [--square S] [--win N] [--model standard|rational|fisheye] [--out FILE] images...|folder\n"
                          "       subpix_calibrate --charuco [--views N] [--win N] [--out FILE]   (rendered ChArUco views)\n";
             return 0;
         }
@@ -320,82 +417,101 @@ int main(int argc, char** argv)
 #else
     const bool progress = false;
 #endif
-    std::printf("| method | RMS reproj. px | fx | fy | cx | cy | k1 | k2 | rejected by self-check | refine ms |\n|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| method | RMS reproj. px | fx | fy | cx | cy | k1 | k2 | removed by self-check | rounds | refine ms |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     Mat bestK, bestD; double bestRms = 1e9; std::string bestName;
+    std::vector<std::string> roundRows;  // the rounds of the model methods, printed after the table
     for (const Method& m : methods)
     {
         if (charuco && m.kind == 5) continue;  // a chessboard detector
-        std::vector<std::vector<Point2f> > pts = detected;
-        int rejected = 0;
-        double ms = 0;  // refinement (and self-check) time, without the overlay figure
-        std::vector<char> usable(pts.size(), 1);
-        for (size_t v = 0; v < pts.size(); v++)
+        std::vector<std::vector<Point2f> > pts;
+        std::vector<std::vector<Point3f> > objs;
+        std::vector<int> keptIdx;  // the views the method has corners in (findChessboardCornersSB may miss some)
+        int removed = 0, rounds = 1;
+        double ms = 0;  // refinement (and self-check) time of the first round, without the overlay figure
+        Calibration cal;
+        if (m.kind < 2 || m.kind == 5)
         {
-            if (progress) std::fprintf(stderr, "\r%-34s view %zu/%zu", m.name, v + 1, pts.size());
-            const auto t0 = std::chrono::steady_clock::now();
-            if (m.kind == 1) cornerSubPix(images[v], pts[v], Size(win, win), Size(-1, -1), crit);
-            else if (m.kind == 5)
-                usable[v] = findChessboardCornersSB(images[v], board, pts[v], CALIB_CB_ACCURACY | CALIB_CB_NORMALIZE_IMAGE);
-            else if (m.kind >= 2)
+            for (size_t v = 0; v < detected.size(); v++)
+            {
+                if (progress) std::fprintf(stderr, "\r%-34s view %zu/%zu", m.name, v + 1, detected.size());
+                std::vector<Point2f> c = detected[v];
+                const auto t0 = std::chrono::steady_clock::now();
+                bool ok = true;
+                if (m.kind == 1) cornerSubPix(images[v], c, Size(win, win), Size(-1, -1), crit);
+                else if (m.kind == 5) ok = findChessboardCornersSB(images[v], board, c, CALIB_CB_ACCURACY | CALIB_CB_NORMALIZE_IMAGE);
+                ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                if (ok) { pts.push_back(c); objs.push_back(m.kind == 5 ? obj : objects[v]); keptIdx.push_back((int)v); }
+            }
+            if (pts.size() >= 3) cal = calibrate(objs, pts, imageSize, lensModel);
+        }
+        else
+        {
+            // rounds: refine (round 1 without a lens, then with the lens of the previous round's
+            // calibration), leave out the corners the self-check rejects (paper Eq. 12: outside the
+            // boxplot fences of the fit RMSE, or failed), calibrate; until the RMS stops falling
+            for (size_t v = 0; v < detected.size(); v++) keptIdx.push_back((int)v);
+            for (int round = 1; round <= kMaxRounds; round++)
             {
                 CornerModelParams prm;
                 prm.model = m.kind == 3 ? CORNER_MODEL_TANH : CORNER_MODEL_EXACT;
                 prm.curvedEdges = m.kind == 4;
-                Mat res;
-                cornerSubPixModelEx(images[v], pts[v], Size(win, win), Size(-1, -1), crit, res, prm);
-                // self-check (paper Eq. 12): corners outside the boxplot fences of the fit RMSE, or failed
-                Mat w;
-                cornerWeights(res, w);
-                rejected += countNonZero(w == 0);
-                ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-                if (m.kind == 2 && v == 0)
+                if (round > 1) { prm.cameraMatrix = cal.K; prm.distCoeffs = cal.D; prm.fisheye = lensModel == LENS_FISHEYE; }
+                std::vector<std::vector<Point2f> > rp;
+                std::vector<std::vector<Point3f> > ro;
+                int rem = 0;
+                double roundMs = 0;
+                for (size_t v = 0; v < detected.size(); v++)
                 {
-                    // per-corner quality overlay on the first view: boxplot weight 1 green, 0 red, failed grey
-                    Mat overlay;
-                    cvtColor(images[0], overlay, COLOR_GRAY2BGR);
-                    for (int i = 0; i < res.rows; i++)
-                    {
-                        const bool failed = res.at<double>(i, CORNER_COL_STATUS) >= CORNER_FAILED;
-                        const Scalar col = failed ? Scalar(128, 128, 128) : w.at<double>(i) > 0 ? Scalar(0, 200, 0) : Scalar(0, 0, 255);
-                        circle(overlay, pts[0][i], 6, col, 2, LINE_AA);
-                        putText(overlay, format("%.1f", res.at<double>(i, CORNER_COL_RMSE)), pts[0][i] + Point2f(7, -7),
-                                FONT_HERSHEY_SIMPLEX, 0.35, col, 1, LINE_AA);
-                    }
-                    imwrite(outDir + "/overlay.png", overlay);
+                    if (progress) std::fprintf(stderr, "\r%-34s round %d view %zu/%zu", m.name, round, v + 1, detected.size());
+                    std::vector<Point2f> c = detected[v];
+                    const auto t0 = std::chrono::steady_clock::now();
+                    Mat res, w;
+                    cornerSubPixModelEx(images[v], c, Size(win, win), Size(-1, -1), crit, res, prm);
+                    cornerWeights(res, w);
+                    roundMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                    if (round == 1 && m.kind == 2 && v == 0) writeOverlay(images[0], c, res, w, outDir + "/overlay.png");
+                    std::vector<Point2f> kc;
+                    std::vector<Point3f> ko;
+                    for (int i = 0; i < w.rows; i++)
+                        if (w.at<double>(i) > 0) { kc.push_back(c[i]); ko.push_back(objects[v][i]); }
+                    rem += (int)(c.size() - kc.size());
+                    rp.push_back(kc); ro.push_back(ko);
                 }
-                continue;
+                if (round == 1) ms = roundMs;
+                const Calibration next = calibrate(ro, rp, imageSize, lensModel);
+                roundRows.push_back(format("| %d | %s | %s | %.4f | %d | %.1f |", round, m.name, round == 1 ? "none" : "previous round's",
+                                           next.rms, rem, roundMs));
+                if (round > 1 && !(next.rms < cal.rms * (1 - kMinRmsGain))) break;  // no better: keep the previous round
+                cal = next; pts.swap(rp); objs.swap(ro); removed = rem; rounds = round;
+                if (cal.rms < 0) break;
             }
-            ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         }
-        if (progress) std::fprintf(stderr, "\r%-50s\r", "");
-        // views where the method has corners (findChessboardCornersSB may miss some)
-        std::vector<std::vector<Point2f> > kept;
-        std::vector<std::vector<Point3f> > objs;
-        std::vector<int> keptIdx;
-        for (size_t v = 0; v < pts.size(); v++)
-            if (usable[v]) { kept.push_back(pts[v]); objs.push_back(m.kind == 5 ? obj : objects[v]); keptIdx.push_back((int)v); }
-        pts.swap(kept);
-        perViewRms.push_back(std::vector<double>(usable.size(), -1.0));
+        if (progress) std::fprintf(stderr, "\r%-60s\r", "");
+        perViewRms.push_back(std::vector<double>(detected.size(), -1.0));
         if (pts.size() < 3) { std::printf("| %s | (board found in %zu views only) |\n", m.name, pts.size()); continue; }
-        Mat K, D, stdIn, stdEx, perView;
-        std::vector<Mat> rv, tv;
-        const double rms = calibrateCamera(objs, pts, imageSize, K, D, rv, tv, stdIn, stdEx, perView);
+        if (cal.rms < 0) { std::printf("| %s | (calibration failed) |\n", m.name); continue; }
         std::vector<Point2d> resid;
         for (size_t v = 0; v < pts.size(); v++)
         {
             std::vector<Point2f> proj;
-            projectPoints(objs[v], rv[v], tv[v], K, D, proj);
+            projectView(cal, (int)v, objs[v], lensModel, proj);
             for (size_t i = 0; i < proj.size(); i++) resid.push_back(Point2d(pts[v][i] - proj[i]));
         }
         panels.push_back(residualPanel(m.name, resid));
-        for (size_t k = 0; k < keptIdx.size(); k++) perViewRms.back()[keptIdx[k]] = perView.at<double>((int)k);
-        std::printf("| %s | %.4f | %.2f±%.2f | %.2f±%.2f | %.2f±%.2f | %.2f±%.2f | %.4f±%.4f | %.4f±%.4f | %d | %.1f |\n",
-                    m.name, rms, K.at<double>(0, 0), stdIn.at<double>(0), K.at<double>(1, 1), stdIn.at<double>(1),
-                    K.at<double>(0, 2), stdIn.at<double>(2), K.at<double>(1, 2), stdIn.at<double>(3),
-                    D.at<double>(0), stdIn.at<double>(4), D.at<double>(1), stdIn.at<double>(5), rejected, ms);
-        if (m.kind >= 1 && rms < bestRms) { bestRms = rms; bestK = K; bestD = D; bestName = m.name; }
-        (void)stdEx;
+        for (size_t k = 0; k < keptIdx.size(); k++) perViewRms.back()[keptIdx[k]] = cal.perView.at<double>((int)k);
+        const Mat& K = cal.K; const Mat& D = cal.D; const Mat& sd = cal.stdIn;
+        std::printf("| %s | %.4f | %s | %s | %s | %s | %s | %s | %s | %d | %.1f |\n", m.name, cal.rms,
+                    withStd(K.at<double>(0, 0), sd.at<double>(0), 2).c_str(), withStd(K.at<double>(1, 1), sd.at<double>(1), 2).c_str(),
+                    withStd(K.at<double>(0, 2), sd.at<double>(2), 2).c_str(), withStd(K.at<double>(1, 2), sd.at<double>(3), 2).c_str(),
+                    withStd(D.at<double>(0), sd.at<double>(4), 4).c_str(), withStd(D.at<double>(1), sd.at<double>(5), 4).c_str(),
+                    m.kind >= 2 && m.kind <= 4 ? std::to_string(removed).c_str() : "–", rounds, ms);
+        if (m.kind >= 1 && cal.rms < bestRms) { bestRms = cal.rms; bestK = K; bestD = D; bestName = m.name; }
     }
+    // the rounds of the model methods
+    std::printf("\nRounds (refine, leave out the corners the self-check rejects, calibrate; then again with the "
+                "calibrated lens, until the RMS stops falling by %.1f %%)\n\n| round | method | lens | RMS reproj. px | "
+                "removed by self-check | refine ms |\n|---|---|---|---|---|---|\n", 100 * kMinRmsGain);
+    for (const std::string& r : roundRows) std::printf("%s\n", r.c_str());
     // per-view RMS reprojection error, one column per method
     std::printf("\nPer-view RMS reprojection error (px)\n\n| view |");
     for (const Method& m : methods) if (!(charuco && m.kind == 5)) std::printf(" %s |", m.name);
@@ -417,6 +533,7 @@ int main(int argc, char** argv)
     FileStorage fs(out, FileStorage::WRITE);
     if (!fs.isOpened()) { std::cerr << "error: cannot write " << out << "\n"; return 1; }
     fs << "method" << bestName << "image_width" << imageSize.width << "image_height" << imageSize.height
+       << "distortion_model" << (lensModel == LENS_FISHEYE ? "fisheye" : lensModel == LENS_RATIONAL ? "rational" : "standard")
        << "camera_matrix" << bestK << "distortion_coefficients" << bestD << "rms" << bestRms;
     std::cout << "wrote " << out << " (" << bestName << ", lowest RMS)\n";
     if (failures)

@@ -7,6 +7,7 @@ OUT=$REPO/doc/results
 mkdir -p "$OUT"
 "$BUILD/perf/subpix_bench" accuracy --trials "${TRIALS:-100}" --out "$OUT/accuracy.md" >/dev/null
 "$BUILD/perf/subpix_bench" distortion --trials "${TRIALS:-100}" --out "$OUT/distortion.md" >/dev/null
+"$BUILD/perf/subpix_bench" fisheye --trials "${TRIALS:-100}" --out "$OUT/fisheye.md" >/dev/null
 "$BUILD/perf/subpix_bench" plot --outdir "$OUT"
 "$BUILD/perf/subpix_bench" speed --trials 200 --out "$OUT/speed.md" >/dev/null
 "$BUILD/perf/subpix_bench" pnp --trials 500 --out "$OUT/pnp.md" >/dev/null
@@ -20,10 +21,16 @@ SRC=$(bash "$REPO/scripts/fetch_opencv.sh")
   echo "Regenerate: \`subpix_calibrate --charuco --views 12\` (8×6 squares of 32 mm, 24 mm DICT_4X4_50 markers, rendered by"
   echo "cv::renderPlanarTarget: 1280×960, f = 1100 px, k1 = −0.25, σ_f = 1 px, σ_n = 2; corners from cv::aruco::interpolateCornersCharuco,"
   echo "then each refinement; window from the corner spacing, an eighth of a square)"; echo
-  "$BUILD/samples/subpix_calibrate" --charuco --views 12 --out "$(mktemp -d)/cal.yml" | sed -n "/^| method/,/^$/p"; } > "$OUT/charuco_calibration.md"
+  "$BUILD/samples/subpix_calibrate" --charuco --views 12 --out "$(mktemp -d)/cal.yml" | sed -n "/^| method/,/^$/p;/^Rounds/,/^$/p;/^| round/,/^$/p"; } > "$OUT/charuco_calibration.md"
 { echo "### Calibration from OpenCV's samples/data/left*.jpg"; echo
   echo "Regenerate: \`bash scripts/run_main.sh\` (subpix_calibrate on the 13 left*.jpg photos, 9×6 board, window 19×19 from the corner spacing)"; echo
-  SUBPIX_DATA="$SRC/samples/data" "$BUILD/samples/subpix_calibrate" --out "$OUT/calibration.yml" | sed -n "/^| method/,/^$/p;/^Per-view/,/^$/p;/^| view/,\$p" | grep -v "^wrote"; } > "$OUT/calibration.md"
+  SUBPIX_DATA="$SRC/samples/data" "$BUILD/samples/subpix_calibrate" --out "$OUT/calibration.yml" | sed -n "/^| method/,/^$/p;/^Rounds/,/^$/p;/^| round/,/^$/p;/^Per-view/,/^$/p;/^| view/,\$p" | grep -v "^wrote"
+  for model in rational fisheye; do
+    echo; echo "With \`--model $model\` (the rounds' lens and the calibration in that model; main table and rounds)"; echo
+    SUBPIX_DATA="$SRC/samples/data" "$BUILD/samples/subpix_calibrate" --model $model --out "$(mktemp -d)/cal.yml" | sed -n "/^| method/,/^$/p;/^| round/,/^$/p"
+  done
+  echo; echo "OpenCV's right*.jpg (the other camera of the pair): \`subpix_calibrate <opencv>/samples/data/right*.jpg\`"; echo
+  "$BUILD/samples/subpix_calibrate" --out "$(mktemp -d)/cal.yml" "$SRC"/samples/data/right*.jpg | sed -n "/^| method/,/^$/p;/^| round/,/^$/p"; } > "$OUT/calibration.md"
 { echo "### Pose with the self-check on OpenCV's samples/data/left*.jpg"; echo
   echo "Regenerate: \`SUBPIX_DATA=<opencv>/samples/data pose_selfcheck --outdir doc/results\` (intrinsics from OpenCV's left_intrinsics.yml;"
   echo "A = cornerSubPix → solvePnP, B = cornerSubPixModelEx → cornerWeights → solvePnPWeighted; window from the corner spacing)"; echo

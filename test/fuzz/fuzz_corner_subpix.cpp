@@ -61,6 +61,22 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     prm.minSNR = fdp.ConsumeBool() ? 1.0 : fuzzDouble(fdp, -1, 10);
     prm.cornerType = fdp.ConsumeIntegralInRange<int>(-2, 3);
     prm.gradientFallback = fdp.ConsumeBool();
+    if (fdp.ConsumeBool())
+    {
+        // a lens: camera matrices good and bad, any number of coefficients, wild distortions
+        const double f = fuzzDouble(fdp, -100, 2000);
+        prm.cameraMatrix = (Mat_<double>(3, 3) << f, fuzzDouble(fdp, -1, 1), fuzzDouble(fdp, -100, w + 100), 0,
+                            fdp.ConsumeBool() ? f : fuzzDouble(fdp, -100, 2000), fuzzDouble(fdp, -100, h + 100), 0, 0,
+                            fdp.ConsumeBool() ? 1.0 : fuzzDouble(fdp, -1, 2));
+        const int counts[] = {0, 4, 5, 6, 8, 12, 14};
+        const int nd = counts[fdp.ConsumeIntegralInRange<int>(0, 6)];
+        if (nd > 0)
+        {
+            prm.distCoeffs = Mat(1, nd, CV_64F);
+            for (int k = 0; k < nd; k++) prm.distCoeffs.at<double>(k) = fuzzDouble(fdp, -5, 5);
+        }
+        prm.fisheye = fdp.ConsumeBool();
+    }
     const std::vector<Point2f> input = corners;
     const int nc = (int)corners.size();
     Mat res;

@@ -64,14 +64,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
                        fdp.ConsumeIntegralInRange<int>(-2, 48), fdp.ConsumeIntegralInRange<int>(-2, 48));
         const Size sq(fdp.ConsumeIntegralInRange<int>(0, 8), fdp.ConsumeIntegralInRange<int>(0, 8));
         const double gmin = fuzzDouble(fdp, 0, 100), gmax = fuzzDouble(fdp, 100, 255);
+        const bool fisheye = fdp.ConsumeBool();  // the same coefficients read as cv::fisheye's
         Mat out, pts;
         renderChessboard(out, roi, K, dist, rvec.empty() ? Mat(Vec3d(0.1, 0.2, 0.3)) : rvec, tvec.empty() ? Mat(Vec3d(0, 0, 2)) : tvec,
-                         sq, fuzzDouble(fdp, -1, 1), gmin, gmax, fuzzDouble(fdp, -1, 3), fdp.ConsumeIntegralInRange<int>(-1, 4));
+                         sq, fuzzDouble(fdp, -1, 1), gmin, gmax, fuzzDouble(fdp, -1, 3), fdp.ConsumeIntegralInRange<int>(-1, 4), fisheye);
         FUZZ_CHECK(out.rows == roi.height && out.cols == roi.width && out.type() == CV_32F, "render size");
         double lo, hi;
         minMaxLoc(out, &lo, &hi);
         FUZZ_CHECK(lo >= std::min(gmin, gmax) - 1e-3 * std::abs(gmax - gmin) - 1e-3 && hi <= std::max(gmin, gmax) + 1e-3 * std::abs(gmax - gmin) + 1e-3, "render outside the gray levels");
-        projectChessboardCorners(pts, K, dist, rvec.empty() ? Mat(Vec3d(0.1, 0.2, 0.3)) : rvec, tvec.empty() ? Mat(Vec3d(0, 0, 2)) : tvec, sq, 0.1);
+        projectChessboardCorners(pts, K, dist, rvec.empty() ? Mat(Vec3d(0.1, 0.2, 0.3)) : rvec, tvec.empty() ? Mat(Vec3d(0, 0, 2)) : tvec, sq, 0.1, fisheye);
         FUZZ_CHECK(checkRange(pts), "non-finite projected corner");
     }
     catch (const cv::Exception& e)

@@ -188,4 +188,27 @@ PERF_TEST_P(ChessboardAccuracy, board_20x15_findChessboardCornersSB, testing::Bo
 #endif
 }
 
+typedef TestBaseWithParam<tuple<bool, int> > CornerRefineLens;  // lens given, winSize
+
+//! the cost of the known lens: a 9x6 board through a barrel lens (k1 = -0.3, k2 = 0.1), the
+//! default call without and with CornerModelParams::cameraMatrix / distCoeffs, one thread
+PERF_TEST_P(CornerRefineLens, board_9x6_barrel, testing::Combine(testing::Bool(), testing::Values(5, 11)))
+{
+    const bool lens = get<0>(GetParam());
+    const int win = get<1>(GetParam());
+    RNG rng(11);
+    const subpix_scenes::BoardScene b = subpix_scenes::boardScene(Size(9, 6), 48, 1.2, 3, rng, Mat(Matx<double, 1, 5>(-0.3, 0.1, 0, 0, 0)));
+    CornerModelParams prm;
+    prm.useThreads = false;
+    if (lens) { prm.cameraMatrix = b.K; prm.distCoeffs = b.dist; }
+    const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+    std::vector<Point2f> corners;
+    TEST_CYCLE()
+    {
+        corners = b.init;
+        cornerSubPixModelEx(b.image, corners, Size(win, win), Size(-1, -1), crit, noArray(), prm);
+    }
+    SANITY_CHECK_NOTHING();
+}
+
 }} // namespace

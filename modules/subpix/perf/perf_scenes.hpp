@@ -19,12 +19,14 @@ struct BoardScene
 {
     Mat image;
     std::vector<Point2f> truth, init;
+    Mat K, dist;  // the camera it was rendered with
 };
 
 /** inner corners of a board whose centre is on the optical axis, sq px per square there, turned
 by a few degrees (mild perspective); gray levels 30 and 220, Gaussian PSF psf px, noise of
-standard deviation noise gray levels; rng draws the noise and then the starting corners */
-inline BoardScene boardScene(Size inner, double sq, double psf, double noise, RNG& rng)
+standard deviation noise gray levels, lens distortion dist (cv::projectPoints' coefficients);
+rng draws the noise and then the starting corners */
+inline BoardScene boardScene(Size inner, double sq, double psf, double noise, RNG& rng, const Mat& dist = Mat())
 {
     const Size squares(inner.width + 1, inner.height + 1);
     const Size imgSize((squares.width + 2) * (int)sq, (squares.height + 2) * (int)sq);
@@ -38,12 +40,14 @@ inline BoardScene boardScene(Size inner, double sq, double psf, double noise, RN
     const Vec3d t = Vec3d(0, 0, z) - Rc;
     BoardScene b;
     Mat f, truth;
-    renderChessboard(f, Rect(Point(0, 0), imgSize), Mat(K), noArray(), Mat(r), Mat(t), squares, 1.0, 30, 220, psf, 4);
+    renderChessboard(f, Rect(Point(0, 0), imgSize), Mat(K), dist, Mat(r), Mat(t), squares, 1.0, 30, 220, psf, 4);
     Mat n(f.size(), CV_32F);
     rng.fill(n, RNG::NORMAL, 0, noise);
     f += n;
     f.convertTo(b.image, CV_8U);
-    projectChessboardCorners(truth, Mat(K), noArray(), Mat(r), Mat(t), squares, 1.0);
+    projectChessboardCorners(truth, Mat(K), dist, Mat(r), Mat(t), squares, 1.0);
+    b.K = Mat(K).clone();
+    b.dist = dist.clone();
     for (int i = 0; i < (int)truth.total(); i++)
     {
         const Point2f p((float)truth.at<Vec2d>(i)[0], (float)truth.at<Vec2d>(i)[1]);

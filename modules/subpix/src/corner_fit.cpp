@@ -7,6 +7,8 @@
 #include "corner_fit.hpp"
 #include "model_kernel.hpp"
 
+#include <memory>
+
 namespace cv { namespace subpix {
 
 namespace {
@@ -96,7 +98,39 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
     maxValue = n > 0 ? hi : 0.f;
     halfRange = 0.5 * ((double)maxValue - (double)minValue);
     clipped = (int)val.size() < expected;
+    straight = false;
     return (int)val.size() >= std::max(25, expected / 2);
+}
+
+bool WindowData::straighten(const Lens& lens)
+{
+    straight = false;
+    if (!frame.set(lens, Point2d(center))) return false;
+    // the fit's pixels at their frame coordinates (those with no ray are left out)
+    const size_t n = u.size();
+    su.resize(n); sv.resize(n); sval.resize(n);
+    scu.clear(); scv.clear(); scval.clear();
+    size_t m = 0;
+    Vec3d near(0, 0, 0);  // the previous pixel's ray, where the lens inversion starts (none yet)
+    for (size_t k = 0; k < n; k++)
+    {
+        Point2d s;
+        if (!frame.toFrame(Point2d(center.x + u[k], center.y + v[k]), s, &near))
+        {
+            near = Vec3d(0, 0, 0);
+            if (2 * (k + 1 - m) > n) return false;  // more than half of the pixels have no ray
+            continue;
+        }
+        su[m] = (float)s.x; sv[m] = (float)s.y; sval[m] = val[k]; m++;
+        if (((int)u[k] & 1) == 0 && ((int)v[k] & 1) == 0)
+        {
+            scu.push_back((float)s.x); scv.push_back((float)s.y); scval.push_back(val[k]);
+        }
+    }
+    su.resize(m); sv.resize(m); sval.resize(m);
+    if (m < n) clipped = true;
+    straight = true;
+    return 2 * m >= n;
 }
 
 bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, InitialValues& out)  // offset: by value, refined below
@@ -275,9 +309,10 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
 }
 
 void quadrantLevels(const WindowData& w, double x0, double y0, double alpha, double beta, double margin,
-                    double n[4], double sum[4])
+                    double n[4], double sum[4], bool fitFrame)
 {
-    const PixelSet px = w.pixels(w.cu.size() >= kSparseGridPixels);
+    const bool coarse = w.cu.size() >= kSparseGridPixels;
+    const PixelSet px = fitFrame ? w.fitPixels(coarse) : w.pixels(coarse);
     const float sa = (float)std::sin(alpha), ca = (float)std::cos(alpha), sb = (float)std::sin(beta), cb = (float)std::cos(beta);
     const float cx = (float)x0, cy = (float)y0, mg = (float)margin;
     // counts and sums of the far pixels, on the positive side of a, of b and of both (masks: the
@@ -346,7 +381,7 @@ struct StageData
     //! all pixels of the window, or the coarse grid
     void select(const WindowData& w, bool coarse)
     {
-        const PixelSet px = w.pixels(coarse);
+        const PixelSet px = w.fitPixels(coarse);
         u = px.u; v = px.v; val = px.g; n = px.n;
     }
 };
@@ -760,7 +795,7 @@ static bool residualExplained(const CornerFit& fit, const WindowData& w, const F
 static bool levelsExplained(const CornerFit& fit, const WindowData& w)
 {
     double n[4], sum[4];
-    quadrantLevels(w, fit.x, fit.y, fit.alpha, fit.beta, std::max(kFlatMargin * fit.sigma, 1.5), n, sum);
+    quadrantLevels(w, fit.x, fit.y, fit.alpha, fit.beta, std::max(kFlatMargin * fit.sigma, 1.5), n, sum, true);
     int tested = 0;
     bool ok = true;
     for (int q = 0; q < 4; q++)
@@ -810,7 +845,16 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int ty
     // the type the gray levels far from the edges suggest, unless one is asked for
     if (type == CORNER_TYPE_AUTO) type = init.preferL ? CORNER_TYPE_L : CORNER_TYPE_X;
     if (type == CORNER_TYPE_L && !init.wedgeDone) wedgeInit(w, init);
-    fitModel(w, offset, s, type, type == CORNER_TYPE_L ? init.pL : init.p, out, scratch);
+    double* p0 = type == CORNER_TYPE_L ? init.pL : init.p;
+    if (w.straight)
+    {
+        // initial values come from the pixel grid: the corner moves to the straightened frame
+        // (the edge angles agree with the grid's at the window centre)
+        const Point2d c = w.toFit(Point2d(p0[P_X], p0[P_Y]));
+        p0[P_X] = c.x; p0[P_Y] = c.y;
+        offset = w.toFit(offset);
+    }
+    fitModel(w, offset, s, type, p0, out, scratch);
     double noise = 0;
     out.status = modelCheck(out, w, s, noise);
     out.noise = noise;
@@ -836,20 +880,53 @@ bool hasGradientCorner(const WindowData& w)
     return lmax > 0 && lmin > kMinTensorRatio * lmax;
 }
 
+//! the window of the corner c0 (and its straightened frame when the lens is known)
+static bool loadWindow(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w)
+{
+    return w.load(img, c0, win, zeroZone) && (!s.lens || w.straighten(*s.lens));
+}
+
+//! the fitted corner in image coordinates, c1 (and with a lens, its covariance there: J C J^T with
+//! J = d(image) / d(frame)); CORNER_DIVERGED (c1 = c0) when the frame's corner has no image or is
+//! farther than maxShift from c0 in the image
+static void fitToImage(const WindowData& w, Point2d c0, double maxShift, CornerFit& fit, Point2d& c1)
+{
+    if (!w.straight)
+    {
+        c1 = Point2d(w.center.x + fit.x, w.center.y + fit.y);
+        return;
+    }
+    Matx22d J;
+    if (!w.frame.toImage(Point2d(fit.x, fit.y), c1) || !w.frame.jacobianToImage(Point2d(fit.x, fit.y), J) ||
+        !(std::hypot(c1.x - c0.x, c1.y - c0.y) <= maxShift))
+    {
+        // (the fit kept the corner within maxShift in the frame, whose scale is the image's at
+        // the window centre only)
+        CornerFit failed;
+        failed.status = CORNER_DIVERGED;
+        failed.type = fit.type; failed.iterations = fit.iterations; failed.noise = fit.noise;
+        fit = failed;
+        c1 = c0;
+        return;
+    }
+    const Matx22d C = J * Matx22d(fit.covXX, fit.covXY, fit.covXY, fit.covYY) * J.t();
+    fit.covXX = C(0, 0); fit.covXY = 0.5 * (C(0, 1) + C(1, 0)); fit.covYY = C(1, 1);
+}
+
 CornerFit refineCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
                        StageData& scratch, Point2d& c1)
 {
     CornerFit fit;
     c1 = c0;
     if (!(std::isfinite(c0.x) && std::isfinite(c0.y)) || c0.x < 0 || c0.y < 0 || c0.x > img.cols - 1 ||
-        c0.y > img.rows - 1 || !w.load(img, c0, win, zeroZone))
+        c0.y > img.rows - 1 || !loadWindow(img, c0, win, zeroZone, s, w))
         return fit;  // CORNER_OUTSIDE
     // the type the window suggests (or the one asked for) on the caller's window
     fitCorner(w, Point2d(c0.x - w.center.x, c0.y - w.center.y), s, s.params.cornerType, fit, scratch);
     if (fit.status < CORNER_FAILED)
     {
-        c1 = Point2d(w.center.x + fit.x, w.center.y + fit.y);
-        return fit;
+        fitToImage(w, c0, s.maxShift, fit, c1);
+        if (fit.status < CORNER_FAILED) return fit;  // (else moved too far in the image: the tries below)
     }
     if (fit.status == CORNER_LOW_CONTRAST)
         return fit;
@@ -867,19 +944,19 @@ CornerFit refineCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, cons
     for (int t = 0; t < ntries; t++)
     {
         if (tries[t].half && half == win) continue;
-        if (!w.load(img, c0, tries[t].half ? half : win, tries[t].half ? zzHalf : zeroZone)) continue;
+        if (!loadWindow(img, c0, tries[t].half ? half : win, tries[t].half ? zzHalf : zeroZone, s, w)) continue;
         CornerFit next;
         fitCorner(w, Point2d(c0.x - w.center.x, c0.y - w.center.y), s, tries[t].type, next, scratch);
         iterations += next.iterations;
+        if (next.status < CORNER_FAILED) fitToImage(w, c0, s.maxShift, next, c1);
         if (next.status < CORNER_FAILED)
         {
             fit = next;
             fit.iterations = iterations;
-            c1 = Point2d(w.center.x + fit.x, w.center.y + fit.y);
             return fit;
         }
     }
-    w.load(img, c0, win, zeroZone);  // back to the caller's window
+    w.load(img, c0, win, zeroZone);  // back to the caller's window (the gradient test is on the pixel grid)
     // no model explains the window: the gradient method of cv::cornerSubPix, where the
     // gradients show a corner (not one edge, not noise). It keeps its own limit (a point that
     // moves by more than winSize is reset to the input, which counts as no result) unless
@@ -1013,6 +1090,15 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
     s.minContrast = params.minContrast > 0 ? params.minContrast
                   : depth == CV_8U ? 0.01 * 255 : depth == CV_16U ? 0.01 * 65535 : 0.0;
     s.params.lmMaxRejects = std::max(0, std::min(params.lmMaxRejects, 100));
+    // the calibrated lens: only a distorting one changes the fit (a pinhole's lines are straight)
+    if (params.cameraMatrix.empty() && (!params.distCoeffs.empty() || params.fisheye))
+        CV_Error(Error::StsBadArg, "cornerSubPixModel: CornerModelParams::distCoeffs and fisheye need CornerModelParams::cameraMatrix");
+    std::unique_ptr<subpix::Lens> lens;
+    if (!params.cameraMatrix.empty())
+    {
+        lens.reset(new subpix::Lens(params.cameraMatrix, params.distCoeffs, params.fisheye, "cornerSubPixModel"));
+        if (lens->distorted()) s.lens = lens.get();
+    }
 
     std::vector<Point2d> pts(count);
     for (int n = 0; n < count; n++)

@@ -8,6 +8,7 @@
 
 #include <vector>
 #include "corner_model.hpp"
+#include "lens.hpp"
 
 namespace cv { namespace subpix {
 
@@ -40,6 +41,27 @@ struct WindowData
         return coarse ? PixelSet{cu.data(), cv.data(), cval.data(), (int)cu.size()}
                       : PixelSet{u.data(), v.data(), val.data(), (int)u.size()};
     }
+    //! with a known lens (straighten()): the frame the model is fitted in and the fit's pixels
+    //! there (the same pixels, but those without a ray, at their frame coordinates)
+    bool straight = false;
+    StraightFrame frame;
+    std::vector<float> su, sv, sval, scu, scv, scval;
+    //! maps the pixels to the lens-straightened frame about the window centre; false when the
+    //! centre has no ray or fewer than half of the pixels do
+    bool straighten(const Lens& lens);
+    //! the pixels in the coordinates of the fit: the straightened frame when there is one
+    PixelSet fitPixels(bool coarse) const
+    {
+        if (!straight) return pixels(coarse);
+        return coarse ? PixelSet{scu.data(), scv.data(), scval.data(), (int)scu.size()}
+                      : PixelSet{su.data(), sv.data(), sval.data(), (int)su.size()};
+    }
+    //! a point in window coordinates (pixel offsets from the centre) in the fit's coordinates
+    Point2d toFit(Point2d p) const
+    {
+        Point2d s;
+        return straight && frame.toFrame(Point2d(center) + p, s) ? s : p;
+    }
     //! gray value at (i, j), |i| <= halfW + 1, |j| <= halfH + 1
     const float* row(int j) const { return buf.data() + (size_t)(j + halfH + 1) * stride + (halfW + 1); }
     float at(int i, int j) const { return row(j)[i]; }
@@ -62,6 +84,7 @@ struct FitSettings
     double maxShift = 7.5;
     double minContrast = 0;
     double quantNoise = 0;  // rounding noise of integer depths, 1/sqrt(12) gray levels
+    const Lens* lens = 0;   // the calibrated lens (CornerModelParams::cameraMatrix), 0 for none
 };
 
 struct CornerFit
@@ -72,7 +95,7 @@ struct CornerFit
     int pixels = 0;         // pixels in the cost
     double shift = 0;       // distance from the starting corner (px)
     double noise = 0;       // the window's noise level, 0 when the check did not need it
-    double x = 0, y = 0;  // refined corner, window coordinates
+    double x = 0, y = 0;  // refined corner, in the fit's coordinates (WindowData::fitPixels)
     double rmse = -1, sigma = 0, alpha = 0, beta = 0, gain = 0, offset = 0;
     double covXX = 0, covXY = 0, covYY = 0;
     double curvA = 0, curvB = 0;
@@ -95,9 +118,10 @@ struct InitialValues
 //! gain/offset from the gray levels (per corner type); false for no two edge directions
 bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, InitialValues& out);
 //! count n[q] and sum[q] of the gray levels farther than margin from both edges through (x0, y0)
-//! with inclinations alpha, beta, per quadrant q = 2 (chi_a > 0) + (chi_b > 0) (coarse grid when large)
+//! with inclinations alpha, beta, per quadrant q = 2 (chi_a > 0) + (chi_b > 0) (coarse grid when
+//! large), in window coordinates or (fitFrame) in the fit's
 void quadrantLevels(const WindowData& w, double x0, double y0, double alpha, double beta, double margin,
-                    double n[4], double sum[4]);
+                    double n[4], double sum[4], bool fitFrame = false);
 //! the L-corner's initial values (pL, preferL) from the four quadrants' gray levels
 void wedgeInit(const WindowData& w, InitialValues& out);
 //! the L-corner's initial values and the preferred type from the four quadrants' statistics

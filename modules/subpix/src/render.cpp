@@ -4,6 +4,7 @@
 
 // renderChessboard: exact synthetic chessboard images (supersampled, blurred, pixel-integrated).
 #include "precomp.hpp"
+#include "lens.hpp"
 
 namespace cv {
 
@@ -29,82 +30,42 @@ Mat_<double> toDoubleVector(InputArray a, const char* what)
     return d;
 }
 
-//! Pinhole camera with Brown–Conrady distortion (k1, k2, p1, p2, k3) and a board pose.
+//! The camera (cv::projectPoints' or cv::fisheye's lens, lens.hpp) and a board pose.
 struct BoardCamera
 {
-    double fx = 1, fy = 1, cx = 0, cy = 0, skew = 0;
-    double k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0;
-    bool distorted = false;
-    Matx33d H, Hi;  // board plane (X, Y, 1) -> normalised image plane, and its inverse
+    subpix::Lens lens;
+    Matx33d H, Hi;  // board plane (X, Y, 1) -> camera ray, and its inverse
 
-    BoardCamera(InputArray _K, InputArray _dist, InputArray _rvec, InputArray _tvec)
+    BoardCamera(InputArray _K, InputArray _dist, InputArray _rvec, InputArray _tvec, bool fisheye, const char* fn)
+        : lens(_K, _dist, fisheye, fn)
     {
-        const Mat_<double> Kv = toDoubleVector(_K, "cameraMatrix must be 3x3");
-        CV_CheckEQ((int)Kv.total(), 9, "cameraMatrix must be 3x3");
-        const Mat_<double> dv = toDoubleVector(_dist, "distCoeffs");
-        CV_Check((int)dv.total(), dv.total() == 0 || dv.total() == 4 || dv.total() == 5,
-                 "distCoeffs must have 0, 4 or 5 elements (k1, k2, p1, p2[, k3])");
         const Mat_<double> rv = toDoubleVector(_rvec, "rvec"), tv = toDoubleVector(_tvec, "tvec");
         CV_CheckEQ((int)rv.total(), 3, "rvec must have 3 elements");
         CV_CheckEQ((int)tv.total(), 3, "tvec must have 3 elements");
-        CV_Check((int)Kv.total(), checkRange(Kv) && (dv.empty() || checkRange(dv)) && checkRange(rv) && checkRange(tv),
-                 "cameraMatrix, distCoeffs, rvec and tvec must be finite");
-        fx = Kv(0); skew = Kv(1); cx = Kv(2); fy = Kv(4); cy = Kv(5);
-        CV_Check(fx, fx > 0 && fy > 0, "focal lengths must be positive");
-        if (dv.total() >= 4) { k1 = dv(0); k2 = dv(1); p1 = dv(2); p2 = dv(3); }
-        if (dv.total() == 5) k3 = dv(4);
-        distorted = k1 != 0 || k2 != 0 || p1 != 0 || p2 != 0 || k3 != 0;
+        CV_Check((int)rv.total(), checkRange(rv) && checkRange(tv), "rvec and tvec must be finite");
         const Matx33d R = rodriguesToMatrix(Vec3d(rv(0), rv(1), rv(2)));
         H = Matx33d(R(0, 0), R(0, 1), tv(0), R(1, 0), R(1, 1), tv(1), R(2, 0), R(2, 1), tv(2));
         CV_Check(determinant(H), std::abs(determinant(H)) > 1e-12, "the board plane passes through the camera centre");
         Hi = H.inv();
-    }
-
-    //! normalised undistorted point -> pixel
-    Point2d project(double xn, double yn) const
-    {
-        const double r2 = xn * xn + yn * yn;
-        const double rad = 1 + r2 * (k1 + r2 * (k2 + r2 * k3));
-        const double xd = xn * rad + 2 * p1 * xn * yn + p2 * (r2 + 2 * xn * xn);
-        const double yd = yn * rad + p1 * (r2 + 2 * yn * yn) + 2 * p2 * xn * yn;
-        return Point2d(fx * xd + skew * yd + cx, fy * yd + cy);
-    }
-
-    //! pixel -> normalised undistorted point (fixed-point inversion of the distortion)
-    Point2d unproject(double x, double y) const
-    {
-        const double yd = (y - cy) / fy, xd = (x - cx - skew * yd) / fx;
-        double xn = xd, yn = yd;
-        if (distorted)
-            for (int it = 0; it < 30; it++)
-            {
-                const double r2 = xn * xn + yn * yn;
-                const double rad = 1 + r2 * (k1 + r2 * (k2 + r2 * k3));
-                const double dx = 2 * p1 * xn * yn + p2 * (r2 + 2 * xn * xn);
-                const double dy = p1 * (r2 + 2 * yn * yn) + 2 * p2 * xn * yn;
-                xn = (xd - dx) / rad; yn = (yd - dy) / rad;
-            }
-        return Point2d(xn, yn);
     }
 };
 
 } // namespace
 
 void projectChessboardCorners(OutputArray _corners, InputArray K, InputArray dist, InputArray rvec,
-                              InputArray tvec, Size boardSquares, double squareSize)
+                              InputArray tvec, Size boardSquares, double squareSize, bool fisheye)
 {
     CV_CheckGE(boardSquares.width, 2, "projectChessboardCorners: the board needs at least 2x2 squares");
     CV_CheckGE(boardSquares.height, 2, "projectChessboardCorners: the board needs at least 2x2 squares");
-    const BoardCamera cam(K, dist, rvec, tvec);
+    const BoardCamera cam(K, dist, rvec, tvec, fisheye, "projectChessboardCorners");
     Mat_<Vec2d> out((boardSquares.width - 1) * (boardSquares.height - 1), 1);
     int n = 0;
     for (int j = 1; j < boardSquares.height; j++)
         for (int i = 1; i < boardSquares.width; i++)
         {
             const Vec3d c = cam.H * Vec3d(i * squareSize, j * squareSize, 1.0);
-            CV_Check(c[2], c[2] > 0, "projectChessboardCorners: a corner is behind the camera");
-            const Point2d p = cam.project(c[0] / c[2], c[1] / c[2]);
-            CV_Check(p.x, std::isfinite(p.x) && std::isfinite(p.y), "projectChessboardCorners: a corner projects to infinity");
+            Point2d p;
+            CV_Check(c[2], cam.lens.project(c, p), "projectChessboardCorners: a corner is outside the lens's field (behind the camera)");
             out(n++) = Vec2d(p.x, p.y);
         }
     out.copyTo(_corners);
@@ -134,8 +95,9 @@ void renderTarget(OutputArray _image, Rect roi, const BoardCamera& cam, Size cel
             for (int c = 0; c < hi.cols; c++)
             {
                 const double x = ext.x - 0.5 + (c + 0.5) / S;
-                const Point2d n = cam.unproject(x, y);
-                const Vec3d b = cam.Hi * Vec3d(n.x, n.y, 1.0);
+                Vec3d ray;
+                const bool seen = cam.lens.ray(Point2d(x, y), ray);  // no ray beyond a distortion's fold
+                const Vec3d b = seen ? cam.Hi * ray : Vec3d(0, 0, -1);
                 double value = gMax;
                 if (b[2] > 0)
                 {
@@ -171,27 +133,27 @@ void renderTarget(OutputArray _image, Rect roi, const BoardCamera& cam, Size cel
 
 void renderChessboard(OutputArray _image, Rect roi, InputArray _K, InputArray _dist, InputArray _rvec,
                       InputArray _tvec, Size boardSquares, double squareSize, double gMin, double gMax,
-                      double psfSigma, int supersample)
+                      double psfSigma, int supersample, bool fisheye)
 {
     CV_INSTRUMENT_REGION();
     const double cellSize = squareSize;
     SUBPIX_CHECK_RENDER_ARGS("renderChessboard");
     CV_CheckGE(boardSquares.width, 1, "renderChessboard: the board needs at least one square");
     CV_CheckGE(boardSquares.height, 1, "renderChessboard: the board needs at least one square");
-    const BoardCamera cam(_K, _dist, _rvec, _tvec);
+    const BoardCamera cam(_K, _dist, _rvec, _tvec, fisheye, "renderChessboard");
     renderTarget(_image, roi, cam, boardSquares, squareSize, gMin, gMax, psfSigma, supersample,
                  [](long i, long j) { return (i + j) % 2 == 0; });
 }
 
 void renderPlanarTarget(OutputArray _image, Rect roi, InputArray _K, InputArray _dist, InputArray _rvec,
                         InputArray _tvec, InputArray _pattern, double cellSize, double gMin, double gMax,
-                        double psfSigma, int supersample)
+                        double psfSigma, int supersample, bool fisheye)
 {
     CV_INSTRUMENT_REGION();
     SUBPIX_CHECK_RENDER_ARGS("renderPlanarTarget");
     const Mat pattern = _pattern.getMat();
     CV_Check(pattern.type(), pattern.type() == CV_8UC1 && !pattern.empty(), "renderPlanarTarget: pattern must be a non-empty CV_8UC1 matrix");
-    const BoardCamera cam(_K, _dist, _rvec, _tvec);
+    const BoardCamera cam(_K, _dist, _rvec, _tvec, fisheye, "renderPlanarTarget");
     renderTarget(_image, roi, cam, pattern.size(), cellSize, gMin, gMax, psfSigma, supersample,
                  [&](long i, long j) { return pattern.at<uchar>((int)j, (int)i) < 128; });
 }

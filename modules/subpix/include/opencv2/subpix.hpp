@@ -72,6 +72,16 @@ Pixels farther than 4\f$\sigma\f$ from both edges enter as the ideal step (\f$C_
 baseline instruction set and, on x86-64, for AVX2+FMA, chosen at run time (cv::checkHardwareSupport;
 results are bit-identical for any number of threads, and may differ in the last float digits
 between instruction sets).
+
+Known lens (CornerModelParams::cameraMatrix, distCoeffs, fisheye): the distortion bends the edges
+inside a window, which the straight-edge model cannot follow (a bias of 0.05 px at k1 = −5 in the
+setting of paper Fig. 9). When the lens is given, every pixel of the window is mapped to its ray
+through the lens and the rays to the gnomonic (pinhole) projection about the ray of the window's
+centre, where the scene's straight lines are straight, scaled to agree with the pixel grid at the
+centre; the model (straight edges, the image's blur) is fitted there, and the corner and its
+covariance are mapped back to the image. The corners stay in image pixels; the angles and curvatures
+in the result are those of the straightened frame, which matches the image's directions at the
+window's centre. Without a lens the fit is unchanged.
 */
 
 namespace cv
@@ -165,7 +175,7 @@ struct CV_EXPORTS_W_SIMPLE CornerModelParams
     CV_WRAP CornerModelParams()
         : model(CORNER_MODEL_EXACT), initialSigma(0.0), tanhRho(1.203), pixelQuadrature(1),
           lmDamping(1e-3), lmMaxRejects(12), maxShift(0.0), minContrast(0.0), minSNR(1.0),
-          curvedEdges(false), useThreads(true), cornerType(CORNER_TYPE_AUTO), gradientFallback(true)
+          curvedEdges(false), useThreads(true), cornerType(CORNER_TYPE_AUTO), gradientFallback(true), fisheye(false)
     {}
     CV_PROP_RW int    model;           //!< #CornerModelType
     CV_PROP_RW double initialSigma;    //!< starting blur \f$\sigma\f$ (px); <= 0: estimated from the window's gradient profile (paper: 1)
@@ -180,6 +190,12 @@ struct CV_EXPORTS_W_SIMPLE CornerModelParams
     CV_PROP_RW bool   useThreads;      //!< refine the corners in parallel (cv::parallel_for_); results do not depend on it
     CV_PROP_RW int    cornerType;      //!< #CornerType to fit: #CORNER_TYPE_AUTO (X or L per corner), #CORNER_TYPE_X or #CORNER_TYPE_L
     CV_PROP_RW bool   gradientFallback; //!< refine the corners no model explains by the gradient method of cv::cornerSubPix (#CORNER_GRADIENT); false: keep them (#CORNER_MODEL_MISMATCH)
+    /** The calibrated lens, for corners whose edges the lens distortion bends (see @ref subpix, "Known lens"):
+    the 3×3 camera matrix of the image the corners are in. Empty (the default): no lens, the
+    edges are fitted straight in the image. */
+    CV_PROP_RW Mat    cameraMatrix;
+    CV_PROP_RW Mat    distCoeffs;      //!< with cameraMatrix: the distortion of cv::projectPoints (k1, k2, p1, p2[, k3[, k4, k5, k6[, s1..s4[, τx, τy]]]]; 4, 5, 8, 12 or 14 values, the tilt τx = τy = 0: no tilted sensor) or, when fisheye, cv::fisheye's k1..k4
+    CV_PROP_RW bool   fisheye;         //!< distCoeffs are cv::fisheye's (equidistant model, fields up to and beyond 180°)
 };
 
 /** @brief Refines corner locations by fitting a blurred-corner model; a drop-in for cv::cornerSubPix.
@@ -303,7 +319,8 @@ The samples are points, so an edge exactly parallel to the pixel grid is placed 
 @param image Output CV_32FC1 image of size roi.size(): pixels roi of the full image, no noise.
 @param roi Pixels of the full image to render (x, y is the top-left pixel).
 @param cameraMatrix 3×3 camera matrix.
-@param distCoeffs Distortion coefficients (k1, k2, p1, p2[, k3]) as in cv::projectPoints, or empty.
+@param distCoeffs Distortion coefficients as in cv::projectPoints (k1, k2, p1, p2[, k3[, k4, k5, k6[, s1, s2,
+s3, s4[, τx, τy]]]]: 4, 5, 8, 12 or 14 values, τx = τy = 0: no tilted sensor), or empty; when fisheye, the 4 of cv::fisheye.
 @param rvec Rotation (Rodrigues vector) from board to camera frame.
 @param tvec Translation from board to camera frame.
 @param boardSquares Number of squares along x and y (at least 1).
@@ -312,11 +329,13 @@ The samples are points, so an edge exactly parallel to the pixel grid is placed 
 @param gMax Gray level of the bright squares and of the surroundings.
 @param psfSigma Standard deviation of the Gaussian PSF (px); 0 for none.
 @param supersample Samples per pixel along each axis (1..32).
+@param fisheye distCoeffs are cv::fisheye's k1..k4 (\f$\theta_d = \theta(1 + k_1\theta^2 + \dots + k_4\theta^8)\f$,
+fields beyond 180° included).
  */
 CV_EXPORTS_W void renderChessboard(OutputArray image, Rect roi, InputArray cameraMatrix,
                                    InputArray distCoeffs, InputArray rvec, InputArray tvec,
                                    Size boardSquares, double squareSize, double gMin, double gMax,
-                                   double psfSigma, int supersample = 8);
+                                   double psfSigma, int supersample = 8, bool fisheye = false);
 
 /** @brief Renders any planar target made of square cells (ArUco markers, ChArUco boards, a
 chessboard) seen by a pinhole camera with lens distortion, exactly as renderChessboard() does.
@@ -340,10 +359,12 @@ it has an exact position: the cell-grid point \f$(i s, j s, 0)\f$ projected with
 @param gMax Gray level of the bright cells and of the surroundings.
 @param psfSigma See renderChessboard().
 @param supersample See renderChessboard().
+@param fisheye See renderChessboard().
  */
 CV_EXPORTS_W void renderPlanarTarget(OutputArray image, Rect roi, InputArray cameraMatrix, InputArray distCoeffs,
                                      InputArray rvec, InputArray tvec, InputArray pattern, double cellSize,
-                                     double gMin, double gMax, double psfSigma, int supersample = 8);
+                                     double gMin, double gMax, double psfSigma, int supersample = 8,
+                                     bool fisheye = false);
 
 /** @brief Inner corners of the board rendered by renderChessboard(), projected with the same camera
 model: the exact ground truth of the synthetic images.
@@ -356,9 +377,11 @@ model: the exact ground truth of the synthetic images.
 @param tvec See renderChessboard().
 @param boardSquares See renderChessboard().
 @param squareSize See renderChessboard().
+@param fisheye See renderChessboard().
  */
 CV_EXPORTS_W void projectChessboardCorners(OutputArray corners, InputArray cameraMatrix, InputArray distCoeffs,
-                                           InputArray rvec, InputArray tvec, Size boardSquares, double squareSize);
+                                           InputArray rvec, InputArray tvec, Size boardSquares, double squareSize,
+                                           bool fisheye = false);
 
 //! @}
 

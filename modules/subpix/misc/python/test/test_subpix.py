@@ -85,6 +85,43 @@ class subpix_test(NewOpenCVTests):
             cv.cornerSubPixModel(img, init.copy(), (1, 1), (-1, -1), crit)
 
 
+    def test_known_lens(self):
+        # a fisheye corner at a 60-degree field angle (f = 400 px, 50 px squares): the lens's bending
+        # biases the straight-edge fit; given the lens (CornerModelParams) the fit is straight again
+        D = np.array([0.02, -0.004, 0.0005, -0.00003])
+        th = np.radians(60)
+        ray = np.array([np.sin(th) * np.cos(0.5), np.sin(th) * np.sin(0.5), np.cos(th)])
+        e1 = np.array([1.0, 0, 0]) - ray[0] * ray
+        e1 /= np.linalg.norm(e1)
+        R = np.column_stack([e1, np.cross(ray, e1), ray]) @ cv.Rodrigues(np.array([0.35, -0.35, 0.2]))[0]
+        t = 160 * ray - R @ np.array([60.0, 60.0, 0])
+        rvec = cv.Rodrigues(R)[0]
+        K = np.array([[400.0, 0, 640], [0, 400, 480], [0, 0, 1]])
+        truth = cv.projectChessboardCorners(K, D, rvec, t, (6, 6), 20.0, fisheye=True).reshape(-1, 2)[12]
+        o = np.round(truth).astype(int) - 40
+        img = cv.renderChessboard((int(o[0]), int(o[1]), 81, 81), K, D, rvec, t, (6, 6), 20.0, 40, 210, 1.0, 16, fisheye=True)
+        Kp = K.copy()
+        Kp[0, 2] -= o[0]
+        Kp[1, 2] -= o[1]
+        crit = (cv.TERM_CRITERIA_EPS + cv.TERM_CRITERIA_COUNT, 100, 1e-4)
+        init = np.array([[truth - o + (0.6, -0.4)]], np.float32)
+        err = []
+        for lens in (False, True):
+            prm = cv.CornerModelParams()
+            if lens:
+                prm.cameraMatrix = Kp
+                prm.distCoeffs = D
+                prm.fisheye = True
+            c, res = cv.cornerSubPixModelEx(img, init.copy(), (12, 12), (-1, -1), crit, params=prm)
+            self.assertEqual(res[0, cv.CORNER_COL_STATUS], cv.CORNER_CONVERGED)
+            err.append(np.linalg.norm(c.reshape(2) - (truth - o)))
+        self.assertGreater(err[0], 0.02)
+        self.assertLess(err[1], 0.1 * err[0])
+        prm = cv.CornerModelParams()
+        prm.distCoeffs = D  # no camera matrix
+        with self.assertRaises(cv.error):
+            cv.cornerSubPixModelEx(img, init.copy(), (12, 12), (-1, -1), crit, params=prm)
+
     def test_weights_and_weighted_pnp(self):
         K = np.array([[800, 0, 320], [0, 800, 240], [0, 0, 1]], np.float64)
         obj = np.array([[(i % 9) * 0.03, (i // 9) * 0.03, 0] for i in range(54)], np.float64)
