@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages subpix needs (both build modes). Idempotent.
 set -euo pipefail
 PKGS=(build-essential cmake ninja-build ccache pkg-config git xz-utils dpkg-dev
-      libopencv-dev libeigen3-dev libgtest-dev libbenchmark-dev
+      libopencv-dev libeigen3-dev libgtest-dev
       python3-dev python3-numpy python3-pytest
       libjpeg-dev libpng-dev zlib1g-dev)
 missing=()

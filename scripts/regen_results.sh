@@ -29,8 +29,8 @@ SRC=$(bash "$REPO/scripts/fetch_opencv.sh")
     echo; echo "With \`--model $model\` (the rounds' lens and the calibration in that model; main table and rounds)"; echo
     SUBPIX_DATA="$SRC/samples/data" "$BUILD/samples/subpix_calibrate" --model $model --out "$(mktemp -d)/cal.yml" | sed -n "/^| method/,/^$/p;/^| round/,/^$/p"
   done
-  echo; echo "OpenCV's right*.jpg (the other camera of the pair): \`subpix_calibrate <opencv>/samples/data/right*.jpg\`"; echo
-  "$BUILD/samples/subpix_calibrate" --out "$(mktemp -d)/cal.yml" "$SRC"/samples/data/right*.jpg | sed -n "/^| method/,/^$/p;/^| round/,/^$/p"; } > "$OUT/calibration.md"
+  echo; echo "OpenCV's right*.jpg (the other camera of the pair): \`subpix_calibrate <opencv>/samples/data/right[0-9]*.jpg\`"; echo
+  "$BUILD/samples/subpix_calibrate" --out "$(mktemp -d)/cal.yml" "$SRC"/samples/data/right[0-9]*.jpg | sed -n "/^| method/,/^$/p;/^| round/,/^$/p"; } > "$OUT/calibration.md"
 { echo "### Pose with the self-check on OpenCV's samples/data/left*.jpg"; echo
   echo "Regenerate: \`SUBPIX_DATA=<opencv>/samples/data pose_selfcheck --outdir doc/results\` (intrinsics from OpenCV's left_intrinsics.yml;"
   echo "A = cornerSubPix → solvePnP, B = cornerSubPixModelEx → cornerWeights → solvePnPWeighted; window from the corner spacing)"; echo

@@ -88,13 +88,6 @@ CV_EXPORTS std::vector<const ModelKernel*> availableModelKernels();
 //! the fastest of availableModelKernels() (chosen once)
 CV_EXPORTS const ModelKernel& modelKernel();
 
-//! evalBatch of the chosen kernel
-inline void evalBatch(const CornerFrame& f, const float* u, const float* v, int n, float* C, float* const* dC,
-                      unsigned char* tier, BatchWorkspace& ws)
-{
-    modelKernel().evalBatch(f, u, v, n, C, dC, tier, ws.get(n));
-}
-
 }} // namespace cv::subpix
 
 #endif

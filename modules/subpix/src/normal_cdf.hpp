@@ -26,16 +26,15 @@ correlation rho, for |rho| <= kMaxRho. Drezner–Wesolowsky as refined by Genz (
   L = Phi(-h) Phi(-k) + 1/(2 pi) * int_0^{asin rho} exp(-(h^2 + k^2 - 2hk sin t) / (2 cos^2 t)) dt,
 integrated by Gauss–Legendre quadrature. Genz uses 6/12/20 points (|rho| < 0.3 / 0.75 / 0.925,
 error < 1e-14); a corner model needs far less, so 3/5/8 points are used (error < 3e-8 for
-|h|, |k| <= 4, measured against the 20-point rule and a 1-D integral, see the tests).
+|h|, |k| <= 4, measured against a 1-D integral, see the tests).
 The nodes depend on rho only, so they are set once per rho and reused for every pixel. */
 class BivariateNormal
 {
 public:
-    static const int kMaxNodes = 20;
+    static const int kMaxNodes = 8;
     static constexpr double kMaxRho = 0.925;
 
     void setRho(double rho);
-    double rho() const { return rho_; }
 
     //! L(h, k; rho), given Phi(-h) Phi(-k) already computed by the caller (T = double or FloatChunk)
     template<typename T> SUBPIX_INLINE T upperT(const T& h, const T& k, const T& phPk) const
@@ -50,19 +49,21 @@ public:
     inline double upper(double h, double k, double phPk) const { return upperT<double>(h, k, phPk); }
 
 private:
-    double rho_ = 0;
     int n_ = 0;
     double a_[kMaxNodes], sn_[kMaxNodes], inv_[kMaxNodes];
 };
 
-//! n-point Gauss–Legendre nodes and weights on [-1, 1] (n <= 20), computed once and cached.
+//! the largest Gauss–Legendre rule used: 8 points (the bivariate normal; pixel quadrature uses <= 4)
+constexpr int kMaxGaussLegendre = 8;
+
+//! n-point Gauss–Legendre nodes and weights on [-1, 1] (n <= kMaxGaussLegendre), computed once and cached.
 struct GLTable
 {
-    double x[21][20], w[21][20];
+    double x[kMaxGaussLegendre + 1][kMaxGaussLegendre], w[kMaxGaussLegendre + 1][kMaxGaussLegendre];
     GLTable()
     {
         // Newton iteration on the Legendre polynomial P_n, started at the Chebyshev estimate
-        for (int n = 1; n <= 20; n++)
+        for (int n = 1; n <= kMaxGaussLegendre; n++)
             for (int i = 0; i < n; i++)
             {
                 double z = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 1;
@@ -86,7 +87,7 @@ struct GLTable
 };
 inline void gaussLegendre(int n, const double*& nodes, const double*& weights)
 {
-    CV_Assert(n >= 1 && n <= 20);
+    CV_Assert(n >= 1 && n <= kMaxGaussLegendre);
     static const GLTable table;  // thread-safe initialisation (C++11 magic static)
     nodes = table.x[n];
     weights = table.w[n];
@@ -95,7 +96,6 @@ inline void gaussLegendre(int n, const double*& nodes, const double*& weights)
 inline void BivariateNormal::setRho(double rho)
 {
     CV_DbgAssert(std::abs(rho) <= kMaxRho);
-    rho_ = rho;
     const double ar = std::abs(rho);
     const int n = ar < 0.3 ? 3 : ar < 0.75 ? 5 : 8;
     const double asr = 0.5 * std::asin(rho);

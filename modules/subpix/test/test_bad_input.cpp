@@ -117,14 +117,19 @@ TEST(Subpix_BadInput, single_edge_is_degenerate)
 // a neighbouring corner inside the window: refined within 0.1 px or flagged, never silently off
 TEST(Subpix_BadInput, neighbouring_corner_in_the_window)
 {
+    // 12 px squares in a 31 x 31 window: eight neighbouring corners inside it. The corner is still
+    // refined (the model on the central half of the window), and far better than cv::cornerSubPix
     CornerScene sc; sc.squarePx = 12; sc.noise = 2; sc.rotation = 0.2;
     const Point2d truth = sc.truth();
+    const Mat img = sc.render();
+    const Point2f start((float)truth.x + 0.7f, (float)truth.y - 0.5f);
     Point2f out;
-    const int st = refineOne(sc.render(), Point2f((float)truth.x + 0.7f, (float)truth.y - 0.5f), Size(15, 15), &out);
-    if (st < CORNER_FAILED)
-    {
-        EXPECT_LT(dist(Point2d(out), truth), 0.1);
-    }
+    const int st = refineOne(img, start, Size(15, 15), &out);
+    std::vector<Point2f> g(1, start);
+    cornerSubPix(img, g, Size(15, 15), Size(-1, -1), TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4));
+    EXPECT_LT(st, (int)CORNER_FAILED);
+    EXPECT_LT(dist(Point2d(out), truth), 0.05);
+    EXPECT_LE(dist(Point2d(out), truth), dist(Point2d(g[0]), truth));
 }
 
 TEST(Subpix_BadInput, nan_pixels_are_left_out)
@@ -169,7 +174,10 @@ TEST(Subpix_BadInput, odd_termination_criteria)
         EXPECT_NO_THROW(cornerSubPixModelEx(img, c, Size(10, 10), Size(-1, -1), tc, res));
         expectAllFinite(res);
         EXPECT_LE(res.at<double>(0, CORNER_COL_ITERATIONS), 2 * 100 + 2);
-        EXPECT_LT(dist(Point2d(c[0]), truth), 1.0);
+        // every one of them refines the corner (a count below 1 is one iteration, no COUNT flag
+        // 100; an epsilon beyond the window stops after the first step)
+        EXPECT_LT(res.at<double>(0, CORNER_COL_STATUS), (double)CORNER_FAILED) << tc.type << " " << tc.maxCount << " " << tc.epsilon;
+        EXPECT_LT(dist(Point2d(c[0]), truth), 0.02);
     }
 }
 

@@ -108,8 +108,7 @@ struct CornerScene
             img += n;
         }
         Mat out;
-        if (depth == CV_8U || depth == CV_16U) img.convertTo(out, depth);  // rounds and saturates
-        else img.convertTo(out, depth);
+        img.convertTo(out, depth);  // integer depths: rounded and saturated
         return out;
     }
 };
