@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/subpix.hpp>
+#include "samples_utility.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -67,16 +68,7 @@ int main(int argc, char** argv)
         std::vector<Point2f> c;
         if (img.empty()) { std::cerr << "warning: cannot read " << f << "\n"; continue; }
         if (!findChessboardCorners(img, board, c)) { std::cerr << "warning: no board in " << f << "\n"; continue; }
-        // window: half the smallest corner spacing minus one pixel, at most 15
-        double dmin = 1e9;
-        for (int j = 0; j < board.height; j++)
-            for (int i = 0; i < board.width; i++)
-            {
-                const Point2f p = c[j * board.width + i];
-                if (i + 1 < board.width) dmin = std::min(dmin, (double)norm(p - c[j * board.width + i + 1]));
-                if (j + 1 < board.height) dmin = std::min(dmin, (double)norm(p - c[(j + 1) * board.width + i]));
-            }
-        const int wh = std::max(2, std::min(15, (int)std::floor(dmin / 2) - 1));  // one pixel of margin for the blur
+        const int wh = subpix_samples::windowFromSpacing({c}, board);  // from this view's corner spacing
         const Size win(wh, wh);
         // A: cornerSubPix -> solvePnP
         std::vector<Point2f> ca = c, cb = c;

@@ -19,6 +19,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/subpix.hpp>
+#include "samples_utility.hpp"
 #ifdef SUBPIX_HAVE_ARUCO
 #  include <opencv2/aruco.hpp>
 #  include <opencv2/aruco/charuco.hpp>
@@ -389,19 +390,7 @@ int main(int argc, char** argv)
                 for (size_t k = i + 1; k < c.size(); k++) dmin = std::min(dmin, (double)norm(c[i] - c[k]));
         win = std::max(2, std::min(15, (int)std::floor(dmin / kCharucoMarginDiv)));
     }
-    if (win <= 0)
-    {
-        double dmin = 1e9;
-        for (const std::vector<Point2f>& c : detected)
-            for (int j = 0; j < board.height; j++)
-                for (int i = 0; i < board.width; i++)
-                {
-                    const Point2f p = c[j * board.width + i];
-                    if (i + 1 < board.width) dmin = std::min(dmin, (double)norm(p - c[j * board.width + i + 1]));
-                    if (j + 1 < board.height) dmin = std::min(dmin, (double)norm(p - c[(j + 1) * board.width + i]));
-                }
-        win = std::max(2, std::min(15, (int)std::floor(dmin / 2) - 1));  // one pixel of margin for the blur
-    }
+    if (win <= 0) win = subpix_samples::windowFromSpacing(detected, board);
     if (charuco) std::cout << used.size() << " views, ChArUco board 8x6 squares";
     else std::cout << used.size() << " views, board " << board.width << "x" << board.height;
     std::cout << ", window " << 2 * win + 1 << "x" << 2 * win + 1 << " (winSize " << win << ")\n\n";

@@ -1,0 +1,35 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// Pieces the samples share.
+#ifndef SUBPIX_SAMPLES_UTILITY_HPP
+#define SUBPIX_SAMPLES_UTILITY_HPP
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+#include <opencv2/core.hpp>
+
+namespace subpix_samples {
+
+//! the refinement window (winSize) for chessboard views with board.width x board.height corners
+//! (cv::findChessboardCorners order): half the smallest distance between neighbouring corners
+//! minus one pixel (a margin for the blur), within 2..15, so that no window reaches the next corner
+inline int windowFromSpacing(const std::vector<std::vector<cv::Point2f> >& views, cv::Size board)
+{
+    double dmin = 1e9;
+    for (const std::vector<cv::Point2f>& c : views)
+        for (int j = 0; j < board.height; j++)
+            for (int i = 0; i < board.width; i++)
+            {
+                const cv::Point2f p = c[j * board.width + i];
+                if (i + 1 < board.width) dmin = std::min(dmin, (double)cv::norm(p - c[j * board.width + i + 1]));
+                if (j + 1 < board.height) dmin = std::min(dmin, (double)cv::norm(p - c[(j + 1) * board.width + i]));
+            }
+    return std::max(2, std::min(15, (int)std::floor(dmin / 2) - 1));
+}
+
+} // namespace subpix_samples
+
+#endif
