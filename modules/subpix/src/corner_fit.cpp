@@ -106,7 +106,11 @@ bool WindowData::straighten(const Lens& lens)
 {
     straight = false;
     if (!frame.set(lens, Point2d(center))) return false;
-    // the fit's pixels at their frame coordinates (those with no ray are left out)
+    // the frame coordinates of the window's grid (interpolated between exact ones), or, where some
+    // of those have no ray (near the fold of a strong distortion), each pixel's own
+    static thread_local std::vector<Point2d> grid;
+    const bool onGrid = frame.gridToFrame(halfW, halfH, grid);
+    const int W = 2 * halfW + 1;
     const size_t n = u.size();
     su.resize(n); sv.resize(n); sval.resize(n);
     scu.clear(); scv.clear(); scval.clear();
@@ -114,15 +118,17 @@ bool WindowData::straighten(const Lens& lens)
     Vec3d near(0, 0, 0);  // the previous pixel's ray, where the lens inversion starts (none yet)
     for (size_t k = 0; k < n; k++)
     {
+        const int i = (int)u[k], j = (int)v[k];
         Point2d s;
-        if (!frame.toFrame(Point2d(center.x + u[k], center.y + v[k]), s, &near))
+        if (onGrid) s = grid[(size_t)(j + halfH) * W + i + halfW];
+        else if (!frame.toFrame(Point2d(center.x + i, center.y + j), s, &near))
         {
             near = Vec3d(0, 0, 0);
             if (2 * (k + 1 - m) > n) return false;  // more than half of the pixels have no ray
             continue;
         }
         su[m] = (float)s.x; sv[m] = (float)s.y; sval[m] = val[k]; m++;
-        if (((int)u[k] & 1) == 0 && ((int)v[k] & 1) == 0)
+        if ((i & 1) == 0 && (j & 1) == 0)
         {
             scu.push_back((float)s.x); scv.push_back((float)s.y); scval.push_back(val[k]);
         }

@@ -194,6 +194,54 @@ bool StraightFrame::toFrame(Point2d pixel, Point2d& s, Vec3d* near) const
     return true;
 }
 
+namespace {
+//! value at the odd offset x of the Lagrange cubic through the 4 nodes of the even lattice
+//! lo, lo + 2, .., hi nearest to x (f(k): the value at node lo + 2k; at least 4 nodes)
+template<typename F> Point2d lagrangeCubic(int x, int lo, int hi, F f)
+{
+    // nodes x - 3, x - 1, x + 1, x + 3, shifted inside the lattice at its ends
+    const int k0 = std::max(0, std::min((x - 3 - lo) / 2, (hi - lo) / 2 - 3));
+    Point2d v(0, 0);
+    for (int a = 0; a < 4; a++)
+    {
+        const int xa = lo + 2 * (k0 + a);
+        double w = 1;
+        for (int b = 0; b < 4; b++)
+            if (b != a) w *= double(x - (lo + 2 * (k0 + b))) / double(xa - (lo + 2 * (k0 + b)));
+        v += w * f(k0 + a);
+    }
+    return v;
+}
+} // namespace
+
+bool StraightFrame::gridToFrame(int hw, int hh, std::vector<Point2d>& s) const
+{
+    // the lattice: even offsets -2a..2a, -2b..2b covering the window, at least 5 nodes each way
+    const int a = std::max((hw + 1) / 2, 2), b = std::max((hh + 1) / 2, 2);
+    const int nx = 2 * a + 1, ny = 2 * b + 1;
+    std::vector<Point2d> L((size_t)nx * ny);
+    Vec3d near(0, 0, 0);
+    for (int J = 0; J < ny; J++)
+        for (int I = 0; I < nx; I++)
+            if (!toFrame(centre_ + Point2d(2 * I - 2 * a, 2 * J - 2 * b), L[(size_t)J * nx + I], &near)) return false;
+    // the lattice rows at every column of the window, then every row
+    const int W = 2 * hw + 1, H = 2 * hh + 1;
+    std::vector<Point2d> rows((size_t)ny * W);
+    for (int J = 0; J < ny; J++)
+    {
+        const Point2d* r = &L[(size_t)J * nx];
+        for (int i = -hw; i <= hw; i++)
+            rows[(size_t)J * W + i + hw] = (i & 1) == 0 ? r[(i + 2 * a) / 2]
+                                         : lagrangeCubic(i, -2 * a, 2 * a, [&](int k) { return r[k]; });
+    }
+    s.resize((size_t)W * H);
+    for (int j = -hh; j <= hh; j++)
+        for (int i = -hw; i <= hw; i++)
+            s[(size_t)(j + hh) * W + i + hw] = (j & 1) == 0 ? rows[(size_t)((j + 2 * b) / 2) * W + i + hw]
+                                             : lagrangeCubic(j, -2 * b, 2 * b, [&](int k) { return rows[(size_t)k * W + i + hw]; });
+    return true;
+}
+
 bool StraightFrame::toImage(Point2d s, Point2d& pixel) const
 {
     const Vec2d g = Ai_ * Vec2d(s.x, s.y);

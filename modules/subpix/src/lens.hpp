@@ -7,6 +7,7 @@
 #ifndef OPENCV_SUBPIX_LENS_HPP
 #define OPENCV_SUBPIX_LENS_HPP
 
+#include <vector>
 #include "opencv2/core.hpp"
 
 namespace cv { namespace subpix {
@@ -54,6 +55,12 @@ public:
     //! frame point (relative to the centre) of an image pixel; false where the pixel has no ray.
     //! near (optional): the ray of a nearby pixel on input (see Lens::ray), this pixel's on output
     bool toFrame(Point2d pixel, Point2d& s, Vec3d* near = 0) const;
+    /** frame points of the window's pixel grid, offsets (i, j) from the centre pixel, |i| <= hw,
+    |j| <= hh, row by row into s: exact on every other row and column (and one beyond an odd
+    window edge), the rest by cubic interpolation along the rows, then the columns (the map is
+    smooth: 4e-7 px off at most where the lens bends lines with radii of a few hundred pixels,
+    within the rounding of the float coordinates). false when some of those points have no ray. */
+    bool gridToFrame(int hw, int hh, std::vector<Point2d>& s) const;
     //! image pixel of a frame point; false where it has no image
     bool toImage(Point2d s, Point2d& pixel) const;
     //! d(image) / d(frame) at frame point s (central differences); false where it has no image
