@@ -155,6 +155,20 @@ bool Lens::project(const Vec3d& r, Point2d& pixel) const
     return std::isfinite(pixel.x) && std::isfinite(pixel.y);
 }
 
+namespace {
+//! J = d map / d x at x by central differences of step kFrameStep; false where map fails
+template<typename Map> bool centralJacobian(Map map, Point2d x, Matx22d& J)
+{
+    Point2d p[4];
+    const Point2d d[4] = {Point2d(kFrameStep, 0), Point2d(-kFrameStep, 0), Point2d(0, kFrameStep), Point2d(0, -kFrameStep)};
+    for (int i = 0; i < 4; i++)
+        if (!map(x + d[i], p[i])) return false;
+    J = Matx22d((p[0].x - p[1].x) / (2 * kFrameStep), (p[2].x - p[3].x) / (2 * kFrameStep),
+                (p[0].y - p[1].y) / (2 * kFrameStep), (p[2].y - p[3].y) / (2 * kFrameStep));
+    return true;
+}
+} // namespace
+
 bool StraightFrame::set(const Lens& lens, Point2d centre)
 {
     lens_ = &lens;
@@ -170,13 +184,9 @@ bool StraightFrame::set(const Lens& lens, Point2d centre)
     R_ = Matx33d(e1[0], e1[1], e1[2], e2[0], e2[1], e2[2], r0[0], r0[1], r0[2]);
     // A: the inverse of d(gnomonic)/d(pixel) at the centre (central differences)
     A_ = Ai_ = Matx22d::eye();
-    Point2d g[4];
-    const Point2d d[4] = {Point2d(kFrameStep, 0), Point2d(-kFrameStep, 0), Point2d(0, kFrameStep), Point2d(0, -kFrameStep)};
-    for (int i = 0; i < 4; i++)
-        if (!toFrame(centre + d[i], g[i])) return false;
-    const Matx22d J((g[0].x - g[1].x) / (2 * kFrameStep), (g[2].x - g[3].x) / (2 * kFrameStep),
-                    (g[0].y - g[1].y) / (2 * kFrameStep), (g[2].y - g[3].y) / (2 * kFrameStep));
-    if (!(std::abs(determinant(J)) > 1e-300)) return false;
+    Matx22d J;
+    if (!centralJacobian([&](Point2d p, Point2d& g) { return toFrame(p, g); }, centre, J) ||
+        !(std::abs(determinant(J)) > 1e-300)) return false;
     Ai_ = J;
     A_ = J.inv();
     return true;
@@ -250,13 +260,7 @@ bool StraightFrame::toImage(Point2d s, Point2d& pixel) const
 
 bool StraightFrame::jacobianToImage(Point2d s, Matx22d& J) const
 {
-    Point2d p[4];
-    const Point2d d[4] = {Point2d(kFrameStep, 0), Point2d(-kFrameStep, 0), Point2d(0, kFrameStep), Point2d(0, -kFrameStep)};
-    for (int i = 0; i < 4; i++)
-        if (!toImage(s + d[i], p[i])) return false;
-    J = Matx22d((p[0].x - p[1].x) / (2 * kFrameStep), (p[2].x - p[3].x) / (2 * kFrameStep),
-                (p[0].y - p[1].y) / (2 * kFrameStep), (p[2].y - p[3].y) / (2 * kFrameStep));
-    return true;
+    return centralJacobian([&](Point2d q, Point2d& p) { return toImage(q, p); }, s, J);
 }
 
 }} // namespace cv::subpix
