@@ -12,6 +12,7 @@
 //   subpix_bench lcorner    [--trials N] [--out FILE.md]   (L-corners vs the L-model's CRLB)
 //   subpix_bench features   [--data DIR] [--out FILE.md]   (goodFeaturesToTrack corners on photos)
 //   subpix_bench markers    [--trials N] [--out FILE.md]   (ArUco and ChArUco corners, bench_markers.cpp)
+//   subpix_bench robustness [--trials N] [--out FILE.md]   (uneven light, clipping, JPEG, defocus, motion blur)
 //   subpix_bench plot       [--outdir DIR]   (figures from DIR/accuracy.md and DIR/distortion.md)
 //   subpix_bench all        [--trials N] [--outdir DIR]
 #include <opencv2/core.hpp>
@@ -79,11 +80,50 @@ struct Camera
 };
 Camera paperCamera(const Mat& dist) { Camera c; c.K = cameraMatrix(); c.dist = dist; return c; }
 
+// ---- the robustness study's conditions: what light, sensor, codec and optics do to the ideal corner
+enum ConditionKind { C_IDEAL, C_RAMP, C_FALLOFF, C_CLIP, C_JPEG, C_DEFOCUS, C_MOTION };
+struct Condition
+{
+    const char* name;
+    int kind;
+    double amount;  // ramp/falloff: share of the contrast per 31 px; clip: the bright level's excess over 255
+                    // as a share of the visible contrast; JPEG: quality; defocus: disk radius (px); motion: length (px)
+};
+
+const int kHiRes = 4;  // defocus and motion blur: rendered at 4x the resolution, blurred, then pixel-integrated
+
+//! the PSF of a defocus (uniform disk of radius r px) or of a linear motion (segment of length len
+//! px at angle phi), at kHiRes x the resolution, normalised to sum 1
+Mat hiResPsf(const Condition& c, double phi)
+{
+    const double r = c.kind == C_DEFOCUS ? c.amount * kHiRes : 0.5 * c.amount * kHiRes;
+    const int h = (int)std::ceil(r) + 1;
+    Mat k(2 * h + 1, 2 * h + 1, CV_64F, Scalar(0));
+    const int sub = 8;  // each kernel cell: the share of its 8x8 sub-points inside the disk / near the segment
+    for (int y = -h; y <= h; y++)
+        for (int x = -h; x <= h; x++)
+            for (int b = 0; b < sub; b++)
+                for (int a = 0; a < sub; a++)
+                {
+                    const double px = x + (a + 0.5) / sub - 0.5, py = y + (b + 0.5) / sub - 0.5;
+                    bool in;
+                    if (c.kind == C_DEFOCUS) in = px * px + py * py <= r * r;
+                    else
+                    {
+                        const double along = px * std::cos(phi) + py * std::sin(phi), across = -px * std::sin(phi) + py * std::cos(phi);
+                        in = std::abs(along) <= r && std::abs(across) <= 0.5;  // a segment one hi-res pixel wide
+                    }
+                    if (in) k.at<double>(y + h, x + h) += 1;
+                }
+    return k / sum(k)[0];
+}
+
 //! the rest of a trial once the pose and the corner (i, j) are drawn: the corner and its true edge
 //! directions, gray levels, the render of the patch around it, noise, quantisation, initial corner;
-//! false when the pose is outside the protocol (shear, image border)
+//! false when the pose is outside the protocol (shear, image border). cond: the robustness study's
+//! condition applied to the render (light, optics) and to the 8-bit image (clipping, JPEG).
 bool finishTrial(RNG& rng, const Camera& cam, const Mat& rvec, const Mat& tvec, Size board, int i, int j, bool lCorner,
-                 double psf, double noise, Trial& tr)
+                 double psf, double noise, Trial& tr, const Condition* cond = 0)
 {
     const int ni = board.width - 1;
     // the corner and the true edge directions: images of the board axes through the corner
@@ -115,18 +155,61 @@ bool finishTrial(RNG& rng, const Camera& cam, const Mat& rvec, const Mat& tvec, 
     double shear = std::abs(std::remainder(tr.beta - tr.alpha, CV_PI));
     if (shear < CV_PI / 6) return false;  // keep the protocol within the module's documented 30..150 degrees
     tr.gMax = rng.uniform(191.0, 255.0); tr.gMin = rng.uniform(0.0, 63.0);
+    const int kind = cond ? cond->kind : (int)C_IDEAL;
+    // overexposed: the bright level past 255 by the share of the visible contrast
+    if (kind == C_CLIP) tr.gMax = 255 + cond->amount * (255 - tr.gMin);
     const int half = 24;
     tr.origin = Point(cvRound(c[0]) - half, cvRound(c[1]) - half);
     if (tr.origin.x < 0 || tr.origin.y < 0 || tr.origin.x + 2 * half + 1 > cam.size.width ||
         tr.origin.y + 2 * half + 1 > cam.size.height) return false;
     Mat f;
     const char* ss = std::getenv("SUBPIX_BENCH_SUPERSAMPLE");  // diagnostic switch
-    renderChessboard(f, Rect(tr.origin, Size(2 * half + 1, 2 * half + 1)), cam.K, cam.dist, rvec, tvec,
-                     board, kSquare, tr.gMin, tr.gMax, psf, ss ? std::atoi(ss) : 16, cam.fisheye);
+    const Rect roi(tr.origin, Size(2 * half + 1, 2 * half + 1));
+    if (kind == C_DEFOCUS || kind == C_MOTION)
+    {
+        // at kHiRes x the resolution (pixel k of the image covers hi-res pixels kHiRes k ..
+        // kHiRes k + kHiRes - 1, centre kHiRes k + (kHiRes - 1)/2), blurred by the PSF, then
+        // averaged over each pixel's kHiRes x kHiRes hi-res pixels
+        Mat Kh = cam.K.clone();
+        Kh.rowRange(0, 2) *= kHiRes;
+        Kh.at<double>(0, 2) += 0.5 * (kHiRes - 1); Kh.at<double>(1, 2) += 0.5 * (kHiRes - 1);
+        Mat fh;
+        renderChessboard(fh, Rect(roi.x * kHiRes, roi.y * kHiRes, roi.width * kHiRes, roi.height * kHiRes), Kh, cam.dist,
+                         rvec, tvec, board, kSquare, tr.gMin, tr.gMax, psf * kHiRes, 4, cam.fisheye);
+        filter2D(fh, fh, -1, hiResPsf(*cond, rng.uniform(0.0, CV_PI)), Point(-1, -1), 0, BORDER_REFLECT);
+        resize(fh, f, roi.size(), 0, 0, INTER_AREA);
+    }
+    else
+        renderChessboard(f, roi, cam.K, cam.dist, rvec, tvec, board, kSquare, tr.gMin, tr.gMax, psf, ss ? std::atoi(ss) : 16, cam.fisheye);
+    if (kind == C_RAMP || kind == C_FALLOFF)
+    {
+        // through the corner in a random direction: additive, amount x the contrast per 31 px, or
+        // multiplicative, the gray level x (1 + amount per 31 px); then the levels mapped affinely
+        // (the ramp's share of the contrast unchanged) into 0..255 where they left it
+        const double phi = rng.uniform(0.0, 2 * CV_PI), cx = c[0] - tr.origin.x, cy = c[1] - tr.origin.y;
+        double lo = 1e30, hi = -1e30;
+        for (int y = 0; y < f.rows; y++)
+            for (int x = 0; x < f.cols; x++)
+            {
+                const double t = ((x - cx) * std::cos(phi) + (y - cy) * std::sin(phi)) / 31.0;
+                float& g = f.at<float>(y, x);
+                g = kind == C_RAMP ? (float)(g + cond->amount * (tr.gMax - tr.gMin) * t) : (float)(g * (1 + cond->amount * t));
+                lo = std::min(lo, (double)g); hi = std::max(hi, (double)g);
+            }
+        const double scale = std::min(1.0, 255.0 / (hi - lo)), shift = std::max(0.0, -lo * scale) - std::max(0.0, hi * scale - 255.0);
+        f.convertTo(f, CV_32F, scale, shift);
+        tr.gMin = tr.gMin * scale + shift; tr.gMax = tr.gMax * scale + shift;  // the levels at the corner
+    }
     Mat n(f.size(), CV_32F);
     rng.fill(n, RNG::NORMAL, 0, noise);
     f += n;
     f.convertTo(tr.image, CV_8U);
+    if (kind == C_JPEG)
+    {
+        std::vector<uchar> buf;
+        imencode(".jpg", tr.image, buf, {IMWRITE_JPEG_QUALITY, (int)cond->amount});
+        tr.image = imdecode(buf, IMREAD_GRAYSCALE);
+    }
     tr.truth = Point2d(c[0] - tr.origin.x, c[1] - tr.origin.y);
     tr.init = tr.truth + Point2d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
     // the camera of the patch: the principal point moved by the patch's origin
@@ -138,7 +221,8 @@ bool finishTrial(RNG& rng, const Camera& cam, const Mat& rvec, const Mat& tvec, 
 
 //! One trial: random pose and gray levels from Table 1, one random inner corner rendered exactly
 //! (supersampled, PSF, pixel-integrated), noise, 8-bit quantisation, initial corner = truth + U(-1,1).
-Trial makeTrial(RNG& rng, double psf, double noise, const Mat& dist, const Vec3d* fixedT = 0, bool lCorner = false)
+Trial makeTrial(RNG& rng, double psf, double noise, const Mat& dist, const Vec3d* fixedT = 0, bool lCorner = false,
+                const Condition* cond = 0)
 {
     // L-corners: one square of the same size (1x1 board: dark on a bright ground), one of its 4 corners
     const Size board = lCorner ? Size(1, 1) : kBoardSquares;
@@ -157,7 +241,7 @@ Trial makeTrial(RNG& rng, double psf, double noise, const Mat& dist, const Vec3d
         const int ni = board.width - 1, nj = board.height - 1;
         const int i = lCorner ? rng.uniform(0, 2) : rng.uniform(1, ni + 1), j = lCorner ? rng.uniform(0, 2) : rng.uniform(1, nj + 1);
         Trial tr;
-        if (finishTrial(rng, cam, rvec, tvec, board, i, j, lCorner, psf, noise, tr)) return tr;
+        if (finishTrial(rng, cam, rvec, tvec, board, i, j, lCorner, psf, noise, tr, cond)) return tr;
     }
 }
 
@@ -205,8 +289,8 @@ Trial makeFisheyeTrial(RNG& rng, double psf, double noise, double theta)
 
 //! Cramér–Rao bound of the radial position error (sqrt of trace of the 2x2 block of F^-1), exact
 //! model with pixel integration, all 7 parameters unknown (9 with the two edge curvatures, at
-//! curvature 0), noise variance noise^2 + 1/12.
-double crlb(const Trial& tr, double psf, double noise, bool curved = false, int win = kWin)
+//! curvature 0; 11 with the slopes of the illumination planes, at slope 0), noise variance noise^2 + 1/12.
+double crlb(const Trial& tr, double psf, double noise, bool curved = false, int win = kWin, bool planes = false)
 {
     const Point c(cvRound(tr.init.x), cvRound(tr.init.y));
     subpix::CornerFrame f;
@@ -217,9 +301,11 @@ double crlb(const Trial& tr, double psf, double noise, bool curved = false, int 
     if (!f.set(CORNER_MODEL_EXACT, p, 1.203, tr.lCorner ? CORNER_TYPE_L : CORNER_TYPE_X)) return 0;
     subpix::PixelQuadrature q; q.set(4);
     // the paper's 7 parameters (straight edges): x, y, alpha, beta, sigma, gain, offset (+ curvatures)
-    const int idx[9] = {subpix::P_X, subpix::P_Y, subpix::P_ALPHA, subpix::P_BETA, subpix::P_SIGMA, subpix::P_GAIN,
-                        subpix::P_OFFSET, subpix::P_CURV_A, subpix::P_CURV_B};
-    const int np = curved ? 9 : 7;
+    int idx[11] = {subpix::P_X, subpix::P_Y, subpix::P_ALPHA, subpix::P_BETA, subpix::P_SIGMA, subpix::P_GAIN,
+                   subpix::P_OFFSET, subpix::P_CURV_A, subpix::P_CURV_B};
+    int np = curved ? 9 : 7;
+    if (planes)
+        for (int k : {subpix::P_OFFSET_U, subpix::P_OFFSET_V, subpix::P_GAIN_U, subpix::P_GAIN_V}) idx[np++] = k;
     Eigen::MatrixXd F = Eigen::MatrixXd::Zero(np, np);
     Eigen::VectorXd J(np);
     double Jall[subpix::NPARAMS];
@@ -241,6 +327,16 @@ const char* kMethodName[M_WITH_LENS] = {"cv::cornerSubPix", "cornerSubPixModel E
                                         "EXACT + curvedEdges", "cornerSubPixModel + lens"};
 
 const TermCriteria kCrit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+
+//! refines tr.init with cornerSubPixModelEx and the given parameters; false when it reports a failure
+bool refineWith(const Trial& tr, const CornerModelParams& prm, Point2d& out)
+{
+    std::vector<Point2f> c(1, Point2f((float)tr.init.x, (float)tr.init.y));
+    Mat res;
+    cornerSubPixModelEx(tr.image, c, Size(kWin, kWin), Size(-1, -1), kCrit, res, prm);
+    out = Point2d(c[0].x, c[0].y);
+    return res.at<double>(0, CORNER_COL_STATUS) < CORNER_FAILED;
+}
 
 //! refines tr.init with a method; false when the method reports a failure
 bool refine(Method m, const Trial& tr, Point2d& out, bool threads = false)
@@ -356,6 +452,75 @@ std::string accuracy(int trials)
             o << "\n";
             std::cerr << "." << std::flush;
         }
+    std::cerr << "\n";
+    return o.str();
+}
+
+//! the robustness study: the Sec. 4.1 protocol (sigma_f 1.5, sigma_n 5, 31x31) under uneven light,
+//! clipping, compression and other PSFs
+std::string robustness(int trials)
+{
+    const double psf = 1.5, noise = 5;
+    const Condition conds[] = {{"ideal corner", C_IDEAL, 0},
+                               {"additive ramp 5 % / 31 px", C_RAMP, 0.05}, {"additive ramp 10 % / 31 px", C_RAMP, 0.10},
+                               {"additive ramp 30 % / 31 px", C_RAMP, 0.30}, {"falloff 10 % / 31 px", C_FALLOFF, 0.10},
+                               {"falloff 20 % / 31 px", C_FALLOFF, 0.20}, {"clipped, bright 25 % over", C_CLIP, 0.25},
+                               {"clipped, bright 50 % over", C_CLIP, 0.50}, {"JPEG quality 75", C_JPEG, 75},
+                               {"JPEG quality 50", C_JPEG, 50}, {"defocus, disk r = 2 px", C_DEFOCUS, 2},
+                               {"motion blur, 3 px line", C_MOTION, 3}};
+    struct Variant { const char* name; int light; bool censor; };
+    const Variant vars[] = {{"cornerSubPixModel (default)", CORNER_LIGHT_AUTO, true},
+                            {"CORNER_LIGHT_UNIFORM, no censoring (the paper's model)", CORNER_LIGHT_UNIFORM, false},
+                            {"CORNER_LIGHT_PLANES", CORNER_LIGHT_PLANES, true}};
+    const int NV = 3;
+    std::ostringstream o;
+    o << header("Robustness: uneven light, clipping, compression, other PSFs", "subpix_bench robustness --trials " + std::to_string(trials));
+    o << "The Sec. 4.1 protocol of accuracy.md (poses and gray levels of Table 1, σ_f = 1.5 px, σ_n = 5, window 31×31, initial "
+         "corner = truth ± U(−1, 1) px, " << trials << " trials per row, the same images for every method) with one condition "
+         "each. Ramp: an additive plane through the corner in a random direction, the given share of the contrast "
+         "(bright − dark) per 31 px; falloff: the gray levels × (1 + share · t / 31 px) (vignetting); both with the levels then mapped "
+         "affinely into 0..255 where they left it. Clipped: the bright level past 255 by the share of the visible contrast "
+         "(255 − dark). JPEG: cv::imencode at that quality. Defocus: a uniform disk instead of the Gaussian PSF (σ_f = 1.5 px "
+         "Gaussian on top), motion: a 3 px segment in a random direction (same Gaussian on top), both rendered at 4× the "
+         "resolution, blurred and pixel-integrated (the corner of a point-symmetric PSF stays the geometric corner). "
+         "CRLB: the ideal corner's bound (7 parameters, accuracy.md); CRLB 11: the bound with the four slopes of the "
+         "illumination planes also unknown (the price of not knowing the light). RMS of the radial error in px over the "
+         "trials without failure (error > 0.5 px or a reported failure), ratio = RMS / CRLB.\n\n";
+    o << "| condition | CRLB | CRLB 11 | cv::cornerSubPix RMS | ×CRLB | fail | ";
+    for (int v = 0; v < NV; v++) o << vars[v].name << " RMS | ×CRLB | fail | ";
+    o << "\n|---|---|---|---|---|---|";
+    for (int v = 0; v < NV; v++) o << "---|---|---|";
+    o << "\n";
+    RNG rng(20181102);
+    for (const Condition& cond : conds)
+    {
+        Stats sc, sv[NV];
+        double c2 = 0, c11 = 0;
+        for (int k = 0; k < trials; k++)
+        {
+            const Trial tr = makeTrial(rng, psf, noise, Mat(), 0, false, &cond);
+            const double b = crlb(tr, psf, noise), b11 = crlb(tr, psf, noise, false, kWin, true);
+            c2 += b * b; c11 += b11 * b11;
+            auto score = [&](Stats& st, bool ok, Point2d r) {
+                const double e = std::hypot(r.x - tr.truth.x, r.y - tr.truth.y);
+                if (!ok || e > 0.5) st.failures++; else st.err.push_back(e);
+            };
+            Point2d r;
+            score(sc, refine(M_CORNERSUBPIX, tr, r), r);
+            for (int v = 0; v < NV; v++)
+            {
+                CornerModelParams prm;
+                prm.illumination = vars[v].light;
+                prm.censorClipped = vars[v].censor;
+                score(sv[v], refineWith(tr, prm, r), r);
+            }
+        }
+        const double cr = std::sqrt(c2 / trials), cr11 = std::sqrt(c11 / trials);
+        o << format("| %s | %.4f | %.4f | %.4f | %.2f | %d | ", cond.name, cr, cr11, sc.rms(), sc.rms() / cr, sc.failures);
+        for (int v = 0; v < NV; v++) o << format("%.4f | %.2f | %d | ", sv[v].rms(), sv[v].rms() / cr, sv[v].failures);
+        o << "\n";
+        std::cerr << "." << std::flush;
+    }
     std::cerr << "\n";
     return o.str();
 }
@@ -564,7 +729,7 @@ double kernelPassMicros(int win, int model)
     for (int r = 0; r < 21; r++)
     {
         const auto t0 = std::chrono::steady_clock::now();
-        for (int q = 0; q < 200; q++) k.normalEquations(f, u.data(), v.data(), g.data(), (int)u.size(), subpix::P_CURV_A, sums, sc);
+        for (int q = 0; q < 200; q++) k.normalEquations(f, u.data(), v.data(), g.data(), (int)u.size(), subpix::P_CURV_A, false, sums, sc);
         reps.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / 200);
     }
     return medianOf(reps);
@@ -1053,6 +1218,7 @@ int main(int argc, char** argv)
         else if (what == "plot") return plots(outdir.empty() ? std::string("doc/results") : outdir);
         else if (what == "lcorner") emit(lcorners(trials > 0 ? trials : 100), out);
         else if (what == "markers") emit(markerStudy(trials > 0 ? trials : 30), out);
+        else if (what == "robustness") emit(robustness(trials > 0 ? trials : 100), out);
         else if (what == "features") emit(features(data.empty() ? std::string("samples/data") : data), out);
         else if (what == "all")
         {
@@ -1066,7 +1232,7 @@ int main(int argc, char** argv)
         }
         else
         {
-            std::cerr << "usage: subpix_bench accuracy|distortion|fisheye|speed|windows|pnp|pose|lcorner|features|markers|plot|all [--trials N] [--out FILE] [--outdir DIR] [--data DIR]\n";
+            std::cerr << "usage: subpix_bench accuracy|distortion|fisheye|speed|windows|pnp|pose|lcorner|features|markers|robustness|plot|all [--trials N] [--out FILE] [--outdir DIR] [--data DIR]\n";
             return 2;
         }
     }

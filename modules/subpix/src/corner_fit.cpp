@@ -13,14 +13,14 @@ namespace cv { namespace subpix {
 
 namespace {
 
-typedef Eigen::Matrix<double, NPARAMS, NPARAMS> Mat7;
-typedef Eigen::Matrix<double, NPARAMS, 1> Vec7;
+typedef Eigen::Matrix<double, NPARAMS, NPARAMS> MatP;
+typedef Eigen::Matrix<double, NPARAMS, 1> VecP;
 
 //! Accumulated normal equations of one model evaluation over the window.
 struct Normal
 {
-    Mat7 A;       // J^T J
-    Vec7 g;       // J^T r, r = model - data
+    MatP A;       // J^T J
+    VecP g;       // J^T r, r = model - data
     double cost;  // sum r^2
 };
 
@@ -99,6 +99,7 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
     halfRange = 0.5 * ((double)maxValue - (double)minValue);
     clipped = (int)val.size() < expected;
     straight = false;
+    censored = false;
     return (int)val.size() >= std::max(25, expected / 2);
 }
 
@@ -137,6 +138,28 @@ bool WindowData::straighten(const Lens& lens)
     if (m < n) clipped = true;
     straight = true;
     return 2 * m >= n;
+}
+
+void WindowData::censor(float lo, float hi)
+{
+    censored = false;
+    if (!(lo > -std::numeric_limits<float>::infinity()) && !(hi < std::numeric_limits<float>::infinity())) return;
+    // (gray levels converted from 3 or 4 clipped channels are the limit up to float rounding)
+    const float tol = 1e-3f;
+    if (minValue > lo + tol && maxValue < hi - tol) return;  // no pixel at a clipping level
+    const PixelSet all = fitPixels(false), coarse = fitPixels(true);
+    auto kept = [&](float g) { return g > lo + tol && g < hi - tol; };
+    int n = 0;
+    for (int m = 0; m < all.n; m++) n += kept(all.g[m]);
+    if (n == all.n || n < std::max(25, (int)(kMinUncensoredShare * all.n))) return;
+    auto copyKept = [&](const PixelSet& px, std::vector<float>& cu_, std::vector<float>& cv_, std::vector<float>& cg) {
+        cu_.clear(); cv_.clear(); cg.clear();
+        for (int m = 0; m < px.n; m++)
+            if (kept(px.g[m])) { cu_.push_back(px.u[m]); cv_.push_back(px.v[m]); cg.push_back(px.g[m]); }
+    };
+    copyKept(all, ku, kv, kval);
+    copyKept(coarse, kcu, kcv, kcval);
+    censored = true;
 }
 
 bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, InitialValues& out)  // offset: by value, refined below
@@ -315,7 +338,7 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
 }
 
 void quadrantLevels(const WindowData& w, double x0, double y0, double alpha, double beta, double margin,
-                    double n[4], double sum[4], bool fitFrame)
+                    double n[4], double sum[4], bool fitFrame, double* su, double* sv)
 {
     const bool coarse = w.cu.size() >= kSparseGridPixels;
     const PixelSet px = fitFrame ? w.fitPixels(coarse) : w.pixels(coarse);
@@ -334,6 +357,16 @@ void quadrantLevels(const WindowData& w, double x0, double y0, double alpha, dou
     }
     n[0] = nf - na - nb + nab; n[1] = nb - nab; n[2] = na - nab; n[3] = nab;
     sum[0] = gf - ga - gb + gab; sum[1] = gb - gab; sum[2] = ga - gab; sum[3] = gab;
+    if (!su || !sv) return;
+    for (int q = 0; q < 4; q++) su[q] = sv[q] = 0;
+    for (int m = 0; m < px.n; m++)
+    {
+        const float du = px.u[m] - cx, dv = px.v[m] - cy;
+        const float a = du * sa - dv * ca, b = du * sb - dv * cb;
+        if (!(std::abs(a) >= mg && std::abs(b) >= mg)) continue;
+        const int q = 2 * (a > 0) + (b > 0);
+        su[q] += px.u[m]; sv[q] += px.v[m];
+    }
 }
 
 void wedgeInit(const WindowData& w, InitialValues& out)
@@ -394,8 +427,27 @@ struct StageData
 
 namespace {
 
-//! normal equations of the model at f over the stage's pixels (the kernel chosen for this CPU)
-void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd, Normal& ne, bool curved)
+//! the parameters a stage of the fit frees (bit i: parameter i); the others are held
+enum : unsigned
+{
+    FREE_STRAIGHT = ((1u << NPARAMS) - 1) & ~((1u << P_CURV_A) | (1u << P_CURV_B) | (1u << P_OFFSET_U) |
+                                             (1u << P_OFFSET_V) | (1u << P_GAIN_U) | (1u << P_GAIN_V)),
+    FREE_CURVED = (1u << P_CURV_A) | (1u << P_CURV_B),
+    FREE_OFFSET_PLANE = (1u << P_OFFSET_U) | (1u << P_OFFSET_V),
+    FREE_GAIN_PLANE = (1u << P_GAIN_U) | (1u << P_GAIN_V),
+    FREE_PLANES = FREE_OFFSET_PLANE | FREE_GAIN_PLANE
+};
+
+inline int freeCount(unsigned free)
+{
+    int n = 0;
+    for (int i = 0; i < NPARAMS; i++) n += (free >> i) & 1;
+    return n;
+}
+
+/** normal equations of the model at f over the stage's pixels (the kernel chosen for this CPU):
+the curvature columns when curved, those of the illumination planes when planes */
+void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd, Normal& ne, bool curved, bool planes)
 {
     const ModelKernel& kernel = modelKernel();
     const int n = sd.n;
@@ -404,7 +456,7 @@ void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd
     NormalSums sums;
     const KernelScratch scratch = sd.ws.get(n, quad.weights.size() > 1);
     if (quad.weights.size() == 1)
-        kernel.normalEquations(f, sd.u, sd.v, sd.val, n, ng, sums, scratch);
+        kernel.normalEquations(f, sd.u, sd.v, sd.val, n, ng, planes, sums, scratch);
     else
     {
         // area average of C_f over each pixel: weighted sum over the quadrature points
@@ -418,7 +470,7 @@ void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd
         float* dC[NGEOM];
         for (int i = 0; i < NGEOM; i++) { sd.dC[i].resize(n); dC[i] = sd.dC[i].data(); }
         kernel.pixelAverage(f, sd.u, sd.v, n, qx, qy, qw, nq, sd.C.data(), dC, scratch);
-        kernel.normalFromColumns(f, sd.C.data(), dC, sd.val, n, ng, sums);
+        kernel.normalFromColumns(f, sd.u, sd.v, sd.C.data(), dC, sd.val, n, ng, planes, sums);
     }
     for (int i = 0; i < NPARAMS; i++)
     {
@@ -428,17 +480,23 @@ void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd
     ne.cost = sums.cost;
 }
 
-//! holds the curvature parameters at their value: identity rows and columns, zero right-hand side
-void holdCurvature(Mat7& M, Vec7& rhs)
+inline void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd, Normal& ne, unsigned free)
 {
-    for (int i = P_CURV_A; i <= P_CURV_B; i++)
-    {
-        M.row(i).setZero(); M.col(i).setZero(); M(i, i) = 1; rhs[i] = 0;
-    }
+    accumulate(f, quad, sd, ne, (free & FREE_CURVED) != 0, (free & FREE_PLANES) != 0);
 }
 
-/** Cholesky factorisation M = L L^T of the block of the free parameters (all 9, or the 7 of
-straight edges) of a symmetric matrix; ok = false when that block is not positive definite. */
+//! holds the parameters that are not free at their value: identity rows and columns, zero right-hand side
+void holdParams(MatP& M, VecP& rhs, unsigned free)
+{
+    for (int i = 0; i < NPARAMS; i++)
+        if (!((free >> i) & 1))
+        {
+            M.row(i).setZero(); M.col(i).setZero(); M(i, i) = 1; rhs[i] = 0;
+        }
+}
+
+/** Cholesky factorisation M = L L^T of the block of the free parameters of a symmetric matrix;
+ok = false when that block is not positive definite. */
 struct FreeCholesky
 {
     int n = 0;
@@ -446,13 +504,15 @@ struct FreeCholesky
     double L[NPARAMS][NPARAMS];
     bool ok = false;
 
-    FreeCholesky(const Mat7& M, bool curved)
+    //! of M + mu diag(M) (diagonal entries at least 1e-12 for the damping)
+    FreeCholesky(const MatP& M, unsigned free, double mu = 0)
     {
         for (int i = 0; i < NPARAMS; i++)
-            if (curved || (i != P_CURV_A && i != P_CURV_B)) idx[n++] = i;
+            if ((free >> i) & 1) idx[n++] = i;
         for (int j = 0; j < n; j++)
         {
-            double d = M(idx[j], idx[j]);
+            const double mjj = M(idx[j], idx[j]);
+            double d = mjj + mu * std::max(mjj, 1e-12);
             for (int k = 0; k < j; k++) d -= L[j][k] * L[j][k];
             if (!(d > 0)) return;  // also NaN
             L[j][j] = std::sqrt(d);
@@ -467,7 +527,7 @@ struct FreeCholesky
         ok = true;
     }
     //! x = M^-1 b on the free parameters, 0 on the held ones
-    Vec7 solve(const Vec7& b) const
+    VecP solve(const VecP& b) const
     {
         double y[NPARAMS];
         for (int i = 0; i < n; i++)
@@ -476,7 +536,7 @@ struct FreeCholesky
             for (int k = 0; k < i; k++) s -= L[i][k] * y[k];
             y[i] = s / L[i][i];
         }
-        Vec7 x = Vec7::Zero();
+        VecP x = VecP::Zero();
         for (int i = n - 1; i >= 0; i--)
         {
             double s = y[i];
@@ -487,20 +547,60 @@ struct FreeCholesky
     }
 };
 
-//! damped Gauss–Newton step (A + mu diag(A)) delta = -g; curvatures held unless curved
-Vec7 dampedStep(const Normal& ne, double mu, bool curved)
+//! damped Gauss–Newton step (A + mu diag(A)) delta = -g on the free parameters
+VecP dampedStep(const Normal& ne, double mu, unsigned free)
 {
-    Mat7 M = ne.A;
-    for (int i = 0; i < NPARAMS; i++) M(i, i) += mu * std::max(ne.A(i, i), 1e-12);
-    const FreeCholesky chol(M, curved);
+    const FreeCholesky chol(ne.A, free, mu);
     if (chol.ok)
         return chol.solve(-ne.g);
     // not positive definite (rank-deficient Jacobian): the pivoting LDLT, which stays finite or
     // gives a non-finite step that the caller rejects
-    Vec7 rhs = -ne.g;
-    if (!curved)
-        holdCurvature(M, rhs);
+    MatP M = ne.A;
+    for (int i = 0; i < NPARAMS; i++) M(i, i) += mu * std::max(ne.A(i, i), 1e-12);
+    VecP rhs = -ne.g;
+    holdParams(M, rhs, free);
     return M.ldlt().solve(rhs);
+}
+
+//! the change of the cost the linearised model predicts for the step delta (0 on the held
+//! parameters): 2 g^T delta + delta^T A delta
+double linearisedChange(const Normal& ne, const VecP& delta)
+{
+    double q = 0;
+    for (int i = 0; i < NPARAMS; i++)
+    {
+        if (delta[i] == 0) continue;
+        double r = 0;
+        for (int j = 0; j < NPARAMS; j++) r += ne.A(i, j) * delta[j];
+        q += delta[i] * (2 * ne.g[i] + r);
+    }
+    return q;
+}
+
+/** The illumination planes the window shows (CORNER_LIGHT_AUTO), from the normal equations ne
+(with the planes' rows) near the fit with the parameters free: the offset plane, then the gain
+plane, each freed when the decrease of the cost it adds to a Gauss–Newton step is significant
+(a score test: chi^2 with 2 degrees of freedom in units of the residual variance). The decrease
+g_M^T A_MM^-1 g_M of a leading set M of parameters is |L_M^-1 g_M|^2 with the Cholesky factor of
+all of them, whose order is the free ones, the offset plane, the gain plane (P_*): one factorisation. */
+unsigned lightPlanes(const Normal& ne, unsigned free, int nPixels)
+{
+    const FreeCholesky chol(ne.A, free | FREE_PLANES);
+    if (!chol.ok) return free;
+    const int nf = chol.n - 4;  // the free parameters come first, then P_OFFSET_U, P_OFFSET_V, P_GAIN_U, P_GAIN_V
+    double y[NPARAMS], dec[3] = {0, 0, 0};  // decrease with the free ones, + offset plane, + both planes
+    for (int i = 0; i < chol.n; i++)
+    {
+        double s = ne.g[chol.idx[i]];
+        for (int k = 0; k < i; k++) s -= chol.L[i][k] * y[k];
+        y[i] = s / chol.L[i][i];
+        for (int m = i < nf ? 0 : i < nf + 2 ? 1 : 2; m < 3; m++) dec[m] += y[i] * y[i];
+    }
+    const double var = std::max(ne.cost - dec[2], 0.0) / std::max(1, nPixels - chol.n);
+    if (!(var > 0)) return free;
+    const double t = kLightPlaneChi2 * var;
+    if (!(dec[1] - dec[0] > t)) return free;
+    return free | FREE_OFFSET_PLANE | (dec[2] - dec[1] > t ? (unsigned)FREE_GAIN_PLANE : 0u);
 }
 
 struct Stage
@@ -510,14 +610,14 @@ struct Stage
 };
 
 /** Levenberg–Marquardt on the pixels idx, from p (updated in place) for at most maxIters steps,
-stopping when the corner moves by less than eps. ne receives the normal equations at the final p. */
+stopping when the corner moves by less than eps, the parameters free. ne receives the normal equations at the final p. */
 Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shape, const PixelQuadrature& quad,
-              Point2d offset, int maxIters, double eps, double* p, Normal& ne, bool curved = false)
+              Point2d offset, int maxIters, double eps, double* p, Normal& ne, unsigned free)
 {
     Stage st;
     CornerFrame f;
     if (!f.set(s.params.model, p, s.params.tanhRho, shape)) { st.status = CORNER_DEGENERATE; return st; }
-    accumulate(f, quad, sd, ne, curved);
+    accumulate(f, quad, sd, ne, free);
     st.iterations = 1;
     const double maxSigma = std::max(w.halfW, w.halfH);
     double mu = s.params.lmDamping;
@@ -525,7 +625,7 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shap
     Normal trial;
     for (int it = 0; it < maxIters; it++)
     {
-        const Vec7 delta = dampedStep(ne, mu, curved);
+        const VecP delta = dampedStep(ne, mu, free);
         double pn[NPARAMS];
         for (int i = 0; i < NPARAMS; i++) pn[i] = p[i] + delta[i];
         const double step2 = delta[P_X] * delta[P_X] + delta[P_Y] * delta[P_Y];
@@ -543,7 +643,7 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shap
         if (delta.allFinite() && inBound && pn[P_SIGMA] > 0.1 && pn[P_SIGMA] < maxSigma &&
             f.set(s.params.model, pn, s.params.tanhRho, shape))
         {
-            accumulate(f, quad, sd, trial, curved);
+            accumulate(f, quad, sd, trial, free);
             st.iterations++;
             // the cost is summed from float residuals: changes below 1e-6 of it are rounding
             accepted = std::isfinite(trial.cost) && trial.cost <= ne.cost * (1 + 1e-6);
@@ -568,7 +668,7 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shap
         rejects = 0;
         // damping by the gain ratio (Nielsen 1999): the actual over the predicted decrease of the
         // cost; a poor ratio (a step that overshoots along a curved valley) raises the damping
-        const double predicted = -(2 * ne.g.dot(delta) + delta.dot(ne.A * delta));
+        const double predicted = -linearisedChange(ne, delta);
         const double ratio = predicted > 0 ? (ne.cost - trial.cost) / predicted : 0.0;
         mu = std::max(mu * std::max(1.0 / 3, 1 - std::pow(2 * ratio - 1, 3)), 1e-10);
         for (int i = 0; i < NPARAMS; i++) p[i] = pn[i];
@@ -623,12 +723,16 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
     // Small windows (a coarse grid below kCoarseGridPixels) run the coarse stage on all pixels: its
     // last step, below kCoarseEps, is the final step (taken without evaluating the model again).
     StageData& sd = scratch;
-    const bool sparse = w.cu.size() >= kCoarseGridPixels;
+    const bool sparse = (size_t)w.fitPixels(true).n >= kCoarseGridPixels;
+    // the illumination planes: free throughout (CORNER_LIGHT_PLANES), or freed by the score test
+    // at the final step of large windows (CORNER_LIGHT_AUTO; see lightPlanes)
+    unsigned free = s.params.illumination == CORNER_LIGHT_PLANES ? (unsigned)(FREE_STRAIGHT | FREE_PLANES) : (unsigned)FREE_STRAIGHT;
+    const bool testLight = s.params.illumination == CORNER_LIGHT_AUTO && sparse;
     Stage coarse, fine;
     if (s.maxIters > 1 || !sparse)
     {
         sd.select(w, sparse);
-        coarse = lmStage(w, sd, s, shape, quad, offset, sparse ? s.maxIters - 1 : s.maxIters, std::max(s.eps, kCoarseEps), p, ne);
+        coarse = lmStage(w, sd, s, shape, quad, offset, sparse ? s.maxIters - 1 : s.maxIters, std::max(s.eps, kCoarseEps), p, ne, free);
         if (coarse.status == CORNER_DIVERGED || coarse.status == CORNER_DEGENERATE)
         {
             out.status = coarse.status; out.iterations = coarse.iterations;
@@ -645,9 +749,11 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
     {
         // the coarse solution is within a few hundredths of a pixel of the optimum over the fine
         // pixels: one Gauss–Newton step there on the linearised model, without evaluating the
-        // model again (as cv::cornerSubPix takes its last step); the cost is the linearised one
-        accumulate(f0, quad, sd, ne, false);
-        const Vec7 delta = dampedStep(ne, 1e-9, false);
+        // model again (as cv::cornerSubPix takes its last step); the cost is the linearised one.
+        // The same normal equations tell whether the window shows uneven light (testLight).
+        accumulate(f0, quad, sd, ne, false, testLight || (free & FREE_PLANES));
+        if (testLight) free = lightPlanes(ne, free, sd.n);
+        const VecP delta = dampedStep(ne, 1e-9, free);
         double pn[NPARAMS];
         for (int i = 0; i < NPARAMS; i++) pn[i] = p[i] + delta[i];
         const double dx = pn[P_X] - offset.x, dy = pn[P_Y] - offset.y;
@@ -656,7 +762,7 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
             dx * dx + dy * dy <= s.maxShift * s.maxShift && pn[P_SIGMA] > 0.1 &&
             fn.set(s.params.model, pn, s.params.tanhRho, shape))
         {
-            const double predicted = ne.cost + 2 * ne.g.dot(delta) + delta.dot(ne.A * delta);
+            const double predicted = ne.cost + linearisedChange(ne, delta);
             ne.cost = std::max(predicted, 0.0);
             std::copy(pn, pn + NPARAMS, p);
             fine.status = CORNER_CONVERGED;
@@ -665,11 +771,10 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
         }
     }
     if (!stepped)
-        fine = lmStage(w, sd, s, shape, quad, offset, fineIters, s.eps, p, ne);
+        fine = lmStage(w, sd, s, shape, quad, offset, fineIters, s.eps, p, ne, free);
     status = fine.status;
     out.iterations = coarse.iterations + fine.iterations;
     const int nFit = sd.n;  // pixels in the cost
-    bool curved = false;
     if (s.params.curvedEdges && status != CORNER_DIVERGED && status != CORNER_DEGENERATE)
     {
         // curved edges from the straight solution, kept when the two curvatures lower the cost
@@ -677,13 +782,13 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
         double pc[NPARAMS];
         std::copy(p, p + NPARAMS, pc);
         Normal nc;
-        const Stage cs = lmStage(w, sd, s, shape, quad, offset, fineIters, s.eps, pc, nc, true);
+        const Stage cs = lmStage(w, sd, s, shape, quad, offset, fineIters, s.eps, pc, nc, free | FREE_CURVED);
         out.iterations += cs.iterations;
-        const double var = ne.cost / std::max(1, nFit - NPARAMS);
+        const double var = ne.cost / std::max(1, nFit - freeCount(free | FREE_CURVED));
         if ((cs.status == CORNER_CONVERGED || cs.status == CORNER_MAX_ITER) && ne.cost - nc.cost > 13.8 * var)
         {
             std::copy(pc, pc + NPARAMS, p);
-            ne = nc; status = cs.status; curved = true;
+            ne = nc; status = cs.status; free |= FREE_CURVED;
         }
     }
     CornerFrame f;
@@ -694,7 +799,7 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
     }
 
     const int N = nFit;
-    const double sigma2 = ne.cost / std::max(1, N - (curved ? NPARAMS : NPARAMS - 2));
+    const double sigma2 = ne.cost / std::max(1, N - freeCount(free));
     if (status == CORNER_DIVERGED)
     {
         out.status = status;
@@ -706,21 +811,24 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
         out.status = CORNER_DEGENERATE;
         return;
     }
-    if (std::abs(p[P_GAIN]) < s.minContrast || std::abs(p[P_GAIN]) < s.params.minSNR * std::sqrt(sigma2))
+    // the gain and offset at the corner (the planes are in window coordinates)
+    const double gain0 = p[P_GAIN] + p[P_GAIN_U] * p[P_X] + p[P_GAIN_V] * p[P_Y];
+    const double offset0 = p[P_OFFSET] + p[P_OFFSET_U] * p[P_X] + p[P_OFFSET_V] * p[P_Y];
+    if (std::abs(gain0) < s.minContrast || std::abs(gain0) < s.params.minSNR * std::sqrt(sigma2))
     {
         // the model check tells a low contrast (the residual is the window's noise) from a misfit
         out.status = CORNER_LOW_CONTRAST;
         out.rmse = std::sqrt(ne.cost / std::max(1, N));
-        out.gain = p[P_GAIN];
+        out.gain = gain0;
         out.pixels = N;
         return;
     }
     // position block of sigma^2 (J^T J)^-1: two solves with the Cholesky factor
-    const FreeCholesky chol(ne.A, curved);
-    Mat7 cov = Mat7::Zero();
+    const FreeCholesky chol(ne.A, free);
+    MatP cov = MatP::Zero();
     if (chol.ok)
     {
-        const Vec7 cx = chol.solve(Vec7::Unit(P_X)) * sigma2, cy = chol.solve(Vec7::Unit(P_Y)) * sigma2;
+        const VecP cx = chol.solve(VecP::Unit(P_X)) * sigma2, cy = chol.solve(VecP::Unit(P_Y)) * sigma2;
         cov(0, 0) = cx[P_X]; cov(0, 1) = cov(1, 0) = cx[P_Y]; cov(1, 1) = cy[P_Y];
     }
     else
@@ -732,7 +840,7 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
     }
     // canonical form: lambda > 0, 0 <= alpha < pi, alpha < beta < alpha + pi (X); angles in
     // [0, 2 pi) and lambda of either sign (L: a half-turn of an edge moves the wedge)
-    double alpha = p[P_ALPHA], beta = p[P_BETA], lambda = p[P_GAIN], ca = p[P_CURV_A], cb = p[P_CURV_B];
+    double alpha = p[P_ALPHA], beta = p[P_BETA], lambda = gain0, ca = p[P_CURV_A], cb = p[P_CURV_B];
     if (shape == CORNER_TYPE_L)
     {
         alpha -= 2 * kPi * std::floor(alpha / (2 * kPi));
@@ -746,12 +854,15 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
         std::swap(alpha, beta); std::swap(ca, cb);
         canonicalAngles(alpha, beta, lambda, ca, cb);
     }
+    const double gainSign = lambda * gain0 < 0 ? -1.0 : 1.0;  // the gain plane turns with the gain
     out.status = (status == CORNER_CONVERGED && w.clipped) ? CORNER_CLIPPED : status;
     out.x = p[P_X]; out.y = p[P_Y];
     out.rmse = std::sqrt(ne.cost / std::max(1, N));
     out.sigma = p[P_SIGMA];
     out.alpha = alpha; out.beta = beta;
-    out.gain = lambda; out.offset = p[P_OFFSET];
+    out.gain = lambda; out.offset = offset0;
+    out.offsetU = p[P_OFFSET_U]; out.offsetV = p[P_OFFSET_V];
+    out.gainU = gainSign * p[P_GAIN_U]; out.gainV = gainSign * p[P_GAIN_V];
     out.curvA = ca; out.curvB = cb;
     out.covXX = cov(0, 0); out.covXY = cov(0, 1); out.covYY = cov(1, 1);
     out.pixels = N;
@@ -797,19 +908,25 @@ static bool residualExplained(const CornerFit& fit, const WindowData& w, const F
 }
 
 //! the gray levels where the fitted model is flat (farther than kFlatMargin sigmas, at least 1.5 px,
-//! from both edges) are the model's kappa +- lambda, quadrant by quadrant, within kLevelTolerance |lambda|
+//! from both edges) are the model's K +- Lambda (the planes at the quadrant's mean pixel), quadrant
+//! by quadrant, within kLevelTolerance |lambda|
 static bool levelsExplained(const CornerFit& fit, const WindowData& w)
 {
-    double n[4], sum[4];
-    quadrantLevels(w, fit.x, fit.y, fit.alpha, fit.beta, std::max(kFlatMargin * fit.sigma, 1.5), n, sum, true);
+    double n[4], sum[4], su[4] = {0, 0, 0, 0}, sv[4] = {0, 0, 0, 0};
+    // (the quadrants' mean pixels only matter when the planes were freed)
+    const bool planes = fit.offsetU != 0 || fit.offsetV != 0 || fit.gainU != 0 || fit.gainV != 0;
+    quadrantLevels(w, fit.x, fit.y, fit.alpha, fit.beta, std::max(kFlatMargin * fit.sigma, 1.5), n, sum, true,
+                   planes ? su : 0, planes ? sv : 0);
     int tested = 0;
     bool ok = true;
     for (int q = 0; q < 4; q++)
     {
         if (n[q] < kMinFlatPixels) continue;
         const double s = fit.type == CORNER_TYPE_L ? (q == 3 ? 1.0 : -1.0) : (q == 0 || q == 3 ? 1.0 : -1.0);
+        const double du = planes ? su[q] / n[q] - fit.x : 0.0, dv = planes ? sv[q] / n[q] - fit.y : 0.0;
+        const double K = fit.offset + fit.offsetU * du + fit.offsetV * dv, L = fit.gain + fit.gainU * du + fit.gainV * dv;
         tested++;
-        ok = ok && std::abs(sum[q] / n[q] - (fit.offset + s * fit.gain)) <= kLevelTolerance * std::abs(fit.gain);
+        ok = ok && std::abs(sum[q] / n[q] - (K + s * L)) <= kLevelTolerance * std::abs(fit.gain);
     }
     return ok || tested < 3;  // too few flat parts to tell: the residual tests decide
 }
@@ -830,6 +947,9 @@ int modelCheck(const CornerFit& fit, const WindowData& w, const FitSettings& s, 
     // the fitted levels are gray levels the window has: a misfit can fake another corner type
     // with a blur of the window's size and a gain far beyond the window's range
     if (std::abs(fit.gain) > kMaxGainOverRange * w.halfRange || fit.offset < w.minValue || fit.offset > w.maxValue)
+        return CORNER_MODEL_MISMATCH;
+    // the gain plane changes the gain within the window by less than kMaxGainVariation of it
+    if (std::abs(fit.gainU) * w.halfW + std::abs(fit.gainV) * w.halfH > kMaxGainVariation * std::abs(fit.gain))
         return CORNER_MODEL_MISMATCH;
     // the levels of the fitted corner type where it is flat (a wedge fitted as a saddle, a T-junction)
     if (!levelsExplained(fit, w))
@@ -889,7 +1009,9 @@ bool hasGradientCorner(const WindowData& w)
 //! the window of the corner c0 (and its straightened frame when the lens is known)
 static bool loadWindow(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w)
 {
-    return w.load(img, c0, win, zeroZone) && (!s.lens || w.straighten(*s.lens));
+    if (!w.load(img, c0, win, zeroZone) || (s.lens && !w.straighten(*s.lens))) return false;
+    w.censor(s.clipLow, s.clipHigh);
+    return true;
 }
 
 //! the fitted corner in image coordinates, c1 (and with a lens, its covariance there: J C J^T with
@@ -1031,6 +1153,10 @@ public:
             row[CORNER_COL_COV_XX] = fit.covXX;
             row[CORNER_COL_COV_XY] = fit.covXY;
             row[CORNER_COL_COV_YY] = fit.covYY;
+            row[CORNER_COL_OFFSET_U] = fit.offsetU;
+            row[CORNER_COL_OFFSET_V] = fit.offsetV;
+            row[CORNER_COL_GAIN_U] = fit.gainU;
+            row[CORNER_COL_GAIN_V] = fit.gainV;
         }
     }
 
@@ -1075,6 +1201,11 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
              "cornerSubPixModel: CornerModelParams::initialSigma must be <= 0 (estimated) or in (0.1, winSize)");
     CV_Check(params.tanhRho, params.tanhRho > 0 && params.tanhRho < 10, "cornerSubPixModel: CornerModelParams::tanhRho must be in (0, 10)");
     CV_Check(params.lmDamping, params.lmDamping >= 0 && params.lmDamping < 1e6, "cornerSubPixModel: CornerModelParams::lmDamping must be in [0, 1e6)");
+    CV_Check(params.illumination, params.illumination >= CORNER_LIGHT_UNIFORM && params.illumination <= CORNER_LIGHT_PLANES,
+             "cornerSubPixModel: CornerModelParams::illumination must be CORNER_LIGHT_UNIFORM, CORNER_LIGHT_AUTO or CORNER_LIGHT_PLANES");
+    CV_Check(params.clipLow, std::isfinite(params.clipLow) && std::isfinite(params.clipHigh) &&
+             (params.clipLow < params.clipHigh || (params.clipLow == 0 && params.clipHigh == 0)),
+             "cornerSubPixModel: CornerModelParams::clipLow must be below clipHigh (or both 0: the depth's limits)");
     CV_Check(params.minSNR, std::isfinite(params.minSNR) && std::isfinite(params.minContrast) && std::isfinite(params.maxShift),
              "cornerSubPixModel: CornerModelParams::minSNR, minContrast and maxShift must be finite");
 
@@ -1096,6 +1227,14 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
     s.minContrast = params.minContrast > 0 ? params.minContrast
                   : depth == CV_8U ? 0.01 * 255 : depth == CV_16U ? 0.01 * 65535 : 0.0;
     s.params.lmMaxRejects = std::max(0, std::min(params.lmMaxRejects, 100));
+    if (params.censorClipped)
+    {
+        // the clipping levels: the caller's, or the limits of integer depths
+        const bool given = params.clipLow != 0 || params.clipHigh != 0;
+        if (given) { s.clipLow = (float)params.clipLow; s.clipHigh = (float)params.clipHigh; }
+        else if (depth == CV_8U) { s.clipLow = 0.f; s.clipHigh = 255.f; }
+        else if (depth == CV_16U) { s.clipLow = 0.f; s.clipHigh = 65535.f; }
+    }
     // the calibrated lens: only a distorting one changes the fit (a pinhole's lines are straight)
     if (params.cameraMatrix.empty() && (!params.distCoeffs.empty() || params.fisheye))
         CV_Error(Error::StsBadArg, "cornerSubPixModel: CornerModelParams::distCoeffs and fisheye need CornerModelParams::cameraMatrix");

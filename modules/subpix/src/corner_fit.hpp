@@ -6,6 +6,7 @@
 #ifndef OPENCV_SUBPIX_CORNER_FIT_HPP
 #define OPENCV_SUBPIX_CORNER_FIT_HPP
 
+#include <limits>
 #include <vector>
 #include "corner_model.hpp"
 #include "lens.hpp"
@@ -49,9 +50,18 @@ struct WindowData
     //! maps the pixels to the lens-straightened frame about the window centre; false when the
     //! centre has no ray or fewer than half of the pixels do
     bool straighten(const Lens& lens);
-    //! the pixels in the coordinates of the fit: the straightened frame when there is one
+    //! the fit's pixels without those at the clipping levels (pixels <= lo or >= hi): censored
+    //! unless fewer than kMinUncensoredShare of the pixels (or 25) would be left
+    bool censored = false;
+    std::vector<float> ku, kv, kval, kcu, kcv, kcval;
+    void censor(float lo, float hi);
+    //! the pixels in the coordinates of the fit: the straightened frame when there is one, less
+    //! the censored ones
     PixelSet fitPixels(bool coarse) const
     {
+        if (censored)
+            return coarse ? PixelSet{kcu.data(), kcv.data(), kcval.data(), (int)kcu.size()}
+                          : PixelSet{ku.data(), kv.data(), kval.data(), (int)ku.size()};
         if (!straight) return pixels(coarse);
         return coarse ? PixelSet{scu.data(), scv.data(), scval.data(), (int)scu.size()}
                       : PixelSet{su.data(), sv.data(), sval.data(), (int)su.size()};
@@ -75,6 +85,9 @@ struct PixelQuadrature
     void set(int n);
 };
 
+//! censoring leaves at least this share of the window's pixels to the fit (else none is censored)
+constexpr double kMinUncensoredShare = 0.25;
+
 struct FitSettings
 {
     CornerModelParams params;
@@ -85,6 +98,8 @@ struct FitSettings
     double minContrast = 0;
     double quantNoise = 0;  // rounding noise of integer depths, 1/sqrt(12) gray levels
     const Lens* lens = 0;   // the calibrated lens (CornerModelParams::cameraMatrix), 0 for none
+    float clipLow = -std::numeric_limits<float>::infinity();  // censored gray levels: <= clipLow, >= clipHigh
+    float clipHigh = std::numeric_limits<float>::infinity();
 };
 
 struct CornerFit
@@ -99,6 +114,7 @@ struct CornerFit
     double rmse = -1, sigma = 0, alpha = 0, beta = 0, gain = 0, offset = 0;
     double covXX = 0, covXY = 0, covYY = 0;
     double curvA = 0, curvB = 0;
+    double offsetU = 0, offsetV = 0, gainU = 0, gainV = 0;  // slopes of the illumination planes (fit coordinates)
 };
 
 
@@ -119,9 +135,10 @@ struct InitialValues
 bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, InitialValues& out);
 //! count n[q] and sum[q] of the gray levels farther than margin from both edges through (x0, y0)
 //! with inclinations alpha, beta, per quadrant q = 2 (chi_a > 0) + (chi_b > 0) (coarse grid when
-//! large), in window coordinates or (fitFrame) in the fit's
+//! large), in window coordinates or (fitFrame) in the fit's; with su, sv also the sums of the
+//! pixels' coordinates there
 void quadrantLevels(const WindowData& w, double x0, double y0, double alpha, double beta, double margin,
-                    double n[4], double sum[4], bool fitFrame = false);
+                    double n[4], double sum[4], bool fitFrame = false, double* su = 0, double* sv = 0);
 //! the L-corner's initial values (pL, preferL) from the four quadrants' gray levels
 void wedgeInit(const WindowData& w, InitialValues& out);
 //! the L-corner's initial values and the preferred type from the four quadrants' statistics
@@ -133,6 +150,14 @@ struct StageData;  // scratch buffers of the fit (corner_fit.cpp)
 //! Levenberg–Marquardt fit of one window, corner starting at offset (window coordinates), of the
 //! given CornerType (CORNER_TYPE_AUTO: the one the window's gray levels suggest), checked by modelCheck()
 void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int type, CornerFit& out, StageData& scratch);
+
+//! CORNER_LIGHT_AUTO frees an illumination plane when it lowers the cost by this many residual
+//! variances: chi^2 with 2 degrees of freedom at p = 0.01 (a plane freed where the light is even
+//! costs the position variance of that corner 16-66 %; one left out where a ramp is, a bias)
+constexpr double kLightPlaneChi2 = 9.21;
+//! the fitted gain plane may change the gain by at most this share of it within the window (the
+//! bright and dark levels do not swap: vignetting and oblique light change it by 5-20 %)
+constexpr double kMaxGainVariation = 0.5;
 
 //! initial values and the model check use the coarse grid (every other row and column) when it
 //! has at least this many pixels
@@ -212,10 +237,11 @@ inline void PixelQuadrature::set(int n)
         }
 }
 
-//! model value kappa + lambda * C_f at pixel (u, v) and its Jacobian J[0..NPARAMS) (parameter order P_*)
+//! model value K + Lambda C_f at pixel (u, v) (the offset and gain planes K, Lambda at the pixel
+//! centre) and its Jacobian J[0..NPARAMS) (parameter order P_*)
 inline double modelAt(const CornerFrame& f, const PixelQuadrature& quad, double u, double v, double* J)
 {
-    // pixel value = kappa + lambda * (area average of C_f over the pixel)
+    // pixel value = K + Lambda * (area average of C_f over the pixel)
     double C = 0, dC[NGEOM] = {0};
     for (size_t q = 0; q < quad.weights.size(); q++)
     {
@@ -224,11 +250,12 @@ inline double modelAt(const CornerFrame& f, const PixelQuadrature& quad, double 
         C += w * f.eval(u + quad.offsets[q].x, v + quad.offsets[q].y, d);
         for (int i = 0; i < NGEOM; i++) dC[i] += w * d[i];
     }
-    const double lambda = f.p[P_GAIN];
-    for (int i = 0; i < NGEOM; i++) J[i] = lambda * dC[i];
-    J[P_GAIN] = C;
-    J[P_OFFSET] = 1;
-    return f.p[P_OFFSET] + lambda * C;
+    const double* p = f.p;
+    const double Lambda = p[P_GAIN] + p[P_GAIN_U] * u + p[P_GAIN_V] * v;
+    for (int i = 0; i < NGEOM; i++) J[i] = Lambda * dC[i];
+    const double lin[NLINEAR] = {C, 1, u, v, u * C, v * C};
+    for (int i = 0; i < NLINEAR; i++) J[P_GAIN + i] = lin[i];
+    return p[P_OFFSET] + p[P_OFFSET_U] * u + p[P_OFFSET_V] * v + Lambda * C;
 }
 
 }} // namespace cv::subpix

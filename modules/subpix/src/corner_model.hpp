@@ -13,15 +13,22 @@
 
 namespace cv { namespace subpix {
 
-//! parameter order: the paper's 7 (corner, edge angles, blur, gain, offset) and the curvatures of
-//! the two edges (held at 0 unless CornerModelParams::curvedEdges)
-enum { P_X = 0, P_Y, P_ALPHA, P_BETA, P_SIGMA, P_CURV_A, P_CURV_B, P_GAIN, P_OFFSET, NPARAMS };
+//! parameter order: the paper's 7 (corner, edge angles, blur, gain, offset), the curvatures of
+//! the two edges (held at 0 unless CornerModelParams::curvedEdges) and the slopes of the offset and
+//! gain planes (held at 0 unless CornerModelParams::illumination frees them); the linear ones
+//! (P_GAIN..P_GAIN_V) in the order of their Jacobian columns (C, 1, u, v, u C, v C)
+enum { P_X = 0, P_Y, P_ALPHA, P_BETA, P_SIGMA, P_CURV_A, P_CURV_B, P_GAIN, P_OFFSET, P_OFFSET_U, P_OFFSET_V,
+       P_GAIN_U, P_GAIN_V, NPARAMS };
+//! number of linear parameters with the illumination planes (gain, offset and the four slopes)
+enum { NLINEAR = NPARAMS - P_GAIN };
 //! number of parameters of the geometric part C_f (x0, y0, alpha, beta, sigma, curvatures)
 enum { NGEOM = 7 };
 
 /** Quantities of the model that depend on the parameters only (not on the pixel): set once per
 Gauss–Newton iteration, shared by all pixels of the window.
-Model: I(u, v) = kappa + lambda * C_f(u, v), C_f = G_sigma * (sgn chi(alpha) sgn chi(beta)),
+Model: I(u, v) = K(u, v) + Lambda(u, v) C_f(u, v) with the offset and gain planes
+K = kappa + kappa_u u + kappa_v v, Lambda = lambda + lambda_u u + lambda_v v (u, v: window coordinates,
+the slopes 0 for even light), C_f = G_sigma * (sgn chi(alpha) sgn chi(beta)),
 chi(w) = (u - x0) sin w - (v - y0) cos w, or with curved edges (exact model)
 chi_c(w) = chi(w) + c_w t(w)^2, t(w) = (u - x0) cos w + (v - y0) sin w the position along the edge:
 a parabola through the corner, whose blurred step is taken as erf(chi_c / (sqrt2 sigma)). */

@@ -19,8 +19,10 @@ std::vector (nor other out-of-line library code) so that nothing compiled for on
 can be shared with another through the linker. */
 struct KernelScratch
 {
+    int* idx0 = 0;                  // points far from both edges (the illumination path)
     int* idx1 = 0;                  // points near one edge
     int* idx2 = 0;                  // points near the apex
+    float* far0 = 0;                // and their C_f = +-1
     float* uq = 0;                  // quadrature: the points of one quadrature node
     float* vq = 0;
     float* Cq = 0;                  // and the model there
@@ -32,7 +34,7 @@ struct KernelScratch
 struct BatchWorkspace
 {
     std::vector<int> ibuf;
-    std::vector<float> fbuf;
+    std::vector<float> fbuf, sbuf;
     std::vector<unsigned char> tbuf;
 
     //! buffers for n points (the quadrature ones only when asked for); they only grow, so that
@@ -40,9 +42,11 @@ struct BatchWorkspace
     KernelScratch get(int n, bool quadrature = false)
     {
         const size_t m = (size_t)std::max(n, 1);
-        if (ibuf.size() < 2 * m) ibuf.resize(2 * m);
+        if (ibuf.size() < 3 * m) ibuf.resize(3 * m);
+        if (sbuf.size() < m) sbuf.resize(m);
         KernelScratch s;
-        s.idx1 = ibuf.data(); s.idx2 = ibuf.data() + m;
+        s.idx1 = ibuf.data(); s.idx2 = ibuf.data() + m; s.idx0 = ibuf.data() + 2 * m;
+        s.far0 = sbuf.data();
         if (quadrature)
         {
             if (fbuf.size() < (3 + NGEOM) * m) fbuf.resize((3 + NGEOM) * m);
@@ -75,12 +79,14 @@ struct ModelKernel
     void (*pixelAverage)(const CornerFrame& f, const float* u, const float* v, int n, const float* qx,
                          const float* qy, const float* qw, int nq, float* C, float* const* dC, const KernelScratch& s);
     /** normal equations of the model at f (pixel centres, no quadrature) over the n pixels
-    (u, v, val): J = (lambda dC[0..ng), 0.., C, 1), ng = NGEOM with curved edges, P_CURV_A without */
+    (u, v, val): J = (lambda dC[0..ng), 0.., C, 1, 0..), ng = NGEOM with curved edges, P_CURV_A
+    without; with planes, also the columns of the illumination planes, J = (Lambda dC[0..ng), 0..,
+    C, 1, u, v, u C, v C) (else their slopes must be 0, and their rows of out are 0) */
     void (*normalEquations)(const CornerFrame& f, const float* u, const float* v, const float* val, int n,
-                            int ng, NormalSums& out, const KernelScratch& s);
+                            int ng, bool planes, NormalSums& out, const KernelScratch& s);
     /** the same from values and Jacobian columns already computed (the quadrature path) */
-    void (*normalFromColumns)(const CornerFrame& f, const float* C, const float* const* dC, const float* val,
-                              int n, int ng, NormalSums& out);
+    void (*normalFromColumns)(const CornerFrame& f, const float* u, const float* v, const float* C,
+                              const float* const* dC, const float* val, int n, int ng, bool planes, NormalSums& out);
 };
 
 //! the kernels compiled into the library that this CPU can run, the baseline first

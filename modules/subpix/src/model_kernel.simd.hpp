@@ -224,9 +224,107 @@ void finish(const CornerFrame& f, const ChunkSums& cs, int ng, int n, double far
     out.cost = cs.rr + farRR;
 }
 
-void normalEquations(const CornerFrame& f, const float* u, const float* v, const float* val, int n, int ng,
-                     NormalSums& out, const KernelScratch& sc)
+//! per-lane partial sums of the normal equations with the illumination planes: the columns
+//! J = (Lambda dC[0..ng), C, 1, u, v, u C, v C) (m = ng + NLINEAR of them) and their products
+struct PlaneSums
 {
+    enum { M = NGEOM + NLINEAR };
+    FloatChunk JJ[M][M], Jr[M];
+    double rr = 0;
+
+    //! adds one chunk's columns first..m; lanes beyond cnt must be 0 in J and r
+    SUBPIX_CHUNK_INLINE void add(const FloatChunk* J, int first, int m, const FloatChunk& r, int cnt)
+    {
+        for (int a = first; a < m; a++)
+        {
+            for (int b = a; b < m; b++) JJ[a][b] += J[a] * J[b];
+            Jr[a] += J[a] * r;
+        }
+        const FloatChunk r2 = r * r;
+        for (int j = 0; j < cnt; j++) rr += r2[j];
+    }
+};
+
+/** One chunk of the illumination path: the points idx[i0 .. i0+cnt) (i0.. when idx is null), their
+C_f and (geometric: ng columns, else far from both edges, dC = 0) Jacobian columns d. */
+SUBPIX_CHUNK_INLINE void planeChunk(const CornerFrame& f, const float* u, const float* v, const float* val, const int* idx,
+                                    int i0, int cnt, const FloatChunk& C, const FloatChunk* d, int ng, bool geometric,
+                                    PlaneSums& ps)
+{
+    const float lam = (float)f.p[P_GAIN], lu = (float)f.p[P_GAIN_U], lv = (float)f.p[P_GAIN_V];
+    const float kap = (float)f.p[P_OFFSET], ku = (float)f.p[P_OFFSET_U], kv = (float)f.p[P_OFFSET_V];
+    FloatChunk pu, pv, g, valid;
+    const bool full = cnt == kChunk;  // (no padding lanes to clear)
+    for (int j = 0; j < kChunk; j++)
+    {
+        const int i = full || j < cnt ? (idx ? idx[i0 + j] : i0 + j) : -1;
+        pu[j] = i >= 0 ? u[i] : 0.f; pv[j] = i >= 0 ? v[i] : 0.f; g[j] = i >= 0 ? val[i] : 0.f;
+        valid[j] = i >= 0 ? 1.f : 0.f;
+    }
+    const FloatChunk Cv = full ? C : C * valid;
+    const FloatChunk Lambda = lam + lu * pu + lv * pv;
+    FloatChunk r = kap + ku * pu + kv * pv + Lambda * C - g;
+    if (!full) r = r * valid;
+    FloatChunk J[PlaneSums::M];
+    if (geometric)
+        for (int a = 0; a < ng; a++) J[a] = full ? Lambda * d[a] : Lambda * d[a] * valid;
+    J[ng] = Cv; J[ng + 1] = valid; J[ng + 2] = pu; J[ng + 3] = pv; J[ng + 4] = pu * Cv; J[ng + 5] = pv * Cv;
+    ps.add(J, geometric ? 0 : ng, ng + NLINEAR, r, cnt);
+}
+
+//! the illumination path's lane sums to the normal equations (geometric column a to parameter a,
+//! linear column ng + l to P_GAIN + l)
+void finishPlanes(const PlaneSums& ps, int ng, NormalSums& out)
+{
+    for (int i = 0; i < NPARAMS; i++)
+    {
+        out.g[i] = 0;
+        for (int j = 0; j < NPARAMS; j++) out.A[i][j] = 0;
+    }
+    const int m = ng + NLINEAR;
+    for (int a = 0; a < m; a++)
+    {
+        const int pa = a < ng ? a : P_GAIN + (a - ng);
+        for (int b = a; b < m; b++)
+        {
+            const int pb = b < ng ? b : P_GAIN + (b - ng);
+            out.A[pa][pb] = out.A[pb][pa] = laneSum(ps.JJ[a][b]);
+        }
+        out.g[pa] = laneSum(ps.Jr[a]);
+    }
+    out.cost = ps.rr;
+}
+
+//! normal equations with the illumination planes (normalEquations with planes)
+void planeNormalEquations(const CornerFrame& f, const float* u, const float* v, const float* val, int n, int ng,
+                          NormalSums& out, const KernelScratch& sc)
+{
+    PlaneSums ps;
+    int n0 = 0;
+    forEachChunk(f, u, v, n, 0, sc,
+        [&](int i, float s) { sc.idx0[n0] = i; sc.far0[n0] = s; n0++; },
+        [&](const int* idx, int i0, int cnt, FloatChunk& C, FloatChunk* d) {
+            planeChunk(f, u, v, val, idx, i0, cnt, C, d, ng, true, ps);
+        });
+    // far from both edges: C = +-1, dC = 0
+    FloatChunk C;
+    for (int i0 = 0; i0 < n0; i0 += kChunk)
+    {
+        const int cnt = imin(kChunk, n0 - i0);
+        for (int j = 0; j < kChunk; j++) C[j] = j < cnt ? sc.far0[i0 + j] : 0.f;
+        planeChunk(f, u, v, val, sc.idx0, i0, cnt, C, 0, ng, false, ps);
+    }
+    finishPlanes(ps, ng, out);
+}
+
+void normalEquations(const CornerFrame& f, const float* u, const float* v, const float* val, int n, int ng,
+                     bool planes, NormalSums& out, const KernelScratch& sc)
+{
+    if (planes)
+    {
+        planeNormalEquations(f, u, v, val, n, ng, out, sc);
+        return;
+    }
     const float lambda = (float)f.p[P_GAIN], kappa = (float)f.p[P_OFFSET];
     ChunkSums cs;
     double farN = 0, farC = 0, farCr = 0, farR = 0, farRR = 0;
@@ -254,9 +352,27 @@ void normalEquations(const CornerFrame& f, const float* u, const float* v, const
     finish(f, cs, ng, n, farN, farC, farCr, farR, farRR, out);
 }
 
-void normalFromColumns(const CornerFrame& f, const float* C, const float* const* dC, const float* val, int n, int ng,
-                       NormalSums& out)
+void normalFromColumns(const CornerFrame& f, const float* u, const float* v, const float* C, const float* const* dC,
+                       const float* val, int n, int ng, bool planes, NormalSums& out)
 {
+    if (planes)
+    {
+        PlaneSums ps;
+        FloatChunk c, d[NGEOM];
+        for (int i0 = 0; i0 < n; i0 += kChunk)
+        {
+            const int cnt = imin(kChunk, n - i0);
+            for (int j = 0; j < kChunk; j++)
+            {
+                const bool in = j < cnt;
+                c[j] = in ? C[i0 + j] : 0.f;
+                for (int q = 0; q < ng; q++) d[q][j] = in ? dC[q][i0 + j] : 0.f;
+            }
+            planeChunk(f, u, v, val, 0, i0, cnt, c, d, ng, true, ps);
+        }
+        finishPlanes(ps, ng, out);
+        return;
+    }
     const float lambda = (float)f.p[P_GAIN], kappa = (float)f.p[P_OFFSET];
     ChunkSums cs;
     FloatChunk c, d[NGEOM], r;

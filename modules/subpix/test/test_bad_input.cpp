@@ -53,6 +53,12 @@ TEST(Subpix_BadInput, invalid_arguments_throw)
     EXPECT_THROW(cornerSubPixModelEx(img, c, Size(5, 5), Size(-1, -1), kCrit, res, prm), cv::Exception);
     prm = CornerModelParams(); prm.pixelQuadrature = 9;
     EXPECT_THROW(cornerSubPixModelEx(img, c, Size(5, 5), Size(-1, -1), kCrit, res, prm), cv::Exception);
+    prm = CornerModelParams(); prm.illumination = 3;
+    EXPECT_THROW(cornerSubPixModelEx(img, c, Size(5, 5), Size(-1, -1), kCrit, res, prm), cv::Exception);
+    prm = CornerModelParams(); prm.clipLow = 200; prm.clipHigh = 100;  // an empty range
+    EXPECT_THROW(cornerSubPixModelEx(img, c, Size(5, 5), Size(-1, -1), kCrit, res, prm), cv::Exception);
+    prm = CornerModelParams(); prm.clipHigh = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW(cornerSubPixModelEx(img, c, Size(5, 5), Size(-1, -1), kCrit, res, prm), cv::Exception);
     try { cornerSubPixModel(img, c, Size(1, 5), Size(-1, -1), kCrit); }
     catch (const cv::Exception& e) { EXPECT_NE(std::string::npos, std::string(e.what()).find("winSize")); }
 }

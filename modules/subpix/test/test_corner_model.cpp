@@ -107,8 +107,10 @@ TEST(Subpix_Model, jacobian_matches_finite_differences)
                 // curvatures only in the exact model (the tanh model has straight edges)
                 const double cA = model == CORNER_MODEL_EXACT ? rng.uniform(-0.02, 0.02) : 0.0;
                 const double cB = model == CORNER_MODEL_EXACT ? rng.uniform(-0.02, 0.02) : 0.0;
+                // with uneven light: the slopes of the offset and gain planes (gray levels per px)
                 double p[NPARAMS] = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), alpha, alpha + shear,
-                                     rng.uniform(0.6, 2.5), cA, cB, rng.uniform(20.0, 100.0), rng.uniform(50.0, 150.0)};
+                                     rng.uniform(0.6, 2.5), cA, cB, rng.uniform(20.0, 100.0), rng.uniform(50.0, 150.0),
+                                     rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)};
                 PixelQuadrature q; q.set(quadN);
                 CornerFrame f;
                 ASSERT_TRUE(f.set(model, p, 1.203));
@@ -226,8 +228,12 @@ TEST(Subpix_Model, batch_float_path_matches_reference)
             {
                 const double alpha = rng.uniform(0.0, CV_PI), shear = rng.uniform(CV_PI / 6, 5 * CV_PI / 6);
                 const double cA = model == CORNER_MODEL_EXACT ? rng.uniform(-0.02, 0.02) : 0.0;
+                // every other trial with the illumination planes (uneven light), the others with even light
+                const bool planes = trial % 2 == 1;
+                const double pu = planes ? rng.uniform(-2.0, 2.0) : 0.0, pv = planes ? rng.uniform(-2.0, 2.0) : 0.0;
+                const double gu = planes ? rng.uniform(-1.0, 1.0) : 0.0, gv = planes ? rng.uniform(-1.0, 1.0) : 0.0;
                 const double p[NPARAMS] = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), alpha, alpha + shear,
-                                           rng.uniform(0.6, 2.5), cA, -cA, 80, 120};
+                                           rng.uniform(0.6, 2.5), cA, -cA, 80, 120, pu, pv, gu, gv};
                 CornerFrame f;
                 ASSERT_TRUE(f.set(model, p, 1.203));
                 const int n = 203;  // not a multiple of the chunk size
@@ -241,7 +247,8 @@ TEST(Subpix_Model, batch_float_path_matches_reference)
                 std::vector<unsigned char> tier(n);
                 BatchWorkspace ws;
                 kernel->evalBatch(f, u.data(), v.data(), n, C.data(), dp, tier.data(), ws.get(n));
-                // reference normal equations, J = (lambda dC, C, 1)
+                // reference normal equations, J = (Lambda dC, C, 1, u, v, u C, v C) (the last four
+                // only with the planes)
                 const int ng = model == CORNER_MODEL_EXACT ? (int)NGEOM : (int)P_CURV_A;
                 double A[NPARAMS][NPARAMS] = {{0}}, g[NPARAMS] = {0}, cost = 0;
                 for (int i = 0; i < n; i++)
@@ -253,9 +260,11 @@ TEST(Subpix_Model, batch_float_path_matches_reference)
                     for (int q = 0; q < NGEOM; q++)
                         EXPECT_NEAR(dC[q], d[q][i], 2e-5 + 1e-4 * std::abs(dC[q])) << "model " << model << " q " << q;
                     double J[NPARAMS] = {0};
-                    for (int q = 0; q < ng; q++) J[q] = p[P_GAIN] * dC[q];
+                    const double Lambda = p[P_GAIN] + gu * u[i] + gv * v[i];
+                    for (int q = 0; q < ng; q++) J[q] = Lambda * dC[q];
                     J[P_GAIN] = Cref; J[P_OFFSET] = 1;
-                    const double r = p[P_OFFSET] + p[P_GAIN] * Cref - val[i];
+                    if (planes) { J[P_OFFSET_U] = u[i]; J[P_OFFSET_V] = v[i]; J[P_GAIN_U] = u[i] * Cref; J[P_GAIN_V] = v[i] * Cref; }
+                    const double r = p[P_OFFSET] + pu * u[i] + pv * v[i] + Lambda * Cref - val[i];
                     for (int a = 0; a < NPARAMS; a++)
                     {
                         g[a] += J[a] * r;
@@ -278,12 +287,13 @@ TEST(Subpix_Model, batch_float_path_matches_reference)
                     double J[NPARAMS];
                     modelAt(f, quad, u[i], v[i], J);
                     EXPECT_NEAR(J[P_GAIN], Ca[i], 2e-5);
+                    const double Lambda = p[P_GAIN] + gu * u[i] + gv * v[i];
                     for (int q = 0; q < NGEOM; q++)
-                        EXPECT_NEAR(J[q] / p[P_GAIN], da[q][i], 2e-5 + 1e-4 * std::abs(J[q] / p[P_GAIN])) << "quadrature, q " << q;
+                        EXPECT_NEAR(J[q] / Lambda, da[q][i], 2e-5 + 1e-4 * std::abs(J[q] / Lambda)) << "quadrature, q " << q;
                 }
                 NormalSums fused, cols;
-                kernel->normalEquations(f, u.data(), v.data(), val.data(), n, ng, fused, ws.get(n));
-                kernel->normalFromColumns(f, C.data(), dp, val.data(), n, ng, cols);
+                kernel->normalEquations(f, u.data(), v.data(), val.data(), n, ng, planes, fused, ws.get(n));
+                kernel->normalFromColumns(f, u.data(), v.data(), C.data(), dp, val.data(), n, ng, planes, cols);
                 for (const NormalSums* s : {&fused, &cols})
                 {
                     EXPECT_NEAR(s->cost, cost, 1e-5 * cost);

@@ -82,6 +82,28 @@ centre; the model (straight edges, the image's blur) is fitted there, and the co
 covariance are mapped back to the image. The corners stay in image pixels; the angles and curvatures
 in the result are those of the straightened frame, which matches the image's directions at the
 window's centre. Without a lens the fit is unchanged.
+
+Uneven light (CornerModelParams::illumination, #CornerIllumination): a brightness ramp along an edge
+projects onto the position derivative of an X-corner, whose edge polarity flips at the corner, so
+a ramp of 10 % of the contrast per 31 px moves the paper's fit by ten times its Cramér–Rao bound.
+The model gains an offset plane and a gain plane,
+\f[
+I(u, v) = (\kappa + \kappa_u u + \kappa_v v) + (\lambda + \lambda_u u + \lambda_v v)\,C_f(u, v)
+\f]
+(u, v: pixel offsets from the window centre; the result's gain and offset are those at the corner).
+Their slopes are partly confounded with the position, so they are freed only where the window
+shows them: at the final step the normal equations (with the planes' columns) give the decrease
+of the cost a Gauss–Newton step would gain by freeing the offset plane, and then also the gain
+plane (a falloff has both: it scales the offset with the gain); each is freed when that decrease exceeds \f$\chi^2_2(0.99) = 9.21\f$ residual variances (a score
+test). The model check compares the flat parts of the window with the planes' levels, and rejects
+a gain plane that changes the gain by half of it within the window.
+
+Clipped pixels (CornerModelParams::censorClipped): pixels at the clipping levels (0 and 255 for 8U,
+0 and 65535 for 16U, or CornerModelParams::clipLow / clipHigh) tell only that the true level is
+beyond them; they are left out of the fit (censored), so that an overexposed square's level is
+fitted from its blurred edge and no longer pulls the corner. The initial values and the gradient
+test still see every pixel; a window where fewer than a quarter of the pixels are left is fitted
+uncensored.
 */
 
 namespace cv
@@ -165,7 +187,27 @@ enum CornerResultColumn
     CORNER_COL_CURV_B     = 13, //!< curvature \f$c_\beta\f$ of edge beta
     CORNER_COL_TYPE       = 14, //!< #CornerType fitted (#CORNER_TYPE_X, #CORNER_TYPE_L, or #CORNER_TYPE_GRADIENT for the fallback); -1 when nothing was fitted
     CORNER_COL_NOISE      = 15, //!< noise level \f$\hat\sigma_n\f$ the window itself shows (gray levels; robust high-pass estimate), 0 when it was not needed: the model check compares the RMSE with it
-    CORNER_RESULT_COLS    = 16  //!< number of columns
+    CORNER_COL_OFFSET_U   = 16, //!< slope \f$\kappa_u\f$ of the offset plane along x (gray levels per px; 0 unless the fit freed the illumination planes, see #CornerIllumination)
+    CORNER_COL_OFFSET_V   = 17, //!< slope \f$\kappa_v\f$ of the offset plane along y
+    CORNER_COL_GAIN_U     = 18, //!< slope \f$\lambda_u\f$ of the gain plane along x (gray levels per px)
+    CORNER_COL_GAIN_V     = 19, //!< slope \f$\lambda_v\f$ of the gain plane along y
+    CORNER_RESULT_COLS    = 20  //!< number of columns
+};
+
+/** @brief Uneven light across the window (CornerModelParams::illumination).
+
+The model's gray level becomes \f$(\kappa + \kappa_u u + \kappa_v v) + (\lambda + \lambda_u u +
+\lambda_v v)\,C_f(u, v)\f$ (u, v: pixel offsets from the window centre): an offset plane (an additive
+ramp: stray light, a lamp on the board) and a gain plane (a multiplicative falloff: vignetting, an
+oblique light). Freeing the four slopes costs accuracy where the light is even (a ramp through an
+X-corner is partly confounded with its position: the Cramér–Rao bound of a 31×31 window at
+\f$\sigma\f$ = 1.5 px rises by 16 % with the offset plane free, 29 % with both), so the default
+frees each plane only where the window shows it. */
+enum CornerIllumination
+{
+    CORNER_LIGHT_UNIFORM = 0, //!< the paper's model: constant offset and gain (Eq. 1)
+    CORNER_LIGHT_AUTO    = 1, //!< free the offset plane where it lowers the cost significantly, then the gain plane where it lowers it further (score test, \f$\chi^2_2\f$ at p = 0.01) in windows of at least 17×17 pixels (winSize 8; smaller ones as #CORNER_LIGHT_UNIFORM)
+    CORNER_LIGHT_PLANES  = 2  //!< both planes always free (13 parameters with curved edges)
 };
 
 /** @brief Options of cornerSubPixModelEx(). The defaults are those used by cornerSubPixModel().
@@ -175,7 +217,8 @@ struct CV_EXPORTS_W_SIMPLE CornerModelParams
     CV_WRAP CornerModelParams()
         : model(CORNER_MODEL_EXACT), initialSigma(0.0), tanhRho(1.203), pixelQuadrature(1),
           lmDamping(1e-3), lmMaxRejects(12), maxShift(0.0), minContrast(0.0), minSNR(1.0),
-          curvedEdges(false), useThreads(true), cornerType(CORNER_TYPE_AUTO), gradientFallback(true), fisheye(false)
+          curvedEdges(false), useThreads(true), cornerType(CORNER_TYPE_AUTO), gradientFallback(true), fisheye(false),
+          illumination(CORNER_LIGHT_AUTO), censorClipped(true), clipLow(0.0), clipHigh(0.0)
     {}
     CV_PROP_RW int    model;           //!< #CornerModelType
     CV_PROP_RW double initialSigma;    //!< starting blur \f$\sigma\f$ (px); <= 0: estimated from the window's gradient profile (paper: 1)
@@ -196,6 +239,10 @@ struct CV_EXPORTS_W_SIMPLE CornerModelParams
     CV_PROP_RW Mat    cameraMatrix;
     CV_PROP_RW Mat    distCoeffs;      //!< with cameraMatrix: the distortion of cv::projectPoints (k1, k2, p1, p2[, k3[, k4, k5, k6[, s1..s4[, τx, τy]]]]; 4, 5, 8, 12 or 14 values, the tilt τx = τy = 0: no tilted sensor) or, when fisheye, cv::fisheye's k1..k4
     CV_PROP_RW bool   fisheye;         //!< distCoeffs are cv::fisheye's (equidistant model, fields up to and beyond 180°)
+    CV_PROP_RW int    illumination;    //!< #CornerIllumination: which illumination planes the fit may free
+    CV_PROP_RW bool   censorClipped;   //!< leave pixels at the clipping levels out of the fit (censored: an overexposed square's true level is unknown)
+    CV_PROP_RW double clipLow;         //!< with censorClipped: pixels <= clipLow or >= clipHigh are censored; clipLow = clipHigh = 0 (default): the depth's limits, 0 and 255 for 8U, 0 and 65535 for 16U, none for float images
+    CV_PROP_RW double clipHigh;        //!< see clipLow
 };
 
 /** @brief Refines corner locations by fitting a blurred-corner model; a drop-in for cv::cornerSubPix.
@@ -225,7 +272,7 @@ CV_EXPORTS_W void cornerSubPixModel(InputArray image, InputOutputArray corners, 
 As cornerSubPixModel(), with options and with one row of results per corner (see
 #CornerResultColumn): status, the fit RMSE of paper Eq. 11, the fitted \f$\sigma, \alpha, \beta,
 \lambda, \kappa\f$, the number of iterations and the 2×2 covariance of the corner position
-\f$\hat\sigma^2 (J^TJ)^{-1}\f$ with \f$\hat\sigma^2 = \sum\varepsilon^2/(N-7)\f$.
+\f$\hat\sigma^2 (J^TJ)^{-1}\f$ with \f$\hat\sigma^2 = \sum\varepsilon^2/(N-p)\f$ (p: the parameters fitted, 7 for straight edges and even light).
 
 @param image See cornerSubPixModel().
 @param corners See cornerSubPixModel(); corners with status >= #CORNER_FAILED are left unchanged.

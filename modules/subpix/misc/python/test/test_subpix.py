@@ -78,6 +78,31 @@ class subpix_test(NewOpenCVTests):
         b = cv.renderPlanarTarget((0, 0, 64, 64), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]), pattern, 1.0, 40, 210, 1.0, 4)
         np.testing.assert_array_equal(a, b)
 
+    def test_uneven_light_and_clipping(self):
+        # an additive ramp of (1.2, -0.9) gray levels per px through the corner: the default call
+        # frees the offset plane (result columns CORNER_COL_OFFSET_U/V), the paper's model is biased
+        img, truth, init = scene(noise=0.0)
+        yy, xx = np.mgrid[0:64, 0:64].astype(np.float64)
+        rng = np.random.default_rng(5)
+        lit = img.astype(np.float64) + 1.2 * (xx - truth[0]) - 0.9 * (yy - truth[1]) + rng.normal(0, 2, img.shape)
+        lit = np.clip(np.round(lit), 0, 255).astype(np.uint8)
+        crit = (cv.TERM_CRITERIA_EPS + cv.TERM_CRITERIA_COUNT, 100, 1e-4)
+        prm = cv.CornerModelParams()
+        self.assertEqual(prm.illumination, cv.CORNER_LIGHT_AUTO)
+        self.assertTrue(prm.censorClipped)
+        corners, res = cv.cornerSubPixModelEx(lit, init.copy(), (15, 15), (-1, -1), crit, params=prm)
+        err = np.linalg.norm(corners.reshape(2) - truth)
+        self.assertLess(err, 0.03)
+        self.assertAlmostEqual(res[0, cv.CORNER_COL_OFFSET_U], 1.2, delta=0.15)
+        self.assertAlmostEqual(res[0, cv.CORNER_COL_OFFSET_V], -0.9, delta=0.15)
+        prm.illumination = cv.CORNER_LIGHT_UNIFORM
+        corners_u, _ = cv.cornerSubPixModelEx(lit, init.copy(), (15, 15), (-1, -1), crit, params=prm)
+        self.assertGreater(np.linalg.norm(corners_u.reshape(2) - truth), 3 * err)
+        prm = cv.CornerModelParams()
+        prm.clipLow, prm.clipHigh = 200.0, 100.0
+        with self.assertRaises(cv.error):
+            cv.cornerSubPixModelEx(lit, init.copy(), (15, 15), (-1, -1), crit, params=prm)
+
     def test_bad_input_raises(self):
         img, truth, init = scene()
         crit = (cv.TERM_CRITERIA_COUNT, 10, 0)

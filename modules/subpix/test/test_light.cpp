@@ -1,0 +1,166 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// Corners under real light: illumination planes (CornerModelParams::illumination) and clipped pixels
+// (CornerModelParams::censorClipped).
+#include "test_precomp.hpp"
+
+namespace opencv_test { namespace {
+using namespace subpix_test;
+
+static const TermCriteria kCrit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+
+//! the scene of trial k: an X-corner turned and sheared differently each time, 31 x 31 window
+static CornerScene lightScene(int k)
+{
+    CornerScene sc;
+    sc.rotation = 0.2 + 0.37 * k;
+    sc.shearDeg = 70 + 7 * (k % 6);
+    sc.psf = 1.5;
+    sc.noise = 2;
+    sc.corner = Point2d(31.3 + 0.07 * k, 32.6 - 0.05 * k);
+    return sc;
+}
+
+//! the render plus an additive ramp (ku, kv gray levels per px) and a gain falloff (gray level x (1
+//! + e . (x - corner))) about the true corner, noise, 8 bits
+static Mat litRender(const CornerScene& sc, Vec2d ramp, Vec2d falloff, uint64 seed)
+{
+    Mat f = sc.renderFloat();
+    const Point2d c = sc.truth();
+    for (int y = 0; y < f.rows; y++)
+        for (int x = 0; x < f.cols; x++)
+        {
+            float& g = f.at<float>(y, x);
+            const double dx = x - c.x, dy = y - c.y;
+            g = (float)(g * (1 + falloff[0] * dx + falloff[1] * dy) + ramp[0] * dx + ramp[1] * dy);
+        }
+    Mat n(f.size(), CV_32F);
+    RNG rng(seed);
+    rng.fill(n, RNG::NORMAL, 0, sc.noise);
+    f += n;
+    Mat out;
+    f.convertTo(out, CV_8U);
+    return out;
+}
+
+struct LightRun { double rms = 0; int failed = 0; std::vector<Mat> results; };
+
+static LightRun runLight(Vec2d ramp, Vec2d falloff, int illumination, int trials = 8)
+{
+    LightRun r;
+    double s2 = 0;
+    for (int k = 0; k < trials; k++)
+    {
+        const CornerScene sc = lightScene(k);
+        const Point2d truth = sc.truth();
+        std::vector<Point2f> c(1, Point2f((float)truth.x + 0.7f, (float)truth.y - 0.5f));
+        CornerModelParams prm;
+        prm.illumination = illumination;
+        Mat res;
+        cornerSubPixModelEx(litRender(sc, ramp, falloff, 100 + k), c, Size(15, 15), Size(-1, -1), kCrit, res, prm);
+        if (res.at<double>(0, CORNER_COL_STATUS) >= CORNER_FAILED) r.failed++;
+        const double e = dist(Point2d(c[0]), truth);
+        s2 += e * e;
+        r.results.push_back(res);
+    }
+    r.rms = std::sqrt(s2 / trials);
+    return r;
+}
+
+// an additive ramp of 1.5 gray levels per px (27 % of the contrast per 31 px): the paper's model
+// is biased by a tenth of a pixel, the default call frees the offset plane and measures its slope
+TEST(Subpix_Light, additive_ramp_is_fitted)
+{
+    const Vec2d ramp(1.2, -0.9);
+    const LightRun uniform = runLight(ramp, Vec2d(0, 0), CORNER_LIGHT_UNIFORM);
+    const LightRun def = runLight(ramp, Vec2d(0, 0), CORNER_LIGHT_AUTO);
+    EXPECT_EQ(0, def.failed);
+    EXPECT_LT(def.rms, 0.02);
+    EXPECT_GT(uniform.rms, 3 * def.rms) << "the ramp no longer biases the paper's model: the test shows nothing";
+    for (const Mat& res : def.results)
+    {
+        EXPECT_NEAR(ramp[0], res.at<double>(0, CORNER_COL_OFFSET_U), 0.15);
+        EXPECT_NEAR(ramp[1], res.at<double>(0, CORNER_COL_OFFSET_V), 0.15);
+    }
+}
+
+// vignetting: the gray levels x (1 +- 0.6 % per px), about 19 % per 31 px
+TEST(Subpix_Light, falloff_is_fitted)
+{
+    const Vec2d falloff(0.005, 0.0035);
+    const LightRun uniform = runLight(Vec2d(0, 0), falloff, CORNER_LIGHT_UNIFORM);
+    const LightRun def = runLight(Vec2d(0, 0), falloff, CORNER_LIGHT_AUTO);
+    EXPECT_EQ(0, def.failed);
+    EXPECT_LT(def.rms, 0.02);
+    EXPECT_GT(uniform.rms, 3 * def.rms);
+    // the gain plane's slope is the gain times the falloff (lambda = 85 at the corner)
+    for (const Mat& res : def.results)
+    {
+        const double lambda = res.at<double>(0, CORNER_COL_GAIN);
+        EXPECT_NEAR(falloff[0] * lambda, res.at<double>(0, CORNER_COL_GAIN_U), 0.15);
+        EXPECT_NEAR(falloff[1] * lambda, res.at<double>(0, CORNER_COL_GAIN_V), 0.15);
+    }
+}
+
+// even light: the planes stay out of the fit (the score test at p = 0.01) and the corner is where
+// the paper's model puts it
+TEST(Subpix_Light, even_light_keeps_the_paper_model)
+{
+    const LightRun uniform = runLight(Vec2d(0, 0), Vec2d(0, 0), CORNER_LIGHT_UNIFORM, 12);
+    const LightRun def = runLight(Vec2d(0, 0), Vec2d(0, 0), CORNER_LIGHT_AUTO, 12);
+    int freed = 0;
+    for (const Mat& res : def.results)
+        freed += res.at<double>(0, CORNER_COL_OFFSET_U) != 0 || res.at<double>(0, CORNER_COL_GAIN_U) != 0;
+    EXPECT_LE(freed, 1);
+    EXPECT_LT(def.rms, 1.1 * uniform.rms);
+    // CORNER_LIGHT_PLANES frees them always: still refined, slopes near 0
+    const LightRun planes = runLight(Vec2d(0, 0), Vec2d(0, 0), CORNER_LIGHT_PLANES, 12);
+    EXPECT_EQ(0, planes.failed);
+    EXPECT_LT(planes.rms, 0.03);
+    for (const Mat& res : planes.results)
+        EXPECT_LT(std::abs(res.at<double>(0, CORNER_COL_OFFSET_U)), 0.2);
+}
+
+// an overexposed board: the bright squares at 340 gray levels, clipped at 255; the clipped pixels
+// are censored (left out of the fit)
+TEST(Subpix_Light, clipped_highlights_are_censored)
+{
+    double s2[2] = {0, 0};
+    const int trials = 8;
+    for (int k = 0; k < trials; k++)
+    {
+        CornerScene sc = lightScene(k);
+        sc.gMax = 340;
+        const Mat img = sc.render(200 + k);
+        const Point2d truth = sc.truth();
+        for (int censor = 0; censor < 2; censor++)
+        {
+            std::vector<Point2f> c(1, Point2f((float)truth.x - 0.6f, (float)truth.y + 0.8f));
+            CornerModelParams prm;
+            prm.censorClipped = censor == 1;
+            Mat res;
+            cornerSubPixModelEx(img, c, Size(15, 15), Size(-1, -1), kCrit, res, prm);
+            EXPECT_LT(res.at<double>(0, CORNER_COL_STATUS), CORNER_FAILED) << "trial " << k << " censor " << censor;
+            const double e = dist(Point2d(c[0]), truth);
+            s2[censor] += e * e;
+            if (censor)  // the model's bright level is the true one, beyond the clipping level
+                EXPECT_NEAR(0.5 * (340 - 40), res.at<double>(0, CORNER_COL_GAIN), 15) << "trial " << k;
+        }
+    }
+    const double without = std::sqrt(s2[0] / trials), with = std::sqrt(s2[1] / trials);
+    EXPECT_LT(with, 0.02);
+    EXPECT_GT(without, 1.5 * with);
+    // a 16-bit image: censored at its limit, 65535
+    CornerScene sc = lightScene(1);
+    sc.gMax = 340 * 257; sc.gMin = 40 * 257; sc.depth = CV_16U; sc.noise = 2 * 257;
+    const Mat img16 = sc.render(7);  // saturated at 65535
+    std::vector<Point2f> c(1, Point2f((float)sc.truth().x + 0.5f, (float)sc.truth().y));
+    Mat res;
+    cornerSubPixModelEx(img16, c, Size(15, 15), Size(-1, -1), kCrit, res);
+    EXPECT_LT(dist(Point2d(c[0]), sc.truth()), 0.03);
+    EXPECT_NEAR(0.5 * (340 - 40) * 257, res.at<double>(0, CORNER_COL_GAIN), 15 * 257);
+}
+
+}} // namespace
