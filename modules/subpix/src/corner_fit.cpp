@@ -81,16 +81,28 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
     for (int j = -halfH; j <= halfH; j++)
     {
         const float* r = row(j);
-        const bool zzRow = std::abs(j) <= zeroZone.height, evenRow = (j & 1) == 0;
-        for (int i = -halfW; i <= halfW; i++)
+        // the row's pixels outside the zero zone: one run, or two on either side of it
+        const int zw = std::abs(j) <= zeroZone.height ? zeroZone.width : -1;
+        const int runs[2][2] = {{-halfW, zw >= 0 ? -zw - 1 : halfW}, {zw + 1, halfW}};
+        for (int k = 0; k < (zw >= 0 ? 2 : 1); k++)
         {
-            if (zzRow && std::abs(i) <= zeroZone.width) continue;
-            expected++;
-            const float g = r[i];
-            if (!std::isfinite(g)) continue;  // outside the image, or a NaN/Inf pixel (or beyond float)
-            pu[n] = (float)i; pv[n] = (float)j; pg[n] = g; n++;
-            lo = std::min(lo, g); hi = std::max(hi, g);
-            if (evenRow && (i & 1) == 0) { qu[nc] = (float)i; qv[nc] = (float)j; qg[nc] = g; nc++; }
+            const int a = runs[k][0], b = runs[k][1];
+            expected += std::max(0, b - a + 1);
+            // branch-free: every pixel is written, the count advances over the finite ones (NaN
+            // outside the image, or a NaN/Inf pixel, or beyond float)
+            for (int i = a; i <= b; i++)
+            {
+                const float g = r[i];
+                const bool ok = std::isfinite(g);
+                pu[n] = (float)i; pv[n] = (float)j; pg[n] = g; n += ok;
+                lo = ok ? std::min(lo, g) : lo; hi = ok ? std::max(hi, g) : hi;
+            }
+            if (j & 1) continue;
+            for (int i = a + (a & 1); i <= b; i += 2)  // the coarse grid: even rows and columns
+            {
+                const float g = r[i];
+                qu[nc] = (float)i; qv[nc] = (float)j; qg[nc] = g; nc += std::isfinite(g);
+            }
         }
     }
     u.resize(n); v.resize(n); val.resize(n); cu.resize(nc); cv.resize(nc); cval.resize(nc);

@@ -96,7 +96,7 @@ SUBPIX_CHUNK_INLINE void loadPoints(const CornerFrame& f, const float* u, const 
 }
 
 /** The model at every point: the far ones (exact model) through onFar(i, s), the others chunk by
-chunk through onChunk(idx, i0, cnt, C, d) with the chunk's points idx[i0 .. i0+cnt) (i0.. when idx
+chunk through onChunk(idx, i0, cnt, C, d, du, dv) with the chunk's points idx[i0 .. i0+cnt) (i0.. when idx
 is null), its values C and Jacobian columns d (onChunk may overwrite them). */
 template<typename OnFar, typename OnChunk>
 SUBPIX_CHUNK_INLINE void forEachChunk(const CornerFrame& f, const float* u, const float* v, int n, unsigned char* tier,
@@ -123,7 +123,7 @@ SUBPIX_CHUNK_INLINE void forEachChunk(const CornerFrame& f, const float* u, cons
             const int cnt = imin(kChunk, m - i0);
             loadPoints(f, u, v, idx, i0, cnt, du, dv);
             evalChunk(f, f.model == CORNER_MODEL_TANH ? 0 : pass + 1, du, dv, C, d);
-            onChunk(idx, i0, cnt, C, d);
+            onChunk(idx, i0, cnt, C, d, du, dv);
         }
     }
 }
@@ -136,7 +136,7 @@ void evalBatch(const CornerFrame& f, const float* u, const float* v, int n, floa
             C[i] = s;
             for (int q = 0; q < NGEOM; q++) dC[q][i] = 0.f;
         },
-        [&](const int* idx, int i0, int cnt, FloatChunk& cC, FloatChunk* cd) {
+        [&](const int* idx, int i0, int cnt, FloatChunk& cC, FloatChunk* cd, const FloatChunk&, const FloatChunk&) {
             for (int j = 0; j < cnt; j++)
             {
                 const int i = idx ? idx[i0 + j] : i0 + j;
@@ -246,21 +246,34 @@ struct PlaneSums
 };
 
 /** One chunk of the illumination path: the points idx[i0 .. i0+cnt) (i0.. when idx is null), their
-C_f and (geometric: ng columns, else far from both edges, dC = 0) Jacobian columns d. */
+C_f and (geometric: ng columns, else far from both edges, dC = 0) Jacobian columns d; du, dv (when
+given): the points relative to the corner, zero-padded, as forEachChunk loaded them. */
 SUBPIX_CHUNK_INLINE void planeChunk(const CornerFrame& f, const float* u, const float* v, const float* val, const int* idx,
                                     int i0, int cnt, const FloatChunk& C, const FloatChunk* d, int ng, bool geometric,
-                                    PlaneSums& ps)
+                                    PlaneSums& ps, const FloatChunk* du = 0, const FloatChunk* dv = 0)
 {
     const float lam = (float)f.p[P_GAIN], lu = (float)f.p[P_GAIN_U], lv = (float)f.p[P_GAIN_V];
     const float kap = (float)f.p[P_OFFSET], ku = (float)f.p[P_OFFSET_U], kv = (float)f.p[P_OFFSET_V];
     FloatChunk pu, pv, g, valid;
     const bool full = cnt == kChunk;  // (no padding lanes to clear)
-    for (int j = 0; j < kChunk; j++)
+    if (du && dv)
     {
-        const int i = full || j < cnt ? (idx ? idx[i0 + j] : i0 + j) : -1;
-        pu[j] = i >= 0 ? u[i] : 0.f; pv[j] = i >= 0 ? v[i] : 0.f; g[j] = i >= 0 ? val[i] : 0.f;
-        valid[j] = i >= 0 ? 1.f : 0.f;
+        for (int j = 0; j < kChunk; j++)
+        {
+            const int i = full || j < cnt ? (idx ? idx[i0 + j] : i0 + j) : -1;
+            g[j] = i >= 0 ? val[i] : 0.f;
+            valid[j] = i >= 0 ? 1.f : 0.f;
+        }
+        // the pixel coordinates back from the corner's (padding lanes: 0)
+        pu = (*du + (float)f.p[P_X]) * valid; pv = (*dv + (float)f.p[P_Y]) * valid;
     }
+    else
+        for (int j = 0; j < kChunk; j++)
+        {
+            const int i = full || j < cnt ? (idx ? idx[i0 + j] : i0 + j) : -1;
+            pu[j] = i >= 0 ? u[i] : 0.f; pv[j] = i >= 0 ? v[i] : 0.f; g[j] = i >= 0 ? val[i] : 0.f;
+            valid[j] = i >= 0 ? 1.f : 0.f;
+        }
     const FloatChunk Cv = full ? C : C * valid;
     const FloatChunk Lambda = lam + lu * pu + lv * pv;
     FloatChunk r = kap + ku * pu + kv * pv + Lambda * C - g;
@@ -303,8 +316,8 @@ void planeNormalEquations(const CornerFrame& f, const float* u, const float* v, 
     int n0 = 0;
     forEachChunk(f, u, v, n, 0, sc,
         [&](int i, float s) { sc.idx0[n0] = i; sc.far0[n0] = s; n0++; },
-        [&](const int* idx, int i0, int cnt, FloatChunk& C, FloatChunk* d) {
-            planeChunk(f, u, v, val, idx, i0, cnt, C, d, ng, true, ps);
+        [&](const int* idx, int i0, int cnt, FloatChunk& C, FloatChunk* d, const FloatChunk& du, const FloatChunk& dv) {
+            planeChunk(f, u, v, val, idx, i0, cnt, C, d, ng, true, ps, &du, &dv);
         });
     // far from both edges: C = +-1, dC = 0
     FloatChunk C;
@@ -335,7 +348,7 @@ void normalEquations(const CornerFrame& f, const float* u, const float* v, const
             const double r = K + L * s - val[i];
             farN += 1; farC += s; farCr += s * r; farR += r; farRR += r * r;
         },
-        [&](const int* idx, int i0, int cnt, FloatChunk& C, FloatChunk* d) {
+        [&](const int* idx, int i0, int cnt, FloatChunk& C, FloatChunk* d, const FloatChunk&, const FloatChunk&) {
             FloatChunk g;
             for (int j = 0; j < kChunk; j++) g[j] = j < cnt ? val[idx ? idx[i0 + j] : i0 + j] : 0.f;
             FloatChunk r = kappa + lambda * C - g;
