@@ -368,26 +368,9 @@ void normalEquations(const CornerFrame& f, const float* u, const float* v, const
 void normalFromColumns(const CornerFrame& f, const float* u, const float* v, const float* C, const float* const* dC,
                        const float* val, int n, int ng, bool planes, NormalSums& out)
 {
-    if (planes)
-    {
-        PlaneSums ps;
-        FloatChunk c, d[NGEOM];
-        for (int i0 = 0; i0 < n; i0 += kChunk)
-        {
-            const int cnt = imin(kChunk, n - i0);
-            for (int j = 0; j < kChunk; j++)
-            {
-                const bool in = j < cnt;
-                c[j] = in ? C[i0 + j] : 0.f;
-                for (int q = 0; q < ng; q++) d[q][j] = in ? dC[q][i0 + j] : 0.f;
-            }
-            planeChunk(f, u, v, val, 0, i0, cnt, c, d, ng, true, ps);
-        }
-        finishPlanes(ps, ng, out);
-        return;
-    }
     const float lambda = (float)f.p[P_GAIN], kappa = (float)f.p[P_OFFSET];
     ChunkSums cs;
+    PlaneSums ps;
     FloatChunk c, d[NGEOM], r;
     for (int i0 = 0; i0 < n; i0 += kChunk)
     {
@@ -399,9 +382,11 @@ void normalFromColumns(const CornerFrame& f, const float* u, const float* v, con
             for (int q = 0; q < ng; q++) d[q][j] = in ? dC[q][i0 + j] : 0.f;
             r[j] = in ? kappa + lambda * C[i0 + j] - val[i0 + j] : 0.f;
         }
-        cs.add(ng, c, d, r, cnt);
+        if (planes) planeChunk(f, u, v, val, 0, i0, cnt, c, d, ng, true, ps);
+        else cs.add(ng, c, d, r, cnt);
     }
-    finish(f, cs, ng, n, 0, 0, 0, 0, 0, out);
+    if (planes) finishPlanes(ps, ng, out);
+    else finish(f, cs, ng, n, 0, 0, 0, 0, 0, out);
 }
 
 }}} // namespace cv::subpix::SUBPIX_SIMD_NS
