@@ -739,7 +739,10 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
     // the illumination planes: free throughout (CORNER_LIGHT_PLANES), or freed by the score test
     // at the final step of large windows (CORNER_LIGHT_AUTO; see lightPlanes)
     unsigned free = s.params.illumination == CORNER_LIGHT_PLANES ? (unsigned)(FREE_STRAIGHT | FREE_PLANES) : (unsigned)FREE_STRAIGHT;
-    const bool testLight = s.params.illumination == CORNER_LIGHT_AUTO && sparse;
+    // (not in a lens-straightened frame: its pixels are not a uniform grid and the image's blur
+    // varies across it, which the planes' columns partly take up: + lens at k1 = -5 went from
+    // 0.99x to 1.20x its bound with the test, distortion.md)
+    const bool testLight = s.params.illumination == CORNER_LIGHT_AUTO && sparse && !w.straight;
     Stage coarse, fine;
     if (s.maxIters > 1 || !sparse)
     {

@@ -206,7 +206,7 @@ frees each plane only where the window shows it. */
 enum CornerIllumination
 {
     CORNER_LIGHT_UNIFORM = 0, //!< the paper's model: constant offset and gain (Eq. 1)
-    CORNER_LIGHT_AUTO    = 1, //!< free the offset plane where it lowers the cost significantly, then the gain plane where it lowers it further (score test, \f$\chi^2_2\f$ at p = 0.01) in windows of at least 17×17 pixels (winSize 8; smaller ones as #CORNER_LIGHT_UNIFORM)
+    CORNER_LIGHT_AUTO    = 1, //!< free the offset plane where it lowers the cost significantly, then the gain plane where it lowers it further (score test, \f$\chi^2_2\f$ at p = 0.01) in windows of at least 17×17 pixels (winSize 8) without a lens (CornerModelParams::cameraMatrix); else as #CORNER_LIGHT_UNIFORM
     CORNER_LIGHT_PLANES  = 2  //!< both planes always free (13 parameters with curved edges)
 };
 
