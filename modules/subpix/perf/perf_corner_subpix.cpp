@@ -148,7 +148,7 @@ PERF_TEST_P(CornerRefineWindow, board_20x15,
     const int refiner = get<0>(GetParam()), win = get<1>(GetParam());
     const bool parallel = get<2>(GetParam());
 #ifndef SUBPIX_PERF_HAVE_CHESSBOARD
-    if (refiner == REFINER_FIND4QUAD) throw SkipTestException("find4QuadCornerSubpix needs calib3d");
+    if (refiner == REFINER_FIND4QUAD) throw SkipTestException("find4QuadCornerSubpix needs calib3d (4.x) or objdetect (5.x)");
 #endif
     const subpix_scenes::BoardScene& b = board20x15();
     const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
@@ -174,7 +174,7 @@ typedef TestBaseWithParam<bool> ChessboardAccuracy;
 PERF_TEST_P(ChessboardAccuracy, board_20x15_findChessboardCornersSB, testing::Bool())
 {
 #ifndef SUBPIX_PERF_HAVE_CHESSBOARD
-    throw SkipTestException("findChessboardCornersSB needs calib3d");
+    throw SkipTestException("findChessboardCornersSB needs calib3d (4.x) or objdetect (5.x)");
 #else
     const subpix_scenes::BoardScene& b = board20x15();
     const int threads = getNumThreads();

@@ -2,8 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 #include "perf_precomp.hpp"
-#include "opencv2/calib3d.hpp"
 
+#ifdef SUBPIX_PERF_HAVE_PNP  // (solvePnPWeighted needs calib3d in 4.x, geometry in 5.x)
 namespace opencv_test { namespace {
 
 enum { PNP_WEIGHTED = 0, PNP_ITERATIVE = 1 };
@@ -38,3 +38,4 @@ PERF_TEST_P(PnPWeighted, planar_points, testing::Combine(PnPMethod::all(), testi
 }
 
 }} // namespace
+#endif

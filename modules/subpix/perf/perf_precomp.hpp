@@ -8,8 +8,16 @@
 #include "opencv2/imgproc.hpp"
 #include "opencv2/subpix.hpp"
 #include "opencv2/opencv_modules.hpp"
-#ifdef HAVE_OPENCV_CALIB3D  // OpenCV 4.x: find4QuadCornerSubpix, findChessboardCornersSB
+#if defined(HAVE_OPENCV_GEOMETRY)  // OpenCV 5.x: solvePnP, projectPoints in geometry
+#  include "opencv2/geometry.hpp"
+#  define SUBPIX_PERF_HAVE_PNP 1
+#  ifdef HAVE_OPENCV_OBJDETECT      // find4QuadCornerSubpix, findChessboardCornersSB
+#    include "opencv2/objdetect.hpp"
+#    define SUBPIX_PERF_HAVE_CHESSBOARD 1
+#  endif
+#elif defined(HAVE_OPENCV_CALIB3D)  // OpenCV 4.x: all of them in calib3d
 #  include "opencv2/calib3d.hpp"
+#  define SUBPIX_PERF_HAVE_PNP 1
 #  define SUBPIX_PERF_HAVE_CHESSBOARD 1
 #endif
 #include "perf_scenes.hpp"

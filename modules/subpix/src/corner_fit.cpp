@@ -21,7 +21,11 @@ struct Normal
 {
     MatP A;       // J^T J
     VecP g;       // J^T r, r = model - data
-    double cost;  // sum r^2
+    double cost;  // sum r^2 (with censored pixels: + their terms, accumulateCensored)
+    double rss;   // sum r^2 over the uncensored pixels
+    int n;        // the uncensored pixels
+    //! residual variance with k free parameters (of the uncensored pixels)
+    double variance(int k) const { return rss / std::max(1, n - k); }
 };
 
 //! atan2 to about 1.5e-3 rad (a degree-7 odd polynomial on [0, 1] and octant folding)
@@ -112,6 +116,7 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
     clipped = (int)val.size() < expected;
     straight = false;
     censored = false;
+    clipLow = -std::numeric_limits<float>::infinity(); clipHigh = std::numeric_limits<float>::infinity();
     return (int)val.size() >= std::max(25, expected / 2);
 }
 
@@ -152,26 +157,33 @@ bool WindowData::straighten(const Lens& lens)
     return 2 * m >= n;
 }
 
-void WindowData::censor(float lo, float hi)
+void WindowData::censor(float lo, float hi, double rounding, double noiseFloor)
 {
     censored = false;
     if (!(lo > -std::numeric_limits<float>::infinity()) && !(hi < std::numeric_limits<float>::infinity())) return;
-    // (gray levels converted from 3 or 4 clipped channels are the limit up to float rounding)
-    const float tol = 1e-3f;
-    if (minValue > lo + tol && maxValue < hi - tol) return;  // no pixel at a clipping level
+    if (minValue > lo + kClipTolerance && maxValue < hi - kClipTolerance) return;  // no pixel at a clipping level
+    clipLow = lo; clipHigh = hi;  // (windowNoise leaves the clipped pixels out)
     const PixelSet all = fitPixels(false), coarse = fitPixels(true);
-    auto kept = [&](float g) { return g > lo + tol && g < hi - tol; };
+    auto side = [&](float g) { return g <= lo + kClipTolerance ? -1.f : g >= hi - kClipTolerance ? 1.f : 0.f; };
     int n = 0;
-    for (int m = 0; m < all.n; m++) n += kept(all.g[m]);
+    for (int m = 0; m < all.n; m++) n += side(all.g[m]) == 0;
     if (n == all.n || n < std::max(25, (int)(kMinUncensoredShare * all.n))) return;
-    auto copyKept = [&](const PixelSet& px, std::vector<float>& cu_, std::vector<float>& cv_, std::vector<float>& cg) {
-        cu_.clear(); cv_.clear(); cg.clear();
+    auto split = [&](const PixelSet& px, std::vector<float>& ku_, std::vector<float>& kv_, std::vector<float>& kg,
+                     std::vector<float>& xu_, std::vector<float>& xv_, std::vector<float>& xs) {
+        ku_.clear(); kv_.clear(); kg.clear(); xu_.clear(); xv_.clear(); xs.clear();
         for (int m = 0; m < px.n; m++)
-            if (kept(px.g[m])) { cu_.push_back(px.u[m]); cv_.push_back(px.v[m]); cg.push_back(px.g[m]); }
+        {
+            const float sd = side(px.g[m]);
+            if (sd == 0) { ku_.push_back(px.u[m]); kv_.push_back(px.v[m]); kg.push_back(px.g[m]); }
+            else { xu_.push_back(px.u[m]); xv_.push_back(px.v[m]); xs.push_back(sd); }
+        }
     };
-    copyKept(all, ku, kv, kval);
-    copyKept(coarse, kcu, kcv, kcval);
+    split(all, ku, kv, kval, xu, xv, xside);
+    split(coarse, kcu, kcv, kcval, xcu, xcv, xcside);
+    censorLow = lo + rounding; censorHigh = hi - rounding;
     censored = true;
+    // the likelihood's noise: the window's, where no pixel is clipped (a clipped plateau has none)
+    censorNoise = std::max(windowNoise(*this), noiseFloor);
 }
 
 bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, InitialValues& out)  // offset: by value, refined below
@@ -425,6 +437,7 @@ struct StageData
     const float* v = 0;
     const float* val = 0;
     int n = 0;
+    CensoredSet x = kNoCensoredPixels;  // the censored pixels (WindowData::censor)
     // the quadrature path's pixel averages, and the kernels' scratch
     std::vector<float> C, dC[NGEOM];
     BatchWorkspace ws;
@@ -434,6 +447,7 @@ struct StageData
     {
         const PixelSet px = w.fitPixels(coarse);
         u = px.u; v = px.v; val = px.g; n = px.n;
+        x = w.censoredPixels(coarse);
     }
 };
 
@@ -455,6 +469,75 @@ inline int freeCount(unsigned free)
     int n = 0;
     for (int i = 0; i < NPARAMS; i++) n += (free >> i) & 1;
     return n;
+}
+
+//! log Phi(t) and the inverse Mills ratio phi(t) / Phi(t) of the standard normal distribution
+//! (below t = -30, where Phi underflows soon after, their asymptotic forms)
+inline void logPhiMills(double t, double& logPhi, double& mills)
+{
+    const double logSqrt2Pi = 0.91893853320467274;
+    if (t < -30)
+    {
+        logPhi = -0.5 * t * t - std::log(-t) - logSqrt2Pi;
+        mills = -t - 1 / t;
+        return;
+    }
+    const double P = 0.5 * std::erfc(-t * 0.70710678118654752);
+    logPhi = std::log(P);
+    mills = std::exp(-0.5 * t * t - logSqrt2Pi) / P;
+}
+
+/** Adds the censored pixels' terms to ne (a Tobit likelihood, Tobin 1958). A pixel at the upper
+clipping level observes only that the gray level mu + noise is above it: likelihood Phi(t),
+t = (mu - high) / s (at the lower level t = (low - mu) / s), s the noise sigma. In the units of the
+cost (sum r^2 = -2 s^2 log-likelihood + const) its term is -2 s^2 log Phi(t); its gradient is that
+of a residual r = -+ s m(t) (m = phi / Phi: the expected excess of the true gray level over the
+level), its Gauss–Newton weight the curvature m (m + t), in (0, 1). The fit is then the
+maximum-likelihood one of clipped data: far beyond the level a pixel adds nothing, a model on the
+wrong side of it a residual to the level. Columns as the kernel's: (Lambda dC, C, 1, u, v, u C, v C). */
+void accumulateCensored(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd, Normal& ne, int ng, bool planes)
+{
+    const CensoredSet& x = sd.x;
+    const int n = x.n;
+    const KernelScratch scratch = sd.ws.get(n, true);
+    float qx[16], qy[16], qw[16];
+    const int nq = (int)std::min(quad.weights.size(), (size_t)16);
+    for (int q = 0; q < nq; q++)
+    {
+        qx[q] = (float)quad.offsets[q].x; qy[q] = (float)quad.offsets[q].y; qw[q] = (float)quad.weights[q];
+    }
+    sd.C.resize(std::max(sd.C.size(), (size_t)n));
+    float* dC[NGEOM];
+    for (int i = 0; i < NGEOM; i++) { sd.dC[i].resize(sd.C.size()); dC[i] = sd.dC[i].data(); }
+    modelKernel().pixelAverage(f, x.u, x.v, n, qx, qy, qw, nq, sd.C.data(), dC, scratch);
+    const double* p = f.p;
+    const double s = x.noise;
+    int cols[NPARAMS], m = 0;  // the parameters the columns belong to
+    for (int a = 0; a < ng; a++) cols[m++] = a;
+    for (int l = P_GAIN; l < (planes ? (int)NPARAMS : (int)P_OFFSET_U); l++) cols[m++] = l;
+    for (int i = 0; i < n; i++)
+    {
+        const double u = x.u[i], v = x.v[i], C = sd.C[i];
+        const double Lambda = p[P_GAIN] + p[P_GAIN_U] * u + p[P_GAIN_V] * v;
+        const double mu = p[P_OFFSET] + p[P_OFFSET_U] * u + p[P_OFFSET_V] * v + Lambda * C;
+        const bool upper = x.side[i] > 0;
+        const double t = upper ? (mu - x.high) / s : (x.low - mu) / s;
+        double logPhi, mills;
+        logPhiMills(t, logPhi, mills);
+        const double r = upper ? -s * mills : s * mills;
+        const double wt = std::min(std::max(mills * (mills + t), 0.0), 1.0);
+        double J[NPARAMS];
+        int k = 0;
+        for (int a = 0; a < ng; a++) J[k++] = Lambda * dC[a][i];
+        J[k++] = C; J[k++] = 1;
+        if (planes) { J[k++] = u; J[k++] = v; J[k++] = u * C; J[k++] = v * C; }
+        for (int a = 0; a < m; a++)
+        {
+            ne.g[cols[a]] += r * J[a];
+            for (int b = 0; b < m; b++) ne.A(cols[a], cols[b]) += wt * J[a] * J[b];
+        }
+        ne.cost -= 2 * s * s * logPhi;
+    }
 }
 
 /** normal equations of the model at f over the stage's pixels (the kernel chosen for this CPU):
@@ -489,7 +572,9 @@ void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd
         ne.g[i] = sums.g[i];
         for (int j = 0; j < NPARAMS; j++) ne.A(i, j) = sums.A[i][j];
     }
-    ne.cost = sums.cost;
+    ne.cost = ne.rss = sums.cost;
+    ne.n = n;
+    if (sd.x.n > 0) accumulateCensored(f, quad, sd, ne, ng, planes);
 }
 
 inline void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd, Normal& ne, unsigned free)
@@ -595,7 +680,7 @@ plane, each freed when the decrease of the cost it adds to a Gauss–Newton step
 (a score test: chi^2 with 2 degrees of freedom in units of the residual variance). The decrease
 g_M^T A_MM^-1 g_M of a leading set M of parameters is |L_M^-1 g_M|^2 with the Cholesky factor of
 all of them, whose order is the free ones, the offset plane, the gain plane (P_*): one factorisation. */
-unsigned lightPlanes(const Normal& ne, unsigned free, int nPixels)
+unsigned lightPlanes(const Normal& ne, unsigned free)
 {
     const FreeCholesky chol(ne.A, free | FREE_PLANES);
     if (!chol.ok) return free;
@@ -608,7 +693,7 @@ unsigned lightPlanes(const Normal& ne, unsigned free, int nPixels)
         y[i] = s / chol.L[i][i];
         for (int m = i < nf ? 0 : i < nf + 2 ? 1 : 2; m < 3; m++) dec[m] += y[i] * y[i];
     }
-    const double var = std::max(ne.cost - dec[2], 0.0) / std::max(1, nPixels - chol.n);
+    const double var = std::max(ne.rss - dec[2], 0.0) / std::max(1, ne.n - chol.n);
     if (!(var > 0)) return free;
     const double t = kLightPlaneChi2 * var;
     if (!(dec[1] - dec[0] > t)) return free;
@@ -767,7 +852,7 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
         // model again (as cv::cornerSubPix takes its last step); the cost is the linearised one.
         // The same normal equations tell whether the window shows uneven light (testLight).
         accumulate(f0, quad, sd, ne, false, testLight || (free & FREE_PLANES));
-        if (testLight) free = lightPlanes(ne, free, sd.n);
+        if (testLight) free = lightPlanes(ne, free);
         const VecP delta = dampedStep(ne, 1e-9, free);
         double pn[NPARAMS];
         for (int i = 0; i < NPARAMS; i++) pn[i] = p[i] + delta[i];
@@ -777,8 +862,9 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
             dx * dx + dy * dy <= s.maxShift * s.maxShift && pn[P_SIGMA] > 0.1 &&
             fn.set(s.params.model, pn, s.params.tanhRho, shape))
         {
-            const double predicted = ne.cost + linearisedChange(ne, delta);
-            ne.cost = std::max(predicted, 0.0);
+            const double change = linearisedChange(ne, delta);
+            ne.cost = std::max(ne.cost + change, 0.0);
+            ne.rss = std::max(ne.rss + change, 0.0);  // (with censored pixels: near enough)
             std::copy(pn, pn + NPARAMS, p);
             fine.status = CORNER_CONVERGED;
             fine.iterations = 1;
@@ -799,7 +885,7 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
         Normal nc;
         const Stage cs = lmStage(w, sd, s, shape, quad, offset, fineIters, s.eps, pc, nc, free | FREE_CURVED);
         out.iterations += cs.iterations;
-        const double var = ne.cost / std::max(1, nFit - freeCount(free | FREE_CURVED));
+        const double var = ne.variance(freeCount(free | FREE_CURVED));
         if ((cs.status == CORNER_CONVERGED || cs.status == CORNER_MAX_ITER) && ne.cost - nc.cost > 13.8 * var)
         {
             std::copy(pc, pc + NPARAMS, p);
@@ -814,7 +900,7 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
     }
 
     const int N = nFit;
-    const double sigma2 = ne.cost / std::max(1, N - freeCount(free));
+    const double sigma2 = ne.variance(freeCount(free));
     if (status == CORNER_DIVERGED)
     {
         out.status = status;
@@ -833,7 +919,7 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
     {
         // the model check tells a low contrast (the residual is the window's noise) from a misfit
         out.status = CORNER_LOW_CONTRAST;
-        out.rmse = std::sqrt(ne.cost / std::max(1, N));
+        out.rmse = std::sqrt(ne.rss / std::max(1, N));
         out.gain = gain0;
         out.pixels = N;
         return;
@@ -872,7 +958,7 @@ static void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, 
     const double gainSign = lambda * gain0 < 0 ? -1.0 : 1.0;  // the gain plane turns with the gain
     out.status = (status == CORNER_CONVERGED && w.clipped) ? CORNER_CLIPPED : status;
     out.x = p[P_X]; out.y = p[P_Y];
-    out.rmse = std::sqrt(ne.cost / std::max(1, N));
+    out.rmse = std::sqrt(ne.rss / std::max(1, N));
     out.sigma = p[P_SIGMA];
     out.alpha = alpha; out.beta = beta;
     out.gain = lambda; out.offset = offset0;
@@ -891,6 +977,14 @@ double windowNoise(const WindowData& w)
     // variance s^2 a response of variance 36 s^2. The median of |response| is robust to the
     // pixels near the apex: s = median / (0.6745 * 6). On every other pixel of large windows.
     static thread_local std::vector<float> resp;
+    // (not where a pixel of the 3 x 3 neighbourhood is at a clipping level: a clipped plateau is flat)
+    const bool clip = w.clipLow > -std::numeric_limits<float>::infinity() || w.clipHigh < std::numeric_limits<float>::infinity();
+    const float lo = w.clipLow + kClipTolerance, hi = w.clipHigh - kClipTolerance;
+    auto clippedAround = [lo, hi](const float* a, const float* b, const float* c) {
+        const float mn = std::min({a[-1], a[0], a[1], b[-1], b[0], b[1], c[-1], c[0], c[1]});
+        const float mx = std::max({a[-1], a[0], a[1], b[-1], b[0], b[1], c[-1], c[0], c[1]});
+        return mn <= lo || mx >= hi;
+    };
     const int step = (2 * w.halfW + 1) * (2 * w.halfH + 1) >= kNoiseSparsePixels ? 2 : 1;
     resp.clear();
     for (int j = -w.halfH; j <= w.halfH; j += step)
@@ -901,7 +995,7 @@ double windowNoise(const WindowData& w)
             const float a = r0[i - 1] - 2 * r0[i] + r0[i + 1], b = r1[i - 1] - 2 * r1[i] + r1[i + 1],
                         c = r2[i - 1] - 2 * r2[i] + r2[i + 1];
             const float x = a - 2 * b + c;
-            if (std::isfinite(x)) resp.push_back(std::abs(x));
+            if (std::isfinite(x) && !(clip && clippedAround(r0 + i, r1 + i, r2 + i))) resp.push_back(std::abs(x));
         }
     }
     if (resp.empty()) return 0;
@@ -1025,7 +1119,7 @@ bool hasGradientCorner(const WindowData& w)
 static bool loadWindow(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w)
 {
     if (!w.load(img, c0, win, zeroZone) || (s.lens && !w.straighten(*s.lens))) return false;
-    w.censor(s.clipLow, s.clipHigh);
+    w.censor(s.clipLow, s.clipHigh, s.quantNoise > 0 ? 0.5 : 0.0, std::max(s.quantNoise, kMinCensorNoise * w.halfRange));
     return true;
 }
 

@@ -22,6 +22,17 @@ struct PixelSet
     int n;
 };
 
+//! the censored pixels of a window (WindowData::censor) and their likelihood's levels and noise
+struct CensoredSet
+{
+    const float* u;
+    const float* v;
+    const float* side;  // +1: at the upper clipping level, -1: at the lower one
+    int n;
+    double low, high, noise;
+};
+const CensoredSet kNoCensoredPixels = {0, 0, 0, 0, 0, 0, 1};
+
 //! Gray values of one window; pixel coordinates relative to the window centre (an image pixel).
 struct WindowData
 {
@@ -50,11 +61,24 @@ struct WindowData
     //! maps the pixels to the lens-straightened frame about the window centre; false when the
     //! centre has no ray or fewer than half of the pixels do
     bool straighten(const Lens& lens);
-    //! the fit's pixels without those at the clipping levels (pixels <= lo or >= hi): censored
-    //! unless fewer than kMinUncensoredShare of the pixels (or 25) would be left
+    //! the pixels at the clipping levels (gray levels <= lo or >= hi) are censored observations:
+    //! out of the fit's pixels (fitPixels), in censoredPixels, unless fewer than
+    //! kMinUncensoredShare of the pixels (or 25) would be left. rounding: the quantisation's
+    //! half step (0.5 for integer depths: 255 is any gray level from 254.5 up)
     bool censored = false;
-    std::vector<float> ku, kv, kval, kcu, kcv, kcval;
-    void censor(float lo, float hi);
+    std::vector<float> ku, kv, kval, kcu, kcv, kcval;        // the uncensored pixels (all, coarse grid)
+    std::vector<float> xu, xv, xside, xcu, xcv, xcside;      // the censored ones; side +1 upper, -1 lower
+    float clipLow = -std::numeric_limits<float>::infinity(); // the clipping levels censor() was given
+    float clipHigh = std::numeric_limits<float>::infinity();
+    double censorLow = 0, censorHigh = 0;  // the true gray level is below / above these (gray levels)
+    double censorNoise = 0;                // the noise sigma of the censored likelihood
+    void censor(float lo, float hi, double rounding, double noiseFloor);
+    CensoredSet censoredPixels(bool coarse) const
+    {
+        if (!censored) return kNoCensoredPixels;
+        return coarse ? CensoredSet{xcu.data(), xcv.data(), xcside.data(), (int)xcu.size(), censorLow, censorHigh, censorNoise}
+                      : CensoredSet{xu.data(), xv.data(), xside.data(), (int)xu.size(), censorLow, censorHigh, censorNoise};
+    }
     //! the pixels in the coordinates of the fit: the straightened frame when there is one, less
     //! the censored ones
     PixelSet fitPixels(bool coarse) const
@@ -87,6 +111,12 @@ struct PixelQuadrature
 
 //! censoring leaves at least this share of the window's pixels to the fit (else none is censored)
 constexpr double kMinUncensoredShare = 0.25;
+//! a gray level within this of a clipping level is at it (gray levels converted from 3 or 4
+//! clipped channels are the limit up to float rounding)
+constexpr float kClipTolerance = 1e-3f;
+//! the censored likelihood's noise sigma is at least this share of half the window's range (float
+//! images without noise), and at least the quantisation's
+constexpr double kMinCensorNoise = 1e-3;
 
 struct FitSettings
 {

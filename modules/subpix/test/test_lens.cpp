@@ -55,7 +55,7 @@ struct LensScene
 
 const double kFisheyeK[4] = {0.02, -0.004, 0.0005, -0.00003};
 
-#if defined(SUBPIX_STANDALONE) || defined(HAVE_OPENCV_CALIB3D)
+#if defined(HAVE_OPENCV_CALIB3D) || defined(HAVE_OPENCV_GEOMETRY)
 TEST(Subpix_Lens, projection_matches_opencv)
 {
     // the renderer's ground truth through each lens model against cv::projectPoints / cv::fisheye

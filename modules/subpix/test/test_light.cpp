@@ -163,4 +163,39 @@ TEST(Subpix_Light, clipped_highlights_are_censored)
     EXPECT_NEAR(0.5 * (340 - 40) * 257, res.at<double>(0, CORNER_COL_GAIN), 15 * 257);
 }
 
+// levels within the noise's reach of the limits (dark 2, bright 253, noise 5 gray levels): a third
+// of the pixels read 0 or 255. They are censored observations (a Tobit likelihood): the fitted
+// levels are the true ones; fitting them as data pulls both levels towards the middle (the
+// clipped noise's mean: the gain by 1.0 gray levels here)
+TEST(Subpix_Light, noise_at_the_limits_is_censored)
+{
+    const int trials = 8;
+    double gain[2] = {0, 0}, offset[2] = {0, 0}, s2[2] = {0, 0};
+    for (int k = 0; k < trials; k++)
+    {
+        CornerScene sc = lightScene(k);
+        sc.gMin = 2; sc.gMax = 253; sc.noise = 5;
+        const Mat img = sc.render(300 + k);
+        for (int censor = 0; censor < 2; censor++)
+        {
+            std::vector<Point2f> c(1, Point2f((float)sc.truth().x + 0.4f, (float)sc.truth().y + 0.6f));
+            CornerModelParams prm;
+            prm.censorClipped = censor == 1;
+            Mat res;
+            cornerSubPixModelEx(img, c, Size(15, 15), Size(-1, -1), kCrit, res, prm);
+            ASSERT_LT(res.at<double>(0, CORNER_COL_STATUS), CORNER_FAILED) << "trial " << k << " censor " << censor;
+            gain[censor] += res.at<double>(0, CORNER_COL_GAIN) / trials;
+            offset[censor] += res.at<double>(0, CORNER_COL_OFFSET) / trials;
+            const double e = dist(Point2d(c[0]), sc.truth());
+            s2[censor] += e * e / trials;
+        }
+    }
+    const double trueGain = 0.5 * (253 - 2), trueOffset = 0.5 * (253 + 2);
+    EXPECT_NEAR(trueGain, gain[1], 0.5);
+    EXPECT_NEAR(trueOffset, offset[1], 0.5);
+    EXPECT_GT(trueGain - gain[0], 0.6);  // the clipped noise as data: levels pulled inwards (by 1.0)
+    EXPECT_LT(std::sqrt(s2[1]), 0.05);
+    EXPECT_LT(std::sqrt(s2[1]), 1.2 * std::sqrt(s2[0]));  // the position no worse for it
+}
+
 }} // namespace

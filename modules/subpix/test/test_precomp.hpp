@@ -10,18 +10,17 @@
 #  include <gtest/gtest.h>
 #  include "opencv2/core.hpp"
 #  include "opencv2/imgproc.hpp"
-#  include "opencv2/calib3d.hpp"
 #  define CV_TEST_MAIN(resourcesubdir) \
     int main(int argc, char** argv) { ::testing::InitGoogleTest(&argc, argv); return RUN_ALL_TESTS(); }
 namespace opencv_test { using namespace cv; }
 #else
 #  include "opencv2/ts.hpp"
-#  include "opencv2/opencv_modules.hpp"
-#  if defined(HAVE_OPENCV_GEOMETRY)
-#    include "opencv2/geometry.hpp"
-#  elif defined(HAVE_OPENCV_CALIB3D)
-#    include "opencv2/calib3d.hpp"
-#  endif
+#endif
+#include "opencv2/opencv_modules.hpp"
+#if defined(HAVE_OPENCV_GEOMETRY)   // 5.x: solvePnP, projectPoints, Rodrigues, fisheye
+#  include "opencv2/geometry.hpp"
+#elif defined(HAVE_OPENCV_CALIB3D)  // 4.x
+#  include "opencv2/calib3d.hpp"
 #endif
 
 #include <thread>

@@ -100,10 +100,15 @@ a gain plane that changes the gain by half of it within the window.
 
 Clipped pixels (CornerModelParams::censorClipped): pixels at the clipping levels (0 and 255 for 8U,
 0 and 65535 for 16U, or CornerModelParams::clipLow / clipHigh) tell only that the true level is
-beyond them; they are left out of the fit (censored), so that an overexposed square's level is
-fitted from its blurred edge and no longer pulls the corner. The initial values and the gradient
-test still see every pixel; a window where fewer than a quarter of the pixels are left is fitted
-uncensored.
+beyond them. They enter the fit as censored observations (a Tobit likelihood, \cite Tobin1958): a
+pixel read at the upper level \f$h\f$ contributes \f$-\log\Phi((\mu - h)/\sigma_n)\f$, \f$\mu\f$ the
+model's gray level and \f$\sigma_n\f$ the window's noise (estimated where no pixel is clipped; the
+level is \f$h - 0.5\f$ for integer depths, where rounding reads \f$h\f$ from there up), and
+likewise at the lower level. So an overexposed square's level is fitted from its blurred edge and
+no longer pulls the corner, and levels within the noise's reach of the limits (a dark square at a
+few gray levels) are not biased by the clipped or by the truncated noise. The covariance is that of
+the censored likelihood. The initial values and the gradient test still see every pixel; a window
+where fewer than a quarter of the pixels would be left uncensored is fitted as it reads.
 */
 
 namespace cv
@@ -240,7 +245,7 @@ struct CV_EXPORTS_W_SIMPLE CornerModelParams
     CV_PROP_RW Mat    distCoeffs;      //!< with cameraMatrix: the distortion of cv::projectPoints (k1, k2, p1, p2[, k3[, k4, k5, k6[, s1..s4[, τx, τy]]]]; 4, 5, 8, 12 or 14 values, the tilt τx = τy = 0: no tilted sensor) or, when fisheye, cv::fisheye's k1..k4
     CV_PROP_RW bool   fisheye;         //!< distCoeffs are cv::fisheye's (equidistant model, fields up to and beyond 180°)
     CV_PROP_RW int    illumination;    //!< #CornerIllumination: which illumination planes the fit may free
-    CV_PROP_RW bool   censorClipped;   //!< leave pixels at the clipping levels out of the fit (censored: an overexposed square's true level is unknown)
+    CV_PROP_RW bool   censorClipped;   //!< pixels at the clipping levels are censored observations (a Tobit likelihood: an overexposed square's true level is only known to be beyond the level)
     CV_PROP_RW double clipLow;         //!< with censorClipped: pixels <= clipLow or >= clipHigh are censored; clipLow = clipHigh = 0 (default): the depth's limits, 0 and 255 for 8U, 0 and 65535 for 16U, none for float images
     CV_PROP_RW double clipHigh;        //!< see clipLow
 };
