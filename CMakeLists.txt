@@ -14,9 +14,10 @@ option(SUBPIX_BUILD_SAMPLES "Build the samples" ON)
 option(SUBPIX_BUILD_BENCHMARKS "Build the repo-level benchmark study (perf/)" ON)
 option(SUBPIX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
-find_package(OpenCV QUIET COMPONENTS core imgproc calib3d imgcodecs)
+# calib3d in 4.x; in 5.x its parts are geometry (solvePnP), calib (calibrateCamera), objdetect (chessboards)
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs OPTIONAL_COMPONENTS calib3d geometry calib objdetect)
 if(NOT OpenCV_FOUND)
-  message(FATAL_ERROR "OpenCV (core, imgproc, calib3d, imgcodecs) not found: apt-get install libopencv-dev")
+  message(FATAL_ERROR "OpenCV (core, imgproc, imgcodecs; calib3d or geometry) not found: apt-get install libopencv-dev")
 endif()
 find_package(Eigen3 3.3 QUIET NO_MODULE)
 if(NOT TARGET Eigen3::Eigen)
@@ -54,7 +55,7 @@ include(CMakePackageConfigHelpers)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/subpixConfig.cmake.in
 "@PACKAGE_INIT@
 include(CMakeFindDependencyMacro)
-find_dependency(OpenCV COMPONENTS core imgproc calib3d imgcodecs)
+find_dependency(OpenCV COMPONENTS core imgproc imgcodecs OPTIONAL_COMPONENTS calib3d geometry calib objdetect)
 include(\"\${CMAKE_CURRENT_LIST_DIR}/subpixTargets.cmake\")
 ")
 configure_package_config_file(${CMAKE_CURRENT_BINARY_DIR}/subpixConfig.cmake.in

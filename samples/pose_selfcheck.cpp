@@ -9,7 +9,6 @@
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/calib3d.hpp>
 #include <opencv2/subpix.hpp>
 #include "samples_utility.hpp"
 

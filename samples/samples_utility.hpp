@@ -10,6 +10,14 @@
 #include <cmath>
 #include <vector>
 #include <opencv2/core.hpp>
+#include <opencv2/opencv_modules.hpp>
+#ifdef HAVE_OPENCV_CALIB3D    // OpenCV 4.x
+#  include <opencv2/calib3d.hpp>
+#else                         // 5.x: calib3d split up
+#  include <opencv2/geometry.hpp>   // solvePnP, projectPoints, Rodrigues
+#  include <opencv2/calib.hpp>      // calibrateCamera
+#  include <opencv2/objdetect.hpp>  // findChessboardCorners, drawChessboardCorners
+#endif
 
 namespace subpix_samples {
 

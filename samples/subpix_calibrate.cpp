@@ -16,8 +16,6 @@
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/calib3d.hpp>
 #include <opencv2/subpix.hpp>
 #include "samples_utility.hpp"
 #ifdef SUBPIX_HAVE_ARUCO
@@ -90,19 +88,22 @@ std::string saveView(const Mat& render, RNG& rng, double noise, const std::strin
 //! blur 1 px, noise 2 gray levels), written as PNG files into dir
 std::vector<std::string> renderViews(const std::string& dir, Size board, int count)
 {
-    const Mat K = (Mat_<double>(3, 3) << 520, 0, 320, 0, 520, 240, 0, 0, 1);
-    const Mat dist = (Mat_<double>(1, 5) << -0.25, 0.05, 0, 0, 0);
+    // (Matx, not the Mat_ comma initializer: OpenCV 5 has none)
+    const Mat K(Matx33d(520, 0, 320, 0, 520, 240, 0, 0, 1));
+    const Mat dist(Matx<double, 1, 5>(-0.25, 0.05, 0, 0, 0));
     const Size squares(board.width + 1, board.height + 1);
     RNG rng(2018);
     std::vector<std::string> files;
     utils::fs::createDirectories(dir);
     for (int v = 0; v < count; v++)
     {
-        const Mat rvec = (Mat_<double>(3, 1) << rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(-0.3, 0.3));
+        const double rx = rng.uniform(-0.5, 0.5), ry = rng.uniform(-0.5, 0.5), rz = rng.uniform(-0.3, 0.3);
+        const Mat rvec(Vec3d(rx, ry, rz));
         const Mat R = [&]() { Mat r; Rodrigues(rvec, r); return r; }();
         // board centre about 0.4 m in front of the camera, squares of 25 mm
-        const Mat centre = (Mat_<double>(3, 1) << squares.width * 0.0125, squares.height * 0.0125, 0);
-        const Mat tvec = (Mat_<double>(3, 1) << rng.uniform(-0.03, 0.03), rng.uniform(-0.03, 0.03), rng.uniform(0.38, 0.45)) - R * centre;
+        const Mat centre(Vec3d(squares.width * 0.0125, squares.height * 0.0125, 0));
+        const double tx = rng.uniform(-0.03, 0.03), ty = rng.uniform(-0.03, 0.03), tz = rng.uniform(0.38, 0.45);
+        const Mat tvec = Mat(Vec3d(tx, ty, tz)) - R * centre;
         Mat f;
         renderChessboard(f, Rect(0, 0, 640, 480), K, dist, rvec, tvec, squares, 0.025, 40, 210, 1.0, 4);
         files.push_back(saveView(f, rng, 2, dir, "rendered", v + 1));

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages subpix needs (both build modes). Idempotent.
+# Installs the Debian 12 packages subpix needs (both build modes), and those given as arguments
+# (e.g. python3-pip python3-venv for scripts/build_wheel.sh). Idempotent.
 set -euo pipefail
 PKGS=(build-essential cmake ninja-build ccache pkg-config git xz-utils dpkg-dev
       libopencv-dev libeigen3-dev libgtest-dev
       python3-dev python3-numpy python3-pytest
-      libjpeg-dev libpng-dev zlib1g-dev)
+      libjpeg-dev libpng-dev zlib1g-dev "$@")
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

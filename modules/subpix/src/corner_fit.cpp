@@ -181,9 +181,9 @@ void WindowData::censor(float lo, float hi, double rounding, double noiseFloor)
     split(all, ku, kv, kval, xu, xv, xside);
     split(coarse, kcu, kcv, kcval, xcu, xcv, xcside);
     censorLow = lo + rounding; censorHigh = hi - rounding;
-    censored = true;
     // the likelihood's noise: the window's, where no pixel is clipped (a clipped plateau has none)
     censorNoise = std::max(windowNoise(*this), noiseFloor);
+    censored = censorNoise > 0 && std::isfinite(censorNoise);  // (else fitted as it reads)
 }
 
 bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, InitialValues& out)  // offset: by value, refined below
