@@ -8,8 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/opencv_modules.hpp>
 #ifdef HAVE_OPENCV_CALIB3D    // OpenCV 4.x
 #  include <opencv2/calib3d.hpp>
@@ -20,6 +22,14 @@
 #endif
 
 namespace subpix_samples {
+
+//! cv::putText, or nothing where this OpenCV has no text rendering (5.x built without HarfBuzz
+//! raises StsNotImplemented): the figures then have no labels
+inline void drawLabel(cv::Mat& img, const std::string& text, cv::Point org, double scale, cv::Scalar color)
+{
+    try { cv::putText(img, text, org, cv::FONT_HERSHEY_SIMPLEX, scale, color, 1, cv::LINE_AA); }
+    catch (const cv::Exception& e) { if (e.code != cv::Error::StsNotImplemented) throw; }
+}
 
 //! the refinement window (winSize) for chessboard views with board.width x board.height corners
 //! (cv::findChessboardCorners order): half the smallest distance between neighbouring corners

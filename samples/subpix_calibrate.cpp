@@ -188,8 +188,8 @@ Mat residualPanel(const std::string& name, const std::vector<Point2d>& res)
     }
     mean /= std::max<size_t>(1, res.size());
     circle(panel, c, cvRound(mean * scale), Scalar(0, 160, 0), 2);
-    putText(panel, name, Point(6, 16), FONT_HERSHEY_SIMPLEX, 0.45, Scalar(0, 0, 0), 1, LINE_AA);
-    putText(panel, format("mean %.3f px (circle), full scale +-1 px", mean), Point(6, 34), FONT_HERSHEY_SIMPLEX, 0.4, Scalar(0, 0, 0), 1, LINE_AA);
+    subpix_samples::drawLabel(panel, name, Point(6, 16), 0.45, Scalar(0, 0, 0));
+    subpix_samples::drawLabel(panel, format("mean %.3f px (circle), full scale +-1 px", mean), Point(6, 34), 0.4, Scalar(0, 0, 0));
     return panel;
 }
 
@@ -269,8 +269,7 @@ void writeOverlay(const Mat& img, const std::vector<Point2f>& pts, const Mat& re
         const bool failed = res.at<double>(i, CORNER_COL_STATUS) >= CORNER_FAILED;
         const Scalar col = failed ? Scalar(128, 128, 128) : w.at<double>(i) > 0 ? Scalar(0, 200, 0) : Scalar(0, 0, 255);
         circle(overlay, pts[i], 6, col, 2, LINE_AA);
-        putText(overlay, format("%.1f", res.at<double>(i, CORNER_COL_RMSE)), pts[i] + Point2f(7, -7),
-                FONT_HERSHEY_SIMPLEX, 0.35, col, 1, LINE_AA);
+        subpix_samples::drawLabel(overlay, format("%.1f", res.at<double>(i, CORNER_COL_RMSE)), Point(pts[i] + Point2f(7, -7)), 0.35, col);
     }
     imwrite(path, overlay);
 }
@@ -428,7 +427,9 @@ int main(int argc, char** argv)
                 const auto t0 = std::chrono::steady_clock::now();
                 bool ok = true;
                 if (m.kind == 1) cornerSubPix(images[v], c, Size(win, win), Size(-1, -1), crit);
-                else if (m.kind == 5) ok = findChessboardCornersSB(images[v], board, c, CALIB_CB_ACCURACY | CALIB_CB_NORMALIZE_IMAGE);
+                // (CALIB_CB_ACCURACY alone: with CALIB_CB_NORMALIZE_IMAGE, whose histogram equalisation
+                // reshapes the edges, its corners on exact renders are 0.15 px off, 0.01-0.06 px without)
+                else if (m.kind == 5) ok = findChessboardCornersSB(images[v], board, c, CALIB_CB_ACCURACY);
                 ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
                 if (ok) { pts.push_back(c); objs.push_back(m.kind == 5 ? obj : objects[v]); keptIdx.push_back((int)v); }
             }

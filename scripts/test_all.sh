@@ -4,6 +4,9 @@
 #   2. installed package + consumer project           5. Python tests of the in-tree cv2
 #   3. in-tree accuracy tests (opencv_test_subpix)    6. repo-level tests (samples on real photos, bench)
 #   7. a smoke run of the libFuzzer targets (scripts/fuzz.sh 20000)
+#   8. OpenCV 5.1.0 in-tree (from its PyPI sdist): opencv_test_subpix, perf sanity, the Python tests
+#      and the main job (scripts/test_opencv_versions.sh 5.1.0; SUBPIX_CI_VERSIONS="" skips it,
+#      SUBPIX_CI_VERSIONS="4.14.0 5.1.0" adds others)
 # Ends with one line "N passed, N failed" counting the groups.
 set -uo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
@@ -37,6 +40,9 @@ else
 fi
 step "repo-level tests" bash "$REPO/test/run_repo_tests.sh" "$BUILD"
 step "fuzz smoke (20000 executions per target)" bash "$REPO/scripts/fuzz.sh" 20000
+for v in ${SUBPIX_CI_VERSIONS-5.1.0}; do
+  step "OpenCV $v in-tree: tests, perf sanity, Python tests, main job" bash "$REPO/scripts/test_opencv_versions.sh" "$v"
+done
 echo
 [ ${#failures[@]} -eq 0 ] || echo "failed: ${failures[*]}"
 echo "$passed passed, $failed failed"

@@ -128,7 +128,7 @@ SUBPIX_CHUNK_INLINE void forEachChunk(const CornerFrame& f, const float* u, cons
     }
 }
 
-void evalBatch(const CornerFrame& f, const float* u, const float* v, int n, float* C, float* const* dC,
+static void evalBatch(const CornerFrame& f, const float* u, const float* v, int n, float* C, float* const* dC,
                unsigned char* tier, const KernelScratch& sc)
 {
     forEachChunk(f, u, v, n, tier, sc,
@@ -146,7 +146,7 @@ void evalBatch(const CornerFrame& f, const float* u, const float* v, int n, floa
         });
 }
 
-void pixelAverage(const CornerFrame& f, const float* u, const float* v, int n, const float* qx, const float* qy,
+static void pixelAverage(const CornerFrame& f, const float* u, const float* v, int n, const float* qx, const float* qy,
                   const float* qw, int nq, float* C, float* const* dC, const KernelScratch& sc)
 {
     for (int m = 0; m < n; m++)
@@ -200,7 +200,7 @@ SUBPIX_CHUNK_INLINE double laneSum(const FloatChunk& x)
 }
 
 //! J = (lambda dC, C, 1): the sums of the step pixels (far: C = s, dC = 0) are in far*
-void finish(const CornerFrame& f, const ChunkSums& cs, int ng, int n, double farN, double farC, double farCr, double farR,
+static void finish(const CornerFrame& f, const ChunkSums& cs, int ng, int n, double farN, double farC, double farCr, double farR,
             double farRR, NormalSums& out)
 {
     for (int i = 0; i < NPARAMS; i++)
@@ -287,7 +287,7 @@ SUBPIX_CHUNK_INLINE void planeChunk(const CornerFrame& f, const float* u, const 
 
 //! the illumination path's lane sums to the normal equations (geometric column a to parameter a,
 //! linear column ng + l to P_GAIN + l)
-void finishPlanes(const PlaneSums& ps, int ng, NormalSums& out)
+static void finishPlanes(const PlaneSums& ps, int ng, NormalSums& out)
 {
     for (int i = 0; i < NPARAMS; i++)
     {
@@ -309,7 +309,7 @@ void finishPlanes(const PlaneSums& ps, int ng, NormalSums& out)
 }
 
 //! normal equations with the illumination planes (normalEquations with planes)
-void planeNormalEquations(const CornerFrame& f, const float* u, const float* v, const float* val, int n, int ng,
+static void planeNormalEquations(const CornerFrame& f, const float* u, const float* v, const float* val, int n, int ng,
                           NormalSums& out, const KernelScratch& sc)
 {
     PlaneSums ps;
@@ -330,7 +330,7 @@ void planeNormalEquations(const CornerFrame& f, const float* u, const float* v, 
     finishPlanes(ps, ng, out);
 }
 
-void normalEquations(const CornerFrame& f, const float* u, const float* v, const float* val, int n, int ng,
+static void normalEquations(const CornerFrame& f, const float* u, const float* v, const float* val, int n, int ng,
                      bool planes, NormalSums& out, const KernelScratch& sc)
 {
     if (planes)
@@ -365,7 +365,7 @@ void normalEquations(const CornerFrame& f, const float* u, const float* v, const
     finish(f, cs, ng, n, farN, farC, farCr, farR, farRR, out);
 }
 
-void normalFromColumns(const CornerFrame& f, const float* u, const float* v, const float* C, const float* const* dC,
+static void normalFromColumns(const CornerFrame& f, const float* u, const float* v, const float* C, const float* const* dC,
                        const float* val, int n, int ng, bool planes, NormalSums& out)
 {
     const float lambda = (float)f.p[P_GAIN], kappa = (float)f.p[P_OFFSET];

@@ -271,7 +271,9 @@ TEST(Subpix_CornerTypes, smallest_windows_fit_board_corners_as_x)
             const double e = cv::norm(m[i] - b.truth[i]);
             EXPECT_NE(type, (int)CORNER_TYPE_L) << "win " << win << ", corner " << i;
             if (st < CORNER_FAILED && st != CORNER_GRADIENT)
+            {
                 EXPECT_LT(e, 0.5) << "win " << win << ", corner " << i;
+            }
             const double eg1 = cv::norm(g[i] - b.truth[i]);
             em += e * e; eg += eg1 * eg1;
         }

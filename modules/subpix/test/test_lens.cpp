@@ -171,8 +171,10 @@ TEST(Subpix_Lens, bad_lens_is_rejected)
         EXPECT_EQ(c, pts);
         Mat f;
         if (!b.K.empty())
+        {
             EXPECT_THROW(renderChessboard(f, Rect(0, 0, 8, 8), b.K, b.dist, Vec3d(0, 0, 0), Vec3d(0, 0, 100), Size(2, 2), 10, 0, 255, 1, 1, b.fisheye),
                          cv::Exception);
+        }
     }
 }
 

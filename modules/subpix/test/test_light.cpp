@@ -146,7 +146,9 @@ TEST(Subpix_Light, clipped_highlights_are_censored)
             const double e = dist(Point2d(c[0]), truth);
             s2[censor] += e * e;
             if (censor)  // the model's bright level is the true one, beyond the clipping level
+            {
                 EXPECT_NEAR(0.5 * (340 - 40), res.at<double>(0, CORNER_COL_GAIN), 15) << "trial " << k;
+            }
         }
     }
     const double without = std::sqrt(s2[0] / trials), with = std::sqrt(s2[1] / trials);
