@@ -52,7 +52,7 @@ for v in "${versions[@]}"; do
   [ $mok = 1 ] || ok=0
   [ $ok = 1 ] || status=1
   echo "opencv_test_subpix: $acc; perf: $perf; python: $py; main job: $main"
-  rows+=("| $v | $(grep -m1 -o 'OpenCV [0-9.]*' "$intree/configure.log" | head -n 1 || echo "?") | ${cold:-(not recorded)} | $warm | $acc | $perf | $py | $main |")
+  rows+=("| $v | $(grep -o 'General configuration for OpenCV [0-9][0-9.]*' "$intree/configure.log" | awk '{print $NF}' | head -n 1) | ${cold:-(not recorded)} | $warm | $acc | $perf | $py | $main |")
 done
 
 if [ $doc = 1 ]; then
@@ -67,9 +67,10 @@ if [ $doc = 1 ]; then
     echo "(test/run_python_tests.sh) and the main job (samples/ built against the tree, subpix_calibrate on that"
     echo "version's samples/data/left*.jpg; its calibration RMS with cornerSubPixModel EXACT and with cv::cornerSubPix)."
     echo "Build times: configure + build; cold is the tree's first build (empty build tree and no ccache hits"
-    echo "for that version's sources), warm this run's (the tree and ccache kept: the subpix module's sources only)."
+    echo "for that version's sources; \"not recorded\": the tree predates the build-time log), warm this run's (the tree"
+    echo "and ccache kept: the subpix module's sources only, and only those that changed since the tree's last build)."
     echo
-    echo "| version | configured as | cold build | warm build | opencv_test_subpix | opencv_perf_subpix | Python tests | main job |"
+    echo "| version | OpenCV configured | cold build | warm build | opencv_test_subpix | opencv_perf_subpix | Python tests | main job |"
     echo "|---|---|---|---|---|---|---|---|"
     printf '%s\n' "${rows[@]}"
   } > "$out"
