@@ -39,11 +39,13 @@ for v in "${versions[@]}"; do
   bash "$REPO/test/run_python_tests.sh" "$intree" > "$log/python.txt" 2>&1 || yok=0
   py="$(grep -o 'Ran [0-9]* test' "$log/python.txt" | grep -o '[0-9]*' | tail -n 1) run"; [ $yok = 1 ] && py="$py, OK" || { py="$py, FAILED"; ok=0; }
   # the main job: the samples against this build tree (OpenCVConfig.cmake of the tree)
+  # (a build directory per clone: CMake binds it to its source directory)
   mok=1; main=""
-  if cmake -S "$REPO/samples" -B "$intree/subpix-samples" -G Ninja -DOpenCV_DIR="$intree" > "$log/main.txt" 2>&1 &&
-     cmake --build "$intree/subpix-samples" >> "$log/main.txt" 2>&1; then
+  samples=$intree/subpix-samples-$(echo "$REPO" | sha1sum | cut -c1-8)
+  if cmake -S "$REPO/samples" -B "$samples" -G Ninja -DOpenCV_DIR="$intree" > "$log/main.txt" 2>&1 &&
+     cmake --build "$samples" >> "$log/main.txt" 2>&1; then
     ( cd "$log" && SUBPIX_DATA="$src/samples/data" LD_LIBRARY_PATH="$intree/lib" \
-        "$intree/subpix-samples/subpix_calibrate" --board 9x6 --out "$log/calibration.yml" ) > "$log/main_out.txt" 2>&1 || mok=0
+        "$samples/subpix_calibrate" --board 9x6 --out "$log/calibration.yml" ) > "$log/main_out.txt" 2>&1 || mok=0
     csp=$(awk -F'|' '/^\| cv::cornerSubPix/ {gsub(/ /, "", $3); print $3}' "$log/main_out.txt")
     mod=$(awk -F'|' '/^\| cornerSubPixModel EXACT \|/ {gsub(/ /, "", $3); print $3}' "$log/main_out.txt")
     if [ $mok = 1 ] && [ -n "$csp" ] && [ -n "$mod" ] && awk "BEGIN{exit !($mod < $csp)}"; then main="RMS $mod px (cv::cornerSubPix $csp)"
