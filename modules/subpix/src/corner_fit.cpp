@@ -471,6 +471,17 @@ inline int freeCount(unsigned free)
     return n;
 }
 
+//! the quadrature's points and weights as the kernels take them (at most 16); their count
+inline int quadPoints(const PixelQuadrature& quad, float* qx, float* qy, float* qw)
+{
+    const int nq = (int)std::min(quad.weights.size(), (size_t)16);
+    for (int q = 0; q < nq; q++)
+    {
+        qx[q] = (float)quad.offsets[q].x; qy[q] = (float)quad.offsets[q].y; qw[q] = (float)quad.weights[q];
+    }
+    return nq;
+}
+
 //! log Phi(t) and the inverse Mills ratio phi(t) / Phi(t) of the standard normal distribution
 //! (below t = -30, where Phi underflows soon after, their asymptotic forms)
 inline void logPhiMills(double t, double& logPhi, double& mills)
@@ -501,11 +512,7 @@ void accumulateCensored(const CornerFrame& f, const PixelQuadrature& quad, Stage
     const int n = x.n;
     const KernelScratch scratch = sd.ws.get(n, true);
     float qx[16], qy[16], qw[16];
-    const int nq = (int)std::min(quad.weights.size(), (size_t)16);
-    for (int q = 0; q < nq; q++)
-    {
-        qx[q] = (float)quad.offsets[q].x; qy[q] = (float)quad.offsets[q].y; qw[q] = (float)quad.weights[q];
-    }
+    const int nq = quadPoints(quad, qx, qy, qw);
     sd.C.resize(std::max(sd.C.size(), (size_t)n));
     float* dC[NGEOM];
     for (int i = 0; i < NGEOM; i++) { sd.dC[i].resize(sd.C.size()); dC[i] = sd.dC[i].data(); }
@@ -556,11 +563,7 @@ void accumulate(const CornerFrame& f, const PixelQuadrature& quad, StageData& sd
     {
         // area average of C_f over each pixel: weighted sum over the quadrature points
         float qx[16], qy[16], qw[16];
-        const int nq = (int)std::min(quad.weights.size(), (size_t)16);
-        for (int q = 0; q < nq; q++)
-        {
-            qx[q] = (float)quad.offsets[q].x; qy[q] = (float)quad.offsets[q].y; qw[q] = (float)quad.weights[q];
-        }
+        const int nq = quadPoints(quad, qx, qy, qw);
         sd.C.resize(n);
         float* dC[NGEOM];
         for (int i = 0; i < NGEOM; i++) { sd.dC[i].resize(n); dC[i] = sd.dC[i].data(); }
