@@ -76,6 +76,9 @@ if(SUBPIX_BUILD_TESTS)
   target_include_directories(subpix_test PRIVATE ${SUBPIX_MODULE_DIR}/test ${SUBPIX_MODULE_DIR}/src)
   target_link_libraries(subpix_test PRIVATE subpix Eigen3::Eigen GTest::gtest)
   add_test(NAME subpix_test COMMAND subpix_test)
+  # the per-instruction-set rule of the kernels (modules/subpix/src/README.md)
+  add_test(NAME subpix_kernel_symbols COMMAND ${CMAKE_COMMAND} "-DOBJECTS=$<TARGET_OBJECTS:subpix>" -DNM=${CMAKE_NM}
+           -P ${SUBPIX_MODULE_DIR}/cmake/check_kernel_symbols.cmake)
 endif()
 
 if(SUBPIX_BUILD_SAMPLES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/samples/CMakeLists.txt)

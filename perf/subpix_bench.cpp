@@ -293,7 +293,7 @@ Trial makeFisheyeTrial(RNG& rng, double psf, double noise, double theta)
 double crlb(const Trial& tr, double psf, double noise, bool curved = false, int win = kWin, bool planes = false)
 {
     const Point c(cvRound(tr.init.x), cvRound(tr.init.y));
-    subpix::CornerFrame f;
+    subpix::CornerModel f;
     // X: the quadrant ccw from alpha to beta is dark, lambda = (gMax - gMin)/2; L: the wedge is dark
     const double gain = tr.lCorner ? 0.5 * (tr.gMin - tr.gMax) : 0.5 * (tr.gMax - tr.gMin);
     double p[subpix::NPARAMS] = {tr.truth.x - c.x, tr.truth.y - c.y, tr.alpha, tr.beta, std::max(psf, 0.05), 0, 0,
@@ -719,7 +719,7 @@ double kernelPassMicros(int win, int model)
     for (int j = -win; j <= win; j++)
         for (int i = -win; i <= win; i++) { u.push_back((float)i); v.push_back((float)j); g.push_back(125.f + (i * j > 0 ? 90.f : -90.f)); }
     double p[subpix::NPARAMS] = {0.3, -0.2, CV_PI / 3, 5 * CV_PI / 6, 1.5, 0, 0, 90, 125};
-    subpix::CornerFrame f;
+    subpix::CornerModel f;
     f.set(model, p, 1.203);
     subpix::BatchWorkspace ws;
     const subpix::KernelScratch sc = ws.get((int)u.size());
@@ -787,10 +787,10 @@ std::string windowSpeed()
         passes.push_back({win, iters / n, t[0]});
     }
     // the floor: one kernel pass per window, and the passes a fit takes (the iterations column:
-    // one pass each, those of the coarse stage on every other row and column of windows from 15 x 15)
+    // one pass each, those of the coarse stage on every other row and column of windows from 17 x 17)
     o << "\nThe floor: one pass of the model kernel (" << subpix::modelKernel().name << ": values, Jacobian and normal "
          "equations of all pixels of the window; σ = 1.5 px, the corner at the centre) and the passes the default call "
-         "takes per corner on the board above (mean of the iterations column; windows from 15×15 run their coarse stage "
+         "takes per corner on the board above (mean of the iterations column; windows from 17×17 run their coarse stage "
          "on every other row and column, a quarter of the pixels).\n\n"
          "| winSize | pixels | exact pass µs | tanh pass µs | passes per corner | cv::cornerSubPix µs per corner |\n|---|---|---|---|---|---|\n";
     for (size_t k = 0; k < passes.size(); k++)

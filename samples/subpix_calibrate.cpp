@@ -276,9 +276,10 @@ void writeOverlay(const Mat& img, const std::vector<Point2f>& pts, const Mat& re
 
 } // namespace
 
-int main(int argc, char** argv)
+//! the command line
+struct Options
 {
-    Size board(9, 6);
+    Size board = Size(9, 6);
     double square = 1.0;
     int win = 0;
     std::string out = "subpix_calibration.yml";
@@ -286,33 +287,44 @@ int main(int argc, char** argv)
     bool charuco = false;
     int views = 12;
     int lensModel = LENS_STANDARD;
+};
+
+//! -1: parsed; else the exit code (help printed: 0, bad argument: 2)
+int parseArgs(int argc, char** argv, Options& o)
+{
     for (int i = 1; i < argc; i++)
     {
         const std::string a = argv[i];
-        if (a == "--board" && i + 1 < argc) { if (std::sscanf(argv[++i], "%dx%d", &board.width, &board.height) != 2) { std::cerr << "bad --board\n"; return 2; } }
-        else if (a == "--square" && i + 1 < argc) square = std::atof(argv[++i]);
-        else if (a == "--win" && i + 1 < argc) win = std::atoi(argv[++i]);
-        else if (a == "--out" && i + 1 < argc) out = argv[++i];
-        else if (a == "--charuco") charuco = true;
+        if (a == "--board" && i + 1 < argc) { if (std::sscanf(argv[++i], "%dx%d", &o.board.width, &o.board.height) != 2) { std::cerr << "bad --board\n"; return 2; } }
+        else if (a == "--square" && i + 1 < argc) o.square = std::atof(argv[++i]);
+        else if (a == "--win" && i + 1 < argc) o.win = std::atoi(argv[++i]);
+        else if (a == "--out" && i + 1 < argc) o.out = argv[++i];
+        else if (a == "--charuco") o.charuco = true;
         else if (a == "--model" && i + 1 < argc)
         {
             const std::string mdl = argv[++i];
-            if (mdl == "standard") lensModel = LENS_STANDARD;
-            else if (mdl == "rational") lensModel = LENS_RATIONAL;
-            else if (mdl == "fisheye") lensModel = LENS_FISHEYE;
+            if (mdl == "standard") o.lensModel = LENS_STANDARD;
+            else if (mdl == "rational") o.lensModel = LENS_RATIONAL;
+            else if (mdl == "fisheye") o.lensModel = LENS_FISHEYE;
             else { std::cerr << "bad --model (standard, rational or fisheye)\n"; return 2; }
         }
-        else if (a == "--views" && i + 1 < argc) views = std::max(3, std::atoi(argv[++i]));
+        else if (a == "--views" && i + 1 < argc) o.views = std::max(3, std::atoi(argv[++i]));
         else if (a == "-h" || a == "--help")
         {
             std::cout << "usage: subpix_calibrate [--board WxH] [--square S] [--win N] [--model standard|rational|fisheye] [--out FILE] images...|folder\n"
                          "       subpix_calibrate --charuco [--views N] [--win N] [--out FILE]   (rendered ChArUco views)\n";
             return 0;
         }
-        else inputs.push_back(a);
+        else o.inputs.push_back(a);
     }
-    std::vector<std::string> files;
-    for (const std::string& in : inputs)
+    return -1;
+}
+
+//! the images to calibrate from: the arguments (files or folders), rendered ChArUco views, or the
+//! default data (OpenCV's left*.jpg, else rendered views); -1 or an exit code
+int inputFiles(Options& o, const std::string& outDir, std::vector<std::string>& files)
+{
+    for (const std::string& in : o.inputs)
     {
         if (utils::fs::isDirectory(in))
         {
@@ -323,81 +335,204 @@ int main(int argc, char** argv)
         }
         else files.push_back(in);
     }
-    const std::string outDir = out.find('/') == std::string::npos ? std::string(".") : out.substr(0, out.rfind('/'));
-    if (charuco)
+    if (o.charuco)
     {
 #ifdef SUBPIX_HAVE_ARUCO
-        if (!inputs.empty()) { std::cerr << "--charuco renders its own views: no image arguments\n"; return 2; }
-        std::cout << "ChArUco: " << views << " views rendered into " << outDir << "/charuco\n";
-        files = renderCharucoViews(outDir + "/charuco", views);
+        if (!o.inputs.empty()) { std::cerr << "--charuco renders its own views: no image arguments\n"; return 2; }
+        std::cout << "ChArUco: " << o.views << " views rendered into " << outDir << "/charuco\n";
+        files = renderCharucoViews(outDir + "/charuco", o.views);
 #else
         std::cerr << "error: --charuco needs OpenCV's aruco module (not found when this sample was built)\n";
         return 2;
 #endif
     }
-    else if (inputs.empty())
+    else if (o.inputs.empty())
     {
         files = defaultImages();
         if (files.empty())
         {
-            const std::string dir = (out.find('/') == std::string::npos ? std::string(".") : out.substr(0, out.rfind('/'))) + "/rendered";
+            const std::string dir = outDir + "/rendered";
             std::cout << "OpenCV's samples/data/left*.jpg not found (looked in $SUBPIX_DATA and the OpenCV source that "
                          "scripts/fetch_opencv.sh puts in /var/cache/subpix); using 12 views rendered into " << dir << "\n";
-            board = Size(9, 6);
-            files = renderViews(dir, board, 12);
+            o.board = Size(9, 6);
+            files = renderViews(dir, o.board, 12);
         }
         else
             std::cout << "default data: " << files.size() << " images from " << files[0].substr(0, files[0].rfind('/')) << "\n";
     }
+    return -1;
+}
 
-    // detection once; every refinement starts from the same detected corners
+//! the views with a detected board: every refinement starts from the same detected corners
+struct Views
+{
     std::vector<Mat> images;
     std::vector<std::vector<Point2f> > detected;
     std::vector<std::vector<Point3f> > objects;  // the board points of each view's corners
     std::vector<std::string> used;
-    std::vector<Point3f> obj;
-    for (int j = 0; j < board.height; j++)
-        for (int i = 0; i < board.width; i++) obj.push_back(Point3f((float)(i * square), (float)(j * square), 0));
+    std::vector<Point3f> obj;                    // all the board's points
     Size imageSize;
     int failures = 0;
+};
+
+Views detectViews(const std::vector<std::string>& files, const Options& o)
+{
+    Views vs;
+    for (int j = 0; j < o.board.height; j++)
+        for (int i = 0; i < o.board.width; i++) vs.obj.push_back(Point3f((float)(i * o.square), (float)(j * o.square), 0));
     for (const std::string& f : files)
     {
         Mat img = imread(f, IMREAD_GRAYSCALE);
-        if (img.empty()) { std::cerr << "warning: cannot read " << f << "\n"; failures++; continue; }
-        if (imageSize.area() && img.size() != imageSize) { std::cerr << "warning: " << f << " has a different size, skipped\n"; failures++; continue; }
+        if (img.empty()) { std::cerr << "warning: cannot read " << f << "\n"; vs.failures++; continue; }
+        if (vs.imageSize.area() && img.size() != vs.imageSize) { std::cerr << "warning: " << f << " has a different size, skipped\n"; vs.failures++; continue; }
         std::vector<Point2f> c;
-        std::vector<Point3f> o = obj;
+        std::vector<Point3f> ob = vs.obj;
 #ifdef SUBPIX_HAVE_ARUCO
-        if (charuco && !detectCharuco(img, c, o)) { std::cerr << "warning: no ChArUco corners in " << f << "\n"; failures++; continue; }
+        if (o.charuco && !detectCharuco(img, c, ob)) { std::cerr << "warning: no ChArUco corners in " << f << "\n"; vs.failures++; continue; }
 #endif
-        if (!charuco && !findChessboardCorners(img, board, c, CALIB_CB_ADAPTIVE_THRESH + CALIB_CB_NORMALIZE_IMAGE))
-        { std::cerr << "warning: no " << board.width << "x" << board.height << " board found in " << f << "\n"; failures++; continue; }
-        imageSize = img.size();
-        images.push_back(img); detected.push_back(c); objects.push_back(o); used.push_back(f);
+        if (!o.charuco && !findChessboardCorners(img, o.board, c, CALIB_CB_ADAPTIVE_THRESH + CALIB_CB_NORMALIZE_IMAGE))
+        { std::cerr << "warning: no " << o.board.width << "x" << o.board.height << " board found in " << f << "\n"; vs.failures++; continue; }
+        vs.imageSize = img.size();
+        vs.images.push_back(img); vs.detected.push_back(c); vs.objects.push_back(ob); vs.used.push_back(f);
     }
-    if (images.size() < 3)
+    return vs;
+}
+
+//! the window: half the smallest distance between neighbouring corners minus one pixel, at most 15
+//! (ChArUco: within the margin between a corner and the markers, an eighth of a square)
+int chooseWindow(const Views& vs, const Options& o)
+{
+    if (o.win > 0) return o.win;
+    if (!o.charuco) return subpix_samples::windowFromSpacing(vs.detected, o.board);
+    double dmin = 1e9;
+    for (const std::vector<Point2f>& c : vs.detected)
+        for (size_t i = 0; i < c.size(); i++)
+            for (size_t k = i + 1; k < c.size(); k++) dmin = std::min(dmin, (double)norm(c[i] - c[k]));
+    return std::max(2, std::min(15, (int)std::floor(dmin / kCharucoMarginDiv)));
+}
+
+//! one method's corners and calibration
+struct MethodRun
+{
+    std::vector<std::vector<Point2f> > pts;
+    std::vector<std::vector<Point3f> > objs;
+    std::vector<int> keptIdx;  // the views the method has corners in (findChessboardCornersSB may miss some)
+    int removed = 0, rounds = 1;
+    double ms = 0;  // refinement (and self-check) time of the first round, without the overlay figure
+    Calibration cal;
+};
+
+const TermCriteria kCrit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+
+//! a method without rounds: no refinement, cv::cornerSubPix or findChessboardCornersSB, then the calibration
+MethodRun runFixed(const Method& m, const Views& vs, const Options& o, int win, bool progress)
+{
+    MethodRun r;
+    for (size_t v = 0; v < vs.detected.size(); v++)
     {
-        std::cerr << "error: " << images.size() << " usable views, at least 3 are needed\n";
+        if (progress) std::fprintf(stderr, "\r%-34s view %zu/%zu", m.name, v + 1, vs.detected.size());
+        std::vector<Point2f> c = vs.detected[v];
+        const auto t0 = std::chrono::steady_clock::now();
+        bool ok = true;
+        if (m.kind == 1) cornerSubPix(vs.images[v], c, Size(win, win), Size(-1, -1), kCrit);
+        // (CALIB_CB_ACCURACY alone: with CALIB_CB_NORMALIZE_IMAGE, whose histogram equalisation
+        // reshapes the edges, its corners on exact renders are 0.15 px off, 0.01-0.06 px without)
+        else if (m.kind == 5) ok = findChessboardCornersSB(vs.images[v], o.board, c, CALIB_CB_ACCURACY);
+        r.ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        if (ok) { r.pts.push_back(c); r.objs.push_back(m.kind == 5 ? vs.obj : vs.objects[v]); r.keptIdx.push_back((int)v); }
+    }
+    if (r.pts.size() >= 3) r.cal = calibrate(r.objs, r.pts, vs.imageSize, o.lensModel);
+    return r;
+}
+
+/** a model method in rounds: refine (round 1 without a lens, then with the lens of the previous
+round's calibration), leave out the corners the self-check rejects (paper Eq. 12: outside the
+boxplot fences of the fit RMSE, or failed), calibrate; until the RMS stops falling. The rounds'
+rows are added to roundRows. */
+MethodRun runRounds(const Method& m, const Views& vs, const Options& o, int win, bool progress, const std::string& outDir,
+                    std::vector<std::string>& roundRows)
+{
+    MethodRun r;
+    for (size_t v = 0; v < vs.detected.size(); v++) r.keptIdx.push_back((int)v);
+    for (int round = 1; round <= kMaxRounds; round++)
+    {
+        CornerModelParams prm;
+        prm.model = m.kind == 3 ? CORNER_MODEL_TANH : CORNER_MODEL_EXACT;
+        prm.curvedEdges = m.kind == 4;
+        if (round > 1) { prm.cameraMatrix = r.cal.K; prm.distCoeffs = r.cal.D; prm.fisheye = o.lensModel == LENS_FISHEYE; }
+        std::vector<std::vector<Point2f> > rp;
+        std::vector<std::vector<Point3f> > ro;
+        int rem = 0;
+        double roundMs = 0;
+        for (size_t v = 0; v < vs.detected.size(); v++)
+        {
+            if (progress) std::fprintf(stderr, "\r%-34s round %d view %zu/%zu", m.name, round, v + 1, vs.detected.size());
+            std::vector<Point2f> c = vs.detected[v];
+            const auto t0 = std::chrono::steady_clock::now();
+            Mat res, w;
+            cornerSubPixModelEx(vs.images[v], c, Size(win, win), Size(-1, -1), kCrit, res, prm);
+            cornerWeights(res, w);
+            roundMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            if (round == 1 && m.kind == 2 && v == 0) writeOverlay(vs.images[0], c, res, w, outDir + "/overlay.png");
+            std::vector<Point2f> kc;
+            std::vector<Point3f> ko;
+            for (int i = 0; i < w.rows; i++)
+                if (w.at<double>(i) > 0) { kc.push_back(c[i]); ko.push_back(vs.objects[v][i]); }
+            rem += (int)(c.size() - kc.size());
+            rp.push_back(kc); ro.push_back(ko);
+        }
+        if (round == 1) r.ms = roundMs;
+        const Calibration next = calibrate(ro, rp, vs.imageSize, o.lensModel);
+        roundRows.push_back(format("| %d | %s | %s | %.4f | %d | %.1f |", round, m.name, round == 1 ? "none" : "previous round's",
+                                   next.rms, rem, roundMs));
+        if (round > 1 && !(next.rms < r.cal.rms * (1 - kMinRmsGain))) break;  // no better: keep the previous round
+        r.cal = next; r.pts.swap(rp); r.objs.swap(ro); r.removed = rem; r.rounds = round;
+        if (r.cal.rms < 0) break;
+    }
+    return r;
+}
+
+//! the per-view RMS reprojection error table, one column per method
+void printPerView(const std::vector<Method>& methods, const std::vector<std::vector<double> >& perViewRms,
+                  const std::vector<std::string>& used)
+{
+    std::printf("\nPer-view RMS reprojection error (px)\n\n| view |");
+    for (const Method& m : methods) std::printf(" %s |", m.name);
+    std::printf("\n|---|");
+    for (size_t k = 0; k < perViewRms.size(); k++) std::printf("---|");
+    std::printf("\n");
+    for (size_t v = 0; v < used.size(); v++)
+    {
+        std::printf("| %s |", used[v].substr(used[v].rfind('/') + 1).c_str());
+        for (size_t k = 0; k < perViewRms.size(); k++)
+            if (perViewRms[k][v] >= 0) std::printf(" %.3f |", perViewRms[k][v]); else std::printf(" – |");
+        std::printf("\n");
+    }
+}
+
+int main(int argc, char** argv)
+{
+    Options o;
+    const int parsed = parseArgs(argc, argv, o);
+    if (parsed >= 0) return parsed;
+    const std::string outDir = o.out.find('/') == std::string::npos ? std::string(".") : o.out.substr(0, o.out.rfind('/'));
+    std::vector<std::string> files;
+    const int listed = inputFiles(o, outDir, files);
+    if (listed >= 0) return listed;
+    const Views vs = detectViews(files, o);
+    if (vs.images.size() < 3)
+    {
+        std::cerr << "error: " << vs.images.size() << " usable views, at least 3 are needed\n";
         return 1;
     }
-    // window: half the smallest distance between neighbouring corners minus one pixel, at most 15
-    // (ChArUco: within the margin between a corner and the markers, an eighth of a square)
-    if (win <= 0 && charuco)
-    {
-        double dmin = 1e9;
-        for (const std::vector<Point2f>& c : detected)
-            for (size_t i = 0; i < c.size(); i++)
-                for (size_t k = i + 1; k < c.size(); k++) dmin = std::min(dmin, (double)norm(c[i] - c[k]));
-        win = std::max(2, std::min(15, (int)std::floor(dmin / kCharucoMarginDiv)));
-    }
-    if (win <= 0) win = subpix_samples::windowFromSpacing(detected, board);
-    if (charuco) std::cout << used.size() << " views, ChArUco board 8x6 squares";
-    else std::cout << used.size() << " views, board " << board.width << "x" << board.height;
+    const int win = chooseWindow(vs, o);
+    if (o.charuco) std::cout << vs.used.size() << " views, ChArUco board 8x6 squares";
+    else std::cout << vs.used.size() << " views, board " << o.board.width << "x" << o.board.height;
     std::cout << ", window " << 2 * win + 1 << "x" << 2 * win + 1 << " (winSize " << win << ")\n\n";
 
-    const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
-    const Method methods[] = {{"none", 0}, {"cv::cornerSubPix", 1}, {"cornerSubPixModel EXACT", 2}, {"cornerSubPixModel TANH", 3},
-                              {"cornerSubPixModel EXACT curved", 4}, {"findChessboardCornersSB ACCURACY", 5}};
+    std::vector<Method> methods = {{"none", 0}, {"cv::cornerSubPix", 1}, {"cornerSubPixModel EXACT", 2}, {"cornerSubPixModel TANH", 3},
+                                   {"cornerSubPixModel EXACT curved", 4}, {"findChessboardCornersSB ACCURACY", 5}};
+    if (o.charuco) methods.pop_back();  // a chessboard detector
     utils::fs::createDirectories(outDir);
     std::vector<Mat> panels;
     std::vector<std::vector<double> > perViewRms;  // [method][view], -1 where the method has no corners
@@ -411,126 +546,51 @@ int main(int argc, char** argv)
     std::vector<std::string> roundRows;  // the rounds of the model methods, printed after the table
     for (const Method& m : methods)
     {
-        if (charuco && m.kind == 5) continue;  // a chessboard detector
-        std::vector<std::vector<Point2f> > pts;
-        std::vector<std::vector<Point3f> > objs;
-        std::vector<int> keptIdx;  // the views the method has corners in (findChessboardCornersSB may miss some)
-        int removed = 0, rounds = 1;
-        double ms = 0;  // refinement (and self-check) time of the first round, without the overlay figure
-        Calibration cal;
-        if (m.kind < 2 || m.kind == 5)
-        {
-            for (size_t v = 0; v < detected.size(); v++)
-            {
-                if (progress) std::fprintf(stderr, "\r%-34s view %zu/%zu", m.name, v + 1, detected.size());
-                std::vector<Point2f> c = detected[v];
-                const auto t0 = std::chrono::steady_clock::now();
-                bool ok = true;
-                if (m.kind == 1) cornerSubPix(images[v], c, Size(win, win), Size(-1, -1), crit);
-                // (CALIB_CB_ACCURACY alone: with CALIB_CB_NORMALIZE_IMAGE, whose histogram equalisation
-                // reshapes the edges, its corners on exact renders are 0.15 px off, 0.01-0.06 px without)
-                else if (m.kind == 5) ok = findChessboardCornersSB(images[v], board, c, CALIB_CB_ACCURACY);
-                ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-                if (ok) { pts.push_back(c); objs.push_back(m.kind == 5 ? obj : objects[v]); keptIdx.push_back((int)v); }
-            }
-            if (pts.size() >= 3) cal = calibrate(objs, pts, imageSize, lensModel);
-        }
-        else
-        {
-            // rounds: refine (round 1 without a lens, then with the lens of the previous round's
-            // calibration), leave out the corners the self-check rejects (paper Eq. 12: outside the
-            // boxplot fences of the fit RMSE, or failed), calibrate; until the RMS stops falling
-            for (size_t v = 0; v < detected.size(); v++) keptIdx.push_back((int)v);
-            for (int round = 1; round <= kMaxRounds; round++)
-            {
-                CornerModelParams prm;
-                prm.model = m.kind == 3 ? CORNER_MODEL_TANH : CORNER_MODEL_EXACT;
-                prm.curvedEdges = m.kind == 4;
-                if (round > 1) { prm.cameraMatrix = cal.K; prm.distCoeffs = cal.D; prm.fisheye = lensModel == LENS_FISHEYE; }
-                std::vector<std::vector<Point2f> > rp;
-                std::vector<std::vector<Point3f> > ro;
-                int rem = 0;
-                double roundMs = 0;
-                for (size_t v = 0; v < detected.size(); v++)
-                {
-                    if (progress) std::fprintf(stderr, "\r%-34s round %d view %zu/%zu", m.name, round, v + 1, detected.size());
-                    std::vector<Point2f> c = detected[v];
-                    const auto t0 = std::chrono::steady_clock::now();
-                    Mat res, w;
-                    cornerSubPixModelEx(images[v], c, Size(win, win), Size(-1, -1), crit, res, prm);
-                    cornerWeights(res, w);
-                    roundMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-                    if (round == 1 && m.kind == 2 && v == 0) writeOverlay(images[0], c, res, w, outDir + "/overlay.png");
-                    std::vector<Point2f> kc;
-                    std::vector<Point3f> ko;
-                    for (int i = 0; i < w.rows; i++)
-                        if (w.at<double>(i) > 0) { kc.push_back(c[i]); ko.push_back(objects[v][i]); }
-                    rem += (int)(c.size() - kc.size());
-                    rp.push_back(kc); ro.push_back(ko);
-                }
-                if (round == 1) ms = roundMs;
-                const Calibration next = calibrate(ro, rp, imageSize, lensModel);
-                roundRows.push_back(format("| %d | %s | %s | %.4f | %d | %.1f |", round, m.name, round == 1 ? "none" : "previous round's",
-                                           next.rms, rem, roundMs));
-                if (round > 1 && !(next.rms < cal.rms * (1 - kMinRmsGain))) break;  // no better: keep the previous round
-                cal = next; pts.swap(rp); objs.swap(ro); removed = rem; rounds = round;
-                if (cal.rms < 0) break;
-            }
-        }
+        const bool model = m.kind >= 2 && m.kind <= 4;
+        const MethodRun r = model ? runRounds(m, vs, o, win, progress, outDir, roundRows) : runFixed(m, vs, o, win, progress);
+        const Calibration& cal = r.cal;
         if (progress) std::fprintf(stderr, "\r%-60s\r", "");
-        perViewRms.push_back(std::vector<double>(detected.size(), -1.0));
-        if (pts.size() < 3) { std::printf("| %s | (board found in %zu views only) |\n", m.name, pts.size()); continue; }
+        perViewRms.push_back(std::vector<double>(vs.detected.size(), -1.0));
+        if (r.pts.size() < 3) { std::printf("| %s | (board found in %zu views only) |\n", m.name, r.pts.size()); continue; }
         if (cal.rms < 0) { std::printf("| %s | (calibration failed) |\n", m.name); continue; }
         std::vector<Point2d> resid;
-        for (size_t v = 0; v < pts.size(); v++)
+        for (size_t v = 0; v < r.pts.size(); v++)
         {
             std::vector<Point2f> proj;
-            projectView(cal, (int)v, objs[v], lensModel, proj);
-            for (size_t i = 0; i < proj.size(); i++) resid.push_back(Point2d(pts[v][i] - proj[i]));
+            projectView(cal, (int)v, r.objs[v], o.lensModel, proj);
+            for (size_t i = 0; i < proj.size(); i++) resid.push_back(Point2d(r.pts[v][i] - proj[i]));
         }
         panels.push_back(residualPanel(m.name, resid));
-        for (size_t k = 0; k < keptIdx.size(); k++) perViewRms.back()[keptIdx[k]] = cal.perView.at<double>((int)k);
+        for (size_t k = 0; k < r.keptIdx.size(); k++) perViewRms.back()[r.keptIdx[k]] = cal.perView.at<double>((int)k);
         const Mat& K = cal.K; const Mat& D = cal.D; const Mat& sd = cal.stdIn;
         std::printf("| %s | %.4f | %s | %s | %s | %s | %s | %s | %s | %d | %.1f |\n", m.name, cal.rms,
                     withStd(K.at<double>(0, 0), sd.at<double>(0), 2).c_str(), withStd(K.at<double>(1, 1), sd.at<double>(1), 2).c_str(),
                     withStd(K.at<double>(0, 2), sd.at<double>(2), 2).c_str(), withStd(K.at<double>(1, 2), sd.at<double>(3), 2).c_str(),
                     withStd(D.at<double>(0), sd.at<double>(4), 4).c_str(), withStd(D.at<double>(1), sd.at<double>(5), 4).c_str(),
-                    m.kind >= 2 && m.kind <= 4 ? std::to_string(removed).c_str() : "–", rounds, ms);
+                    model ? std::to_string(r.removed).c_str() : "–", r.rounds, r.ms);
         if (m.kind >= 1 && cal.rms < bestRms) { bestRms = cal.rms; bestK = K; bestD = D; bestName = m.name; }
     }
     // the rounds of the model methods
     std::printf("\nRounds (refine, leave out the corners the self-check rejects, calibrate; then again with the "
                 "calibrated lens, until the RMS stops falling by %.1f %%)\n\n| round | method | lens | RMS reproj. px | "
                 "removed by self-check | refine ms |\n|---|---|---|---|---|---|\n", 100 * kMinRmsGain);
-    for (const std::string& r : roundRows) std::printf("%s\n", r.c_str());
-    // per-view RMS reprojection error, one column per method
-    std::printf("\nPer-view RMS reprojection error (px)\n\n| view |");
-    for (const Method& m : methods) if (!(charuco && m.kind == 5)) std::printf(" %s |", m.name);
-    std::printf("\n|---|");
-    for (size_t k = 0; k < perViewRms.size(); k++) std::printf("---|");
-    std::printf("\n");
-    for (size_t v = 0; v < used.size(); v++)
-    {
-        std::printf("| %s |", used[v].substr(used[v].rfind('/') + 1).c_str());
-        for (size_t k = 0; k < perViewRms.size(); k++)
-            if (perViewRms[k][v] >= 0) std::printf(" %.3f |", perViewRms[k][v]); else std::printf(" – |");
-        std::printf("\n");
-    }
+    for (const std::string& row : roundRows) std::printf("%s\n", row.c_str());
+    printPerView(methods, perViewRms, vs.used);
     Mat figure;
     hconcat(panels, figure);
     imwrite(outDir + "/residuals.png", figure);
     std::cout << "\nwrote " << outDir << "/residuals.png (per-corner reprojection residuals, one panel per method) and "
               << outDir << "/overlay.png (fit RMSE per corner on the first view: green kept, red rejected by the self-check)\n";
-    FileStorage fs(out, FileStorage::WRITE);
-    if (!fs.isOpened()) { std::cerr << "error: cannot write " << out << "\n"; return 1; }
-    fs << "method" << bestName << "image_width" << imageSize.width << "image_height" << imageSize.height
-       << "distortion_model" << (lensModel == LENS_FISHEYE ? "fisheye" : lensModel == LENS_RATIONAL ? "rational" : "standard")
+    FileStorage fs(o.out, FileStorage::WRITE);
+    if (!fs.isOpened()) { std::cerr << "error: cannot write " << o.out << "\n"; return 1; }
+    fs << "method" << bestName << "image_width" << vs.imageSize.width << "image_height" << vs.imageSize.height
+       << "distortion_model" << (o.lensModel == LENS_FISHEYE ? "fisheye" : o.lensModel == LENS_RATIONAL ? "rational" : "standard")
        << "camera_matrix" << bestK << "distortion_coefficients" << bestD << "rms" << bestRms;
-    std::cout << "wrote " << out << " (" << bestName << ", lowest RMS)\n";
-    if (failures)
+    std::cout << "wrote " << o.out << " (" << bestName << ", lowest RMS)\n";
+    if (vs.failures)
     {
         // the views that worked were processed; the exit code still reports the bad inputs
-        std::cout << failures << " input(s) skipped, see warnings\n";
+        std::cout << vs.failures << " input(s) skipped, see warnings\n";
         return 3;
     }
     return 0;

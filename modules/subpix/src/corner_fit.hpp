@@ -2,7 +2,7 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// Internal interface of the corner fit (used by corner_fit.cpp and by the module's tests).
+// Internal interface of the corner fit (its stages: src/README.md; used by the corner_*.cpp files and the module tests).
 #ifndef OPENCV_SUBPIX_CORNER_FIT_HPP
 #define OPENCV_SUBPIX_CORNER_FIT_HPP
 
@@ -118,6 +118,10 @@ constexpr float kClipTolerance = 1e-3f;
 //! images without noise), and at least the quantisation's
 constexpr double kMinCensorNoise = 1e-3;
 
+//! the fit keeps the blur above this (px): below it the model has collapsed onto the pixel grid
+//! (a step that goes there is rejected; the model check's kMinSampledSigma rejects below 0.2 px)
+constexpr double kMinSigma = 0.1;
+
 struct FitSettings
 {
     CornerModelParams params;
@@ -175,7 +179,7 @@ void wedgeInit(const WindowData& w, InitialValues& out);
 //! (counts and sums of the gray levels far from both edges; index 2 (chi_a > 0) + (chi_b > 0))
 void wedgeFromQuadrants(const double* qn, const double* qs, InitialValues& out);
 
-struct StageData;  // scratch buffers of the fit (corner_fit.cpp)
+struct StageData;  // scratch buffers of the fit (corner_stage.hpp)
 
 //! Levenberg–Marquardt fit of one window, corner starting at offset (window coordinates), of the
 //! given CornerType (CORNER_TYPE_AUTO: the one the window's gray levels suggest), checked by modelCheck()
@@ -189,9 +193,10 @@ constexpr double kLightPlaneChi2 = 9.21;
 //! bright and dark levels do not swap: vignetting and oblique light change it by 5-20 %)
 constexpr double kMaxGainVariation = 0.5;
 
-//! initial values and the model check use the coarse grid (every other row and column) when it
-//! has at least this many pixels
-constexpr size_t kSparseGridPixels = 60;
+//! the initial values, the coarse stage and the model check use the coarse grid (every other row
+//! and column) when it has at least this many pixels, else all of them (a square window's grid has
+//! 49 pixels at 15 x 15, 81 at 17 x 17: it is used from 17 x 17)
+constexpr size_t kCoarseGridPixels = 50;
 //! the initial X-corner levels explain the far pixels when their RMS about them is within this
 //! share of the gain (the L-corner is then not looked at first)
 constexpr double kSaddleLevelsFit = 0.3;
@@ -269,7 +274,7 @@ inline void PixelQuadrature::set(int n)
 
 //! model value K + Lambda C_f at pixel (u, v) (the offset and gain planes K, Lambda at the pixel
 //! centre) and its Jacobian J[0..NPARAMS) (parameter order P_*)
-inline double modelAt(const CornerFrame& f, const PixelQuadrature& quad, double u, double v, double* J)
+inline double modelAt(const CornerModel& f, const PixelQuadrature& quad, double u, double v, double* J)
 {
     // pixel value = K + Lambda * (area average of C_f over the pixel)
     double C = 0, dC[NGEOM] = {0};

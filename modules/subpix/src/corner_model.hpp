@@ -32,7 +32,7 @@ the slopes 0 for even light), C_f = G_sigma * (sgn chi(alpha) sgn chi(beta)),
 chi(w) = (u - x0) sin w - (v - y0) cos w, or with curved edges (exact model)
 chi_c(w) = chi(w) + c_w t(w)^2, t(w) = (u - x0) cos w + (v - y0) sin w the position along the edge:
 a parabola through the corner, whose blurred step is taken as erf(chi_c / (sqrt2 sigma)). */
-struct CornerFrame
+struct CornerModel
 {
     //! beyond kTail standard deviations from an edge, Phi(-kTail) = 3.2e-5: the edge is a step
     //! there (an error of 6e-5 of the contrast, far below any noise level that 8 bits can hold)
@@ -140,7 +140,7 @@ template<typename T> SUBPIX_INLINE void edgeTerm(const T& x, T& C, T& dCdx)
 with W = 4 for the X-corner (the saddle sgn chi_a sgn chi_b) and W = 2 for the L-corner: the wedge
 {chi_a > 0, chi_b > 0} blurred is Phi_2(h, k; rho) = 1 - Phi(-h) - Phi(-k) + Phi_2(-h, -k; rho),
 so C_f = 2 Phi_2(h, k; rho) - 1 is the same expression with half the weight on Phi_2. */
-template<typename T> SUBPIX_INLINE void apexTerm(const CornerFrame& f, const T& h, const T& k, T& C, T& Ch, T& Ck, T& Cr)
+template<typename T> SUBPIX_INLINE void apexTerm(const CornerModel& f, const T& h, const T& k, T& C, T& Ch, T& Ck, T& Cr)
 {
     typedef typename MathScalar<T>::type S;
     T fh, fk, fzh, fzk;
@@ -159,7 +159,7 @@ template<typename T> SUBPIX_INLINE void apexTerm(const CornerFrame& f, const T& 
 //! chain rule from (h, k, rho) to (x0, y0, alpha, beta, sigma, c_alpha, c_beta):
 //! h = chi_c(alpha)/sigma, k = chi_c(beta)/sigma, rho = cos(alpha - beta)
 template<typename T, typename Out>
-SUBPIX_INLINE void chainRule(const CornerFrame& f, const T& du, const T& dv, const T& h, const T& k,
+SUBPIX_INLINE void chainRule(const CornerModel& f, const T& du, const T& dv, const T& h, const T& k,
                       const T& Ch, const T& Ck, const T& Cr, Out* dC)
 {
     typedef typename MathScalar<T>::type S;
@@ -180,7 +180,7 @@ SUBPIX_INLINE void chainRule(const CornerFrame& f, const T& du, const T& dv, con
 
 //! the paper's model (Eq. 8-9) with erf(x/sqrt2) ~ tanh(c x/sqrt2): value and dC[0..4]
 template<typename T, typename Out>
-SUBPIX_INLINE T tanhTerm(const CornerFrame& f, const T& du, const T& dv, Out* dC)
+SUBPIX_INLINE T tanhTerm(const CornerModel& f, const T& du, const T& dv, Out* dC)
 {
     typedef typename MathScalar<T>::type S;
     const S sa = (S)f.sa, ca = (S)f.ca, sb = (S)f.sb, cb = (S)f.cb, is = (S)f.invSigma, cs = (S)f.cs;
@@ -219,7 +219,7 @@ SUBPIX_INLINE T tanhTerm(const CornerFrame& f, const T& du, const T& dv, Out* dC
     return ea * eb + g * D;
 }
 
-inline double CornerFrame::eval(double u, double v, double* dC, int* tier) const
+inline double CornerModel::eval(double u, double v, double* dC, int* tier) const
 {
     const double du = u - p[P_X], dv = v - p[P_Y];
     double C, Ch = 0, Ck = 0, Cr = 0;

@@ -72,20 +72,20 @@ struct ModelKernel
     const char* name;
     /** C_f[i] and dC[j][i] (j < NGEOM) at the n points (u, v), and the tier of each point (0: far
     from both edges, C = +-1, dC = 0; 1: near one edge; 2: near the apex; 1 for the tanh model). */
-    void (*evalBatch)(const CornerFrame& f, const float* u, const float* v, int n, float* C,
+    void (*evalBatch)(const CornerModel& f, const float* u, const float* v, int n, float* C,
                       float* const* dC, unsigned char* tier, const KernelScratch& s);
     /** the average of C_f and dC over each pixel's area: the weighted sum over the nq quadrature
     points (offsets qx, qy, weights qw) around each of the n pixel centres */
-    void (*pixelAverage)(const CornerFrame& f, const float* u, const float* v, int n, const float* qx,
+    void (*pixelAverage)(const CornerModel& f, const float* u, const float* v, int n, const float* qx,
                          const float* qy, const float* qw, int nq, float* C, float* const* dC, const KernelScratch& s);
     /** normal equations of the model at f (pixel centres, no quadrature) over the n pixels
     (u, v, val): J = (lambda dC[0..ng), 0.., C, 1, 0..), ng = NGEOM with curved edges, P_CURV_A
     without; with planes, also the columns of the illumination planes, J = (Lambda dC[0..ng), 0..,
     C, 1, u, v, u C, v C) (else their slopes must be 0, and their rows of out are 0) */
-    void (*normalEquations)(const CornerFrame& f, const float* u, const float* v, const float* val, int n,
+    void (*normalEquations)(const CornerModel& f, const float* u, const float* v, const float* val, int n,
                             int ng, bool planes, NormalSums& out, const KernelScratch& s);
     /** the same from values and Jacobian columns already computed (the quadrature path) */
-    void (*normalFromColumns)(const CornerFrame& f, const float* u, const float* v, const float* C,
+    void (*normalFromColumns)(const CornerModel& f, const float* u, const float* v, const float* C,
                               const float* const* dC, const float* val, int n, int ng, bool planes, NormalSums& out);
 };
 

@@ -3,20 +3,22 @@
 // of this distribution and at http://opencv.org/license.html.
 
 // Implementation of the ModelKernel (model_kernel.hpp) for one instruction set: included by
-// model_kernel*.cpp with SUBPIX_SIMD_NS set to that instruction set's namespace. Only the
-// formulas of corner_model.hpp instantiated on this namespace's FloatChunk and plain loops are
-// compiled here, so nothing built with this instruction set is shared with other files.
+// model_kernel*.cpp with SUBPIX_SIMD_NS set to that instruction set's namespace. The code here uses
+// the formulas of corner_model.hpp only as templates instantiated on this namespace's FloatChunk,
+// the CornerModel only through its data members, and plain loops: every function compiled with
+// this instruction set is in its namespace, none is a copy of an inline function the linker could
+// share with baseline code (checked on the AVX2 object: ctest subpix_kernel_symbols, src/README.md).
 #include "float_chunk.hpp"
 #include "model_kernel.hpp"
 
 namespace cv { namespace subpix { namespace SUBPIX_SIMD_NS {
 
-//! the model at one chunk of points (du, dv relative to the corner): pass 1 = near one edge,
-//! 2 = near the apex (exact model), 0 = the tanh model
-SUBPIX_CHUNK_INLINE void evalChunk(const CornerFrame& f, int pass, const FloatChunk& du, const FloatChunk& dv,
+//! the model at one chunk of points (du, dv relative to the corner) of one tier (exact model:
+//! 1 = near one edge, 2 = near the apex; the tanh model has no tiers)
+SUBPIX_CHUNK_INLINE void evalChunk(const CornerModel& f, int tier, const FloatChunk& du, const FloatChunk& dv,
                                    FloatChunk& C, FloatChunk* d)
 {
-    if (pass == 0)
+    if (f.model == CORNER_MODEL_TANH)
     {
         C = tanhTerm(f, du, dv, d);
         return;
@@ -26,10 +28,10 @@ SUBPIX_CHUNK_INLINE void evalChunk(const CornerFrame& f, int pass, const FloatCh
     const FloatChunk h = edgeDistance(du, dv, sa, ca, qa) * is, k = edgeDistance(du, dv, sb, cb, qb) * is;
     const FloatChunk zero = FloatChunk::Zero();
     FloatChunk Ch, Ck, Cr;
-    if (pass == 1)
+    if (tier == 1)
     {
         // one blurred edge: the one the point is near, signed by the side of the other
-        const ChunkMask nearH = h.abs() < (float)CornerFrame::kTail;
+        const ChunkMask nearH = h.abs() < (float)CornerModel::kTail;
         const FloatChunk x = nearH.select(h, k);
         const FloatChunk s = nearH.select(k, h).sign();
         FloatChunk Ce, De;
@@ -49,12 +51,12 @@ SUBPIX_CHUNK_INLINE int imin(int a, int b) { return a < b ? a : b; }
 /** Splits the points by tier (exact model, X or L): far ones get C = +-1 through onFar(i, s), the others
 are listed in s.idx1 (n1 points near one edge) and s.idx2 (n2 near the apex). */
 template<typename OnFar>
-SUBPIX_CHUNK_INLINE void classify(const CornerFrame& f, const float* u, const float* v, int n, unsigned char* tier,
+SUBPIX_CHUNK_INLINE void classify(const CornerModel& f, const float* u, const float* v, int n, unsigned char* tier,
                                   const KernelScratch& sc, int& n1, int& n2, OnFar onFar)
 {
     const float x0 = (float)f.p[P_X], y0 = (float)f.p[P_Y];
     const float sa = (float)f.sa, ca = (float)f.ca, sb = (float)f.sb, cb = (float)f.cb, is = (float)f.invSigma;
-    const float qa = (float)f.p[P_CURV_A], qb = (float)f.p[P_CURV_B], T = (float)CornerFrame::kTail;
+    const float qa = (float)f.p[P_CURV_A], qb = (float)f.p[P_CURV_B], T = (float)CornerModel::kTail;
     const bool wedge = f.shape == CORNER_TYPE_L;
     n1 = n2 = 0;
     for (int i0 = 0; i0 < n; i0 += kChunk)
@@ -83,7 +85,7 @@ SUBPIX_CHUNK_INLINE void classify(const CornerFrame& f, const float* u, const fl
 }
 
 //! loads points idx[i0 .. i0+cnt) (or i0.. when idx is null) relative to the corner, zero-padded
-SUBPIX_CHUNK_INLINE void loadPoints(const CornerFrame& f, const float* u, const float* v, const int* idx, int i0, int cnt,
+SUBPIX_CHUNK_INLINE void loadPoints(const CornerModel& f, const float* u, const float* v, const int* idx, int i0, int cnt,
                                     FloatChunk& du, FloatChunk& dv)
 {
     const float x0 = (float)f.p[P_X], y0 = (float)f.p[P_Y];
@@ -99,7 +101,7 @@ SUBPIX_CHUNK_INLINE void loadPoints(const CornerFrame& f, const float* u, const 
 chunk through onChunk(idx, i0, cnt, C, d, du, dv) with the chunk's points idx[i0 .. i0+cnt) (i0.. when idx
 is null), its values C and Jacobian columns d (onChunk may overwrite them). */
 template<typename OnFar, typename OnChunk>
-SUBPIX_CHUNK_INLINE void forEachChunk(const CornerFrame& f, const float* u, const float* v, int n, unsigned char* tier,
+SUBPIX_CHUNK_INLINE void forEachChunk(const CornerModel& f, const float* u, const float* v, int n, unsigned char* tier,
                                       const KernelScratch& sc, OnFar onFar, OnChunk onChunk)
 {
     const int* idxs[2] = {0, 0};
@@ -114,21 +116,21 @@ SUBPIX_CHUNK_INLINE void forEachChunk(const CornerFrame& f, const float* u, cons
         idxs[0] = sc.idx1; idxs[1] = sc.idx2;
     }
     FloatChunk du, dv, C, d[NGEOM];
-    for (int pass = 0; pass < 2; pass++)
+    for (int tier = 1; tier <= 2; tier++)
     {
-        const int* idx = idxs[pass];
-        const int m = counts[pass];
+        const int* idx = idxs[tier - 1];
+        const int m = counts[tier - 1];
         for (int i0 = 0; i0 < m; i0 += kChunk)
         {
             const int cnt = imin(kChunk, m - i0);
             loadPoints(f, u, v, idx, i0, cnt, du, dv);
-            evalChunk(f, f.model == CORNER_MODEL_TANH ? 0 : pass + 1, du, dv, C, d);
+            evalChunk(f, tier, du, dv, C, d);
             onChunk(idx, i0, cnt, C, d, du, dv);
         }
     }
 }
 
-static void evalBatch(const CornerFrame& f, const float* u, const float* v, int n, float* C, float* const* dC,
+static void evalBatch(const CornerModel& f, const float* u, const float* v, int n, float* C, float* const* dC,
                unsigned char* tier, const KernelScratch& sc)
 {
     forEachChunk(f, u, v, n, tier, sc,
@@ -146,7 +148,7 @@ static void evalBatch(const CornerFrame& f, const float* u, const float* v, int 
         });
 }
 
-static void pixelAverage(const CornerFrame& f, const float* u, const float* v, int n, const float* qx, const float* qy,
+static void pixelAverage(const CornerModel& f, const float* u, const float* v, int n, const float* qx, const float* qy,
                   const float* qw, int nq, float* C, float* const* dC, const KernelScratch& sc)
 {
     for (int m = 0; m < n; m++)
@@ -200,7 +202,7 @@ SUBPIX_CHUNK_INLINE double laneSum(const FloatChunk& x)
 }
 
 //! J = (lambda dC, C, 1): the sums of the step pixels (far: C = s, dC = 0) are in far*
-static void finish(const CornerFrame& f, const ChunkSums& cs, int ng, int n, double farN, double farC, double farCr, double farR,
+static void finish(const CornerModel& f, const ChunkSums& cs, int ng, int n, double farN, double farC, double farCr, double farR,
             double farRR, NormalSums& out)
 {
     for (int i = 0; i < NPARAMS; i++)
@@ -248,7 +250,7 @@ struct PlaneSums
 /** One chunk of the illumination path: the points idx[i0 .. i0+cnt) (i0.. when idx is null), their
 C_f and (geometric: ng columns, else far from both edges, dC = 0) Jacobian columns d; du, dv (when
 given): the points relative to the corner, zero-padded, as forEachChunk loaded them. */
-SUBPIX_CHUNK_INLINE void planeChunk(const CornerFrame& f, const float* u, const float* v, const float* val, const int* idx,
+SUBPIX_CHUNK_INLINE void planeChunk(const CornerModel& f, const float* u, const float* v, const float* val, const int* idx,
                                     int i0, int cnt, const FloatChunk& C, const FloatChunk* d, int ng, bool geometric,
                                     PlaneSums& ps, const FloatChunk* du = 0, const FloatChunk* dv = 0)
 {
@@ -309,7 +311,7 @@ static void finishPlanes(const PlaneSums& ps, int ng, NormalSums& out)
 }
 
 //! normal equations with the illumination planes (normalEquations with planes)
-static void planeNormalEquations(const CornerFrame& f, const float* u, const float* v, const float* val, int n, int ng,
+static void planeNormalEquations(const CornerModel& f, const float* u, const float* v, const float* val, int n, int ng,
                           NormalSums& out, const KernelScratch& sc)
 {
     PlaneSums ps;
@@ -330,7 +332,7 @@ static void planeNormalEquations(const CornerFrame& f, const float* u, const flo
     finishPlanes(ps, ng, out);
 }
 
-static void normalEquations(const CornerFrame& f, const float* u, const float* v, const float* val, int n, int ng,
+static void normalEquations(const CornerModel& f, const float* u, const float* v, const float* val, int n, int ng,
                      bool planes, NormalSums& out, const KernelScratch& sc)
 {
     if (planes)
@@ -365,7 +367,7 @@ static void normalEquations(const CornerFrame& f, const float* u, const float* v
     finish(f, cs, ng, n, farN, farC, farCr, farR, farRR, out);
 }
 
-static void normalFromColumns(const CornerFrame& f, const float* u, const float* v, const float* C, const float* const* dC,
+static void normalFromColumns(const CornerModel& f, const float* u, const float* v, const float* C, const float* const* dC,
                        const float* val, int n, int ng, bool planes, NormalSums& out)
 {
     const float lambda = (float)f.p[P_GAIN], kappa = (float)f.p[P_OFFSET];

@@ -5,6 +5,7 @@
 // solvePnPWeighted: minimises sum_i || w_i (V_i - I)(R q_i + t) ||^2 (object-space collinearity,
 // paper Eq. 15), or its whitened form for 2x2 image covariances.
 #include "precomp.hpp"
+#include "levenberg_marquardt.hpp"
 #include "opencv2/opencv_modules.hpp"
 #if defined(HAVE_OPENCV_GEOMETRY)      // 5.x: solvePnP, undistortPoints, Rodrigues
 #  include "opencv2/geometry.hpp"
@@ -105,27 +106,38 @@ double normalEquations(const std::vector<PnPPoint>& pts, const Matx33d& R, const
     return cost;
 }
 
-} // namespace
-
-bool solvePnPWeighted(InputArray _obj, InputArray _img, InputArray _K, InputArray _dist, InputArray _w,
-                      OutputArray _rvec, OutputArray _tvec, bool useExtrinsicGuess, TermCriteria criteria)
+//! the refinement as a least-squares problem of the module's Levenberg–Marquardt driver
+struct PnPProblem
 {
-    CV_INSTRUMENT_REGION();
-    // validate once, up front
-    int n = 0, ni = 0;
-    const std::vector<Point3d> obj = readPoints<Point3d>(_obj, 3, n);
-    CV_Check(n, n >= 0, "solvePnPWeighted: objectPoints must be N 3D points (vector<Point3f/3d>, Nx3 or Nx1 3-channel, float or double)");
-    const std::vector<Point2d> img = readPoints<Point2d>(_img, 2, ni);
-    CV_Check(ni, ni >= 0, "solvePnPWeighted: imagePoints must be N 2D points (vector<Point2f/2d>, Nx2 or Nx1 2-channel, float or double)");
-    CV_CheckEQ(n, ni, "solvePnPWeighted: objectPoints and imagePoints must have the same number of points");
-    for (int i = 0; i < n; i++)
-        CV_Check(i, std::isfinite(obj[i].x) && std::isfinite(obj[i].y) && std::isfinite(obj[i].z) &&
-                    std::isfinite(img[i].x) && std::isfinite(img[i].y), "solvePnPWeighted: points must be finite");
-    Mat K;
-    _K.getMat().convertTo(K, CV_64F);
-    CV_Check(K.total(), K.rows == 3 && K.cols == 3, "solvePnPWeighted: cameraMatrix must be 3x3");
-    CV_Check(K.at<double>(0, 0), checkRange(K) && std::abs(determinant(K)) > 1e-12 && K.at<double>(0, 0) != 0 && K.at<double>(1, 1) != 0,
-             "solvePnPWeighted: cameraMatrix must be finite and non-singular");
+    struct State { Matx33d R; Vec3d t; };
+    typedef Vec6 Vec;
+    struct Normal { Mat6 A; Vec6 g; double cost = 0; };
+    const std::vector<PnPPoint>& pts;
+
+    bool accumulate(const State& x, Normal& ne) const
+    {
+        ne.cost = normalEquations(pts, x.R, x.t, &ne.A, &ne.g);
+        return std::isfinite(ne.cost);
+    }
+    Vec step(const Normal& ne, double mu) const { return subpix::dampedStep<6>(ne.A, ne.g, mu, 0x3f); }
+    State update(const State& x, const Vec& d) const
+    {
+        return State{expSO3(Vec3d(d[0], d[1], d[2])) * x.R, x.t + Vec3d(d[3], d[4], d[5])};
+    }
+    bool evaluable(const State&) const { return true; }
+    bool inBound(const State&) const { return true; }
+    bool admissible(const State&, const Vec& d) const { return d.allFinite(); }
+    //! relative to the distance of the target: |d|^2 / (1 + |t|)^2
+    double stepSize2(const State& x, const Vec& d) const
+    {
+        const double s = 1 + norm(x.t);
+        return d.squaredNorm() / (s * s);
+    }
+};
+
+//! the per-point weights: none (all 1), N scalars, or N 2x2 image covariances (Nx4, pixels)
+std::vector<PnPPoint> readWeights(InputArray _w, const Mat& K, int n)
+{
     std::vector<PnPPoint> all(n);
     Mat W = _w.getMat();
     if (!W.empty())
@@ -162,15 +174,14 @@ bool solvePnPWeighted(InputArray _obj, InputArray _img, InputArray _K, InputArra
         else
             CV_Error(Error::StsBadSize, "solvePnPWeighted: weights must be empty, N scalars or N 2x2 covariances (Nx4)");
     }
-    int iters = (criteria.type & TermCriteria::COUNT) ? std::max(0, criteria.maxCount) : 100;
-    const double eps = (criteria.type & TermCriteria::EPS) ? std::max(0.0, criteria.epsilon) : 0.0;
+    return all;
+}
 
-    // normalised, undistorted image points (paper: correct the distortion first)
-    std::vector<Point2d> und;
-    if (n > 0) undistortPoints(img, und, K, _dist);
-    std::vector<PnPPoint> pts;
-    std::vector<Point3d> objA;
-    std::vector<Point2d> undA;
+//! the refinement's points: those of positive weight, with their rays and the planes orthogonal to them
+void refinementPoints(const std::vector<PnPPoint>& all, const std::vector<Point3d>& obj, const std::vector<Point2d>& und,
+                      std::vector<PnPPoint>& pts, std::vector<Point3d>& objA, std::vector<Point2d>& undA)
+{
+    const int n = (int)all.size();
     for (int i = 0; i < n; i++)
     {
         if (!(all[i].w > 0)) continue;
@@ -186,9 +197,12 @@ bool solvePnPWeighted(InputArray _obj, InputArray _img, InputArray _K, InputArra
         pts.push_back(p);
         objA.push_back(obj[i]); undA.push_back(und[i]);
     }
-    const int m = (int)pts.size();
-    if (m < 3) return false;
-    // geometry of the target: collinear (degenerate), planar or not
+}
+
+//! the target's shape: 0 when its points are on a line (degenerate), 1 planar, 2 not planar
+int targetShape(const std::vector<Point3d>& objA)
+{
+    const int m = (int)objA.size();
     Point3d c(0, 0, 0);
     for (const Point3d& q : objA) c += q;
     c *= 1.0 / m;
@@ -196,8 +210,48 @@ bool solvePnPWeighted(InputArray _obj, InputArray _img, InputArray _K, InputArra
     for (const Point3d& q : objA) { const Vec3d d(q.x - c.x, q.y - c.y, q.z - c.z); Cq += d * d.t(); }
     Vec3d ev;
     eigen(Cq, ev);  // descending
-    if (!(ev[0] > 0) || ev[1] <= 1e-12 * ev[0]) return false;  // all points on a line
-    const bool planar = ev[2] <= 1e-10 * ev[0];
+    if (!(ev[0] > 0) || ev[1] <= 1e-12 * ev[0]) return 0;
+    return ev[2] <= 1e-10 * ev[0] ? 1 : 2;
+}
+
+} // namespace
+
+bool solvePnPWeighted(InputArray _obj, InputArray _img, InputArray _K, InputArray _dist, InputArray _w,
+                      OutputArray _rvec, OutputArray _tvec, bool useExtrinsicGuess, TermCriteria criteria)
+{
+    CV_INSTRUMENT_REGION();
+    // validate once, up front
+    int n = 0, ni = 0;
+    const std::vector<Point3d> obj = readPoints<Point3d>(_obj, 3, n);
+    CV_Check(n, n >= 0, "solvePnPWeighted: objectPoints must be N 3D points (vector<Point3f/3d>, Nx3 or Nx1 3-channel, float or double)");
+    const std::vector<Point2d> img = readPoints<Point2d>(_img, 2, ni);
+    CV_Check(ni, ni >= 0, "solvePnPWeighted: imagePoints must be N 2D points (vector<Point2f/2d>, Nx2 or Nx1 2-channel, float or double)");
+    CV_CheckEQ(n, ni, "solvePnPWeighted: objectPoints and imagePoints must have the same number of points");
+    for (int i = 0; i < n; i++)
+        CV_Check(i, std::isfinite(obj[i].x) && std::isfinite(obj[i].y) && std::isfinite(obj[i].z) &&
+                    std::isfinite(img[i].x) && std::isfinite(img[i].y), "solvePnPWeighted: points must be finite");
+    Mat K;
+    _K.getMat().convertTo(K, CV_64F);
+    CV_Check(K.total(), K.rows == 3 && K.cols == 3, "solvePnPWeighted: cameraMatrix must be 3x3");
+    CV_Check(K.at<double>(0, 0), checkRange(K) && std::abs(determinant(K)) > 1e-12 && K.at<double>(0, 0) != 0 && K.at<double>(1, 1) != 0,
+             "solvePnPWeighted: cameraMatrix must be finite and non-singular");
+    const std::vector<PnPPoint> all = readWeights(_w, K, n);
+    int iters = (criteria.type & TermCriteria::COUNT) ? std::max(0, criteria.maxCount) : 100;
+    const double eps = (criteria.type & TermCriteria::EPS) ? std::max(0.0, criteria.epsilon) : 0.0;
+
+    // normalised, undistorted image points (paper: correct the distortion first)
+    std::vector<Point2d> und;
+    if (n > 0) undistortPoints(img, und, K, _dist);
+    std::vector<PnPPoint> pts;
+    std::vector<Point3d> objA;
+    std::vector<Point2d> undA;
+    refinementPoints(all, obj, und, pts, objA, undA);
+    const int m = (int)pts.size();
+    if (m < 3) return false;
+    // geometry of the target: collinear (degenerate), planar or not
+    const int shape = targetShape(objA);
+    if (shape == 0) return false;
+    const bool planar = shape == 1;
     if (planar && m < 4) return false;
 
     Vec3d rv, tv;
@@ -217,34 +271,18 @@ bool solvePnPWeighted(InputArray _obj, InputArray _img, InputArray _K, InputArra
         rv = Vec3d(r0.ptr<double>()); tv = Vec3d(t0.ptr<double>());
     }
     // Levenberg–Marquardt on (omega, t), R <- exp(omega) R
-    Matx33d R = expSO3(rv);
-    Vec3d t = tv;
-    Mat6 A; Vec6 g;
-    double cost = normalEquations(pts, R, t, &A, &g), mu = 1e-6;
-    for (int it = 0; it < iters && std::isfinite(cost); it++)
-    {
-        Mat6 M = A;
-        for (int i = 0; i < 6; i++) M(i, i) += mu * std::max(A(i, i), 1e-15);
-        const Vec6 d = M.ldlt().solve(-g);
-        if (!d.allFinite()) break;
-        const Matx33d Rn = expSO3(Vec3d(d[0], d[1], d[2])) * R;
-        const Vec3d tn = t + Vec3d(d[3], d[4], d[5]);
-        Mat6 An; Vec6 gn;
-        const double cn = normalEquations(pts, Rn, tn, &An, &gn);
-        if (std::isfinite(cn) && cn <= cost)
-        {
-            R = Rn; t = tn; A = An; g = gn;
-            const bool small = d.norm() <= eps * (1 + norm(t));
-            cost = cn;
-            mu = std::max(mu * 0.1, 1e-12);
-            if (small) break;
-        }
-        else
-        {
-            mu *= 10;
-            if (mu > 1e8) break;  // at the minimum
-        }
-    }
+    PnPProblem pb{pts};
+    PnPProblem::State x{expSO3(rv), tv};
+    PnPProblem::Normal ne;
+    subpix::LMSettings lm;
+    lm.maxIters = iters; lm.eps = eps;
+    lm.mu = 1e-6;
+    lm.maxRejects = 14;       // damping from 1e-6 up to 1e8: at the minimum
+    lm.costTolerance = 0;     // (costs summed in double)
+    subpix::levenbergMarquardt(pb, x, ne, lm);
+    const Matx33d R = x.R;
+    const Vec3d t = x.t;
+    const double cost = normalEquations(pts, R, t, 0, 0);
     Mat rOut;
     Rodrigues(Mat(R), rOut);
     const Vec3d rr(rOut.ptr<double>());

@@ -50,7 +50,7 @@ TEST(Subpix_Model, fast_normal_cdf_accuracy)
 TEST(Subpix_Model, exact_model_equals_blurred_ideal_corner)
 {
     const double params[NPARAMS] = {0.3, -0.2, 0.4, 1.5, 1.3, 0, 0, 1, 0};
-    CornerFrame f;
+    CornerModel f;
     ASSERT_TRUE(f.set(CORNER_MODEL_EXACT, params, 1.203));
     const double sa = std::sin(0.4), ca = std::cos(0.4), sb = std::sin(1.5), cb = std::cos(1.5);
     for (double u = -3; u <= 3; u += 1.5)
@@ -78,7 +78,7 @@ TEST(Subpix_Model, exact_model_equals_blurred_ideal_corner)
 TEST(Subpix_Model, orthogonal_corner_factorises)
 {
     const double params[NPARAMS] = {0.1, 0.2, 0.3, 0.3 + CV_PI / 2, 0.9, 0, 0, 1, 0};
-    CornerFrame f;
+    CornerModel f;
     ASSERT_TRUE(f.set(CORNER_MODEL_EXACT, params, 1.203));
     for (double u = -4; u <= 4; u += 0.7)
         for (double v = -4; v <= 4; v += 0.7)
@@ -112,7 +112,7 @@ TEST(Subpix_Model, jacobian_matches_finite_differences)
                                      rng.uniform(0.6, 2.5), cA, cB, rng.uniform(20.0, 100.0), rng.uniform(50.0, 150.0),
                                      rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)};
                 PixelQuadrature q; q.set(quadN);
-                CornerFrame f;
+                CornerModel f;
                 ASSERT_TRUE(f.set(model, p, 1.203));
                 const double u = rng.uniform(-4.0, 4.0), v = rng.uniform(-4.0, 4.0);
                 double J[NPARAMS];
@@ -123,7 +123,7 @@ TEST(Subpix_Model, jacobian_matches_finite_differences)
                     double pp[NPARAMS], pm[NPARAMS], Jd[NPARAMS];
                     std::copy(p, p + NPARAMS, pp); std::copy(p, p + NPARAMS, pm);
                     pp[i] += hstep; pm[i] -= hstep;
-                    CornerFrame fp, fm;
+                    CornerModel fp, fm;
                     ASSERT_TRUE(fp.set(model, pp, 1.203)); ASSERT_TRUE(fm.set(model, pm, 1.203));
                     // the exact model switches to a pure step beyond 4 sigma: skip points at that seam
                     const double fd = (modelAt(fp, q, u, v, Jd) - modelAt(fm, q, u, v, Jd)) / (2 * hstep);
@@ -136,7 +136,7 @@ TEST(Subpix_Model, jacobian_matches_finite_differences)
 }
 
 //! 41x41 image of the model itself, corner frame centred on pixel (20, 20)
-static Mat drawModel(const CornerFrame& f)
+static Mat drawModel(const CornerModel& f)
 {
     PixelQuadrature q; q.set(1);
     Mat img(41, 41, CV_64F);
@@ -153,7 +153,7 @@ TEST(Subpix_Model, zero_residual_at_ground_truth)
     for (int model : {CORNER_MODEL_EXACT, CORNER_MODEL_TANH})
     {
         const double p[NPARAMS] = {0.37, -0.21, 0.5, 2.1, 1.4, 0, 0, 80, 120};
-        CornerFrame f;
+        CornerModel f;
         ASSERT_TRUE(f.set(model, p, 1.203));
         const Mat img = drawModel(f);
         std::vector<Point2d> c(1, Point2d(20 + 0.37 + 0.9, 20 - 0.21 - 0.7));
@@ -175,7 +175,7 @@ TEST(Subpix_Model, zero_residual_at_ground_truth)
 TEST(Subpix_Model, curved_edges_recovered)
 {
     const double p[NPARAMS] = {0.37, -0.21, 0.5, 2.1, 1.4, 0.012, -0.008, 80, 120};
-    CornerFrame f;
+    CornerModel f;
     ASSERT_TRUE(f.set(CORNER_MODEL_EXACT, p, 1.203));
     const Mat img = drawModel(f);
     const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-9);
@@ -234,7 +234,7 @@ TEST(Subpix_Model, batch_float_path_matches_reference)
                 const double gu = planes ? rng.uniform(-1.0, 1.0) : 0.0, gv = planes ? rng.uniform(-1.0, 1.0) : 0.0;
                 const double p[NPARAMS] = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), alpha, alpha + shear,
                                            rng.uniform(0.6, 2.5), cA, -cA, 80, 120, pu, pv, gu, gv};
-                CornerFrame f;
+                CornerModel f;
                 ASSERT_TRUE(f.set(model, p, 1.203));
                 const int n = 203;  // not a multiple of the chunk size
                 std::vector<float> u(n), v(n), C(n), val(n), d[NGEOM];

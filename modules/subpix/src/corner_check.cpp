@@ -1,0 +1,97 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// The model check: does the fit explain its window (residual, levels, blur, boundary)? And the
+// gradient fallback's test for a gradient corner.
+#include "precomp.hpp"
+#include "corner_fit.hpp"
+
+namespace cv { namespace subpix {
+
+//! the fit's RMSE is what the window's noise explains (or below kResidualFloor of the gain)
+static bool residualExplained(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise)
+{
+    // (of the gain, or of the window's own contrast when the gain is larger: a misfit can push
+    // the gain far beyond the gray levels there are)
+    if (fit.rmse <= kResidualFloor * std::min(std::abs(fit.gain), w.halfRange))
+        return true;
+    if (!(noise > 0)) noise = windowNoise(w);
+    const double tau = kResidualNoiseRatio + kResidualNoiseSpread / std::sqrt((double)std::max(fit.pixels, 1));
+    const double level = std::max(std::max(noise, s.quantNoise), kNoiseFloorShare * 2 * std::abs(fit.gain));
+    return fit.rmse <= tau * level;
+}
+
+//! the gray levels where the fitted model is flat (farther than kFlatMargin sigmas, at least 1.5 px,
+//! from both edges) are the model's K +- Lambda (the planes at the quadrant's mean pixel), quadrant
+//! by quadrant, within kLevelTolerance |lambda|
+static bool levelsExplained(const CornerFit& fit, const WindowData& w)
+{
+    double n[4], sum[4], su[4] = {0, 0, 0, 0}, sv[4] = {0, 0, 0, 0};
+    // (the quadrants' mean pixels only matter when the planes were freed)
+    const bool planes = fit.offsetU != 0 || fit.offsetV != 0 || fit.gainU != 0 || fit.gainV != 0;
+    quadrantLevels(w, fit.x, fit.y, fit.alpha, fit.beta, std::max(kFlatMargin * fit.sigma, 1.5), n, sum, true,
+                   planes ? su : 0, planes ? sv : 0);
+    int tested = 0;
+    bool ok = true;
+    for (int q = 0; q < 4; q++)
+    {
+        if (n[q] < kMinFlatPixels) continue;
+        const double s = fit.type == CORNER_TYPE_L ? (q == 3 ? 1.0 : -1.0) : (q == 0 || q == 3 ? 1.0 : -1.0);
+        const double du = planes ? su[q] / n[q] - fit.x : 0.0, dv = planes ? sv[q] / n[q] - fit.y : 0.0;
+        const double K = fit.offset + fit.offsetU * du + fit.offsetV * dv, L = fit.gain + fit.gainU * du + fit.gainV * dv;
+        tested++;
+        ok = ok && std::abs(sum[q] / n[q] - (K + s * L)) <= kLevelTolerance * std::abs(fit.gain);
+    }
+    return ok || tested < 3;  // too few flat parts to tell: the residual tests decide
+}
+
+int modelCheck(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise)
+{
+    if (fit.status == CORNER_LOW_CONTRAST)  // low contrast, or a gain that a misfit drove down
+        return residualExplained(fit, w, s, noise) ? (int)CORNER_LOW_CONTRAST : (int)CORNER_MODEL_MISMATCH;
+    if (fit.status >= CORNER_FAILED)
+        return fit.status;
+    // a sampled image is never sharper than its pixel box (sigma 0.29 px): a blur below
+    // kMinSampledSigma means the fit collapsed onto a few pixels
+    if (s.params.pixelQuadrature <= 1 && fit.sigma < kMinSampledSigma)
+        return CORNER_MODEL_MISMATCH;
+    // a fit held back by the maxShift boundary found no corner inside the window
+    if (fit.shift >= kBoundaryShare * s.maxShift)
+        return CORNER_MODEL_MISMATCH;
+    // the fitted levels are gray levels the window has: a misfit can fake another corner type
+    // with a blur of the window's size and a gain far beyond the window's range
+    if (std::abs(fit.gain) > kMaxGainOverRange * w.halfRange || fit.offset < w.minValue || fit.offset > w.maxValue)
+        return CORNER_MODEL_MISMATCH;
+    // the gain plane changes the gain within the window by less than kMaxGainVariation of it
+    if (std::abs(fit.gainU) * w.halfW + std::abs(fit.gainV) * w.halfH > kMaxGainVariation * std::abs(fit.gain))
+        return CORNER_MODEL_MISMATCH;
+    // the levels of the fitted corner type where it is flat (a wedge fitted as a saddle, a T-junction)
+    if (!levelsExplained(fit, w))
+        return CORNER_MODEL_MISMATCH;
+    // residual: explained if below kResidualFloor of the gain whatever the noise (the model's
+    // own approximations, compression), else if within tau(N) of the window's noise level
+    return residualExplained(fit, w, s, noise) ? fit.status : (int)CORNER_MODEL_MISMATCH;
+}
+
+bool hasGradientCorner(const WindowData& w)
+{
+    // structure tensor of the central differences over the window: a corner for the gradient
+    // method when its smaller eigenvalue is not negligible (a single edge, or a flat patch, has none)
+    double gxx = 0, gxy = 0, gyy = 0;
+    for (int j = -w.halfH; j <= w.halfH; j++)
+    {
+        const float* r = w.row(j); const float* ru = w.row(j - 1); const float* rd = w.row(j + 1);
+        for (int i = -w.halfW; i <= w.halfW; i++)
+        {
+            const double gx = 0.5 * (r[i + 1] - r[i - 1]), gy = 0.5 * (rd[i] - ru[i]);
+            if (!std::isfinite(gx) || !std::isfinite(gy)) continue;
+            gxx += gx * gx; gxy += gx * gy; gyy += gy * gy;
+        }
+    }
+    const double disc = std::sqrt(0.25 * (gxx - gyy) * (gxx - gyy) + gxy * gxy);
+    const double lmin = 0.5 * (gxx + gyy) - disc, lmax = 0.5 * (gxx + gyy) + disc;
+    return lmax > 0 && lmin > kMinTensorRatio * lmax;
+}
+
+}} // namespace cv::subpix

@@ -1,0 +1,138 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// One corner of cornerSubPixModelEx: the window, the fit of the suggested type, the retries
+// (central half, other type) and the gradient fallback.
+#include "precomp.hpp"
+#include "corner_stage.hpp"
+
+namespace cv { namespace subpix {
+
+void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int type, CornerFit& out, StageData& scratch)
+{
+    out = CornerFit();
+    InitialValues init;
+    if (!initialiseCorner(w, offset, s.params.initialSigma, init))
+    {
+        out.status = CORNER_DEGENERATE;
+        return;
+    }
+    // the type the gray levels far from the edges suggest, unless one is asked for
+    if (type == CORNER_TYPE_AUTO) type = init.preferL ? CORNER_TYPE_L : CORNER_TYPE_X;
+    if (type == CORNER_TYPE_L && !init.wedgeDone) wedgeInit(w, init);
+    double* p0 = type == CORNER_TYPE_L ? init.pL : init.p;
+    if (w.straight)
+    {
+        // initial values come from the pixel grid: the corner moves to the straightened frame
+        // (the edge angles agree with the grid's at the window centre)
+        const Point2d c = w.toFit(Point2d(p0[P_X], p0[P_Y]));
+        p0[P_X] = c.x; p0[P_Y] = c.y;
+        offset = w.toFit(offset);
+    }
+    fitModel(w, offset, s, type, p0, out, scratch);
+    double noise = 0;
+    out.status = modelCheck(out, w, s, noise);
+    out.noise = noise;
+}
+
+//! the window of the corner c0 (and its straightened frame when the lens is known)
+static bool loadWindow(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w)
+{
+    if (!w.load(img, c0, win, zeroZone) || (s.lens && !w.straighten(*s.lens))) return false;
+    w.censor(s.clipLow, s.clipHigh, s.quantNoise > 0 ? 0.5 : 0.0, std::max(s.quantNoise, kMinCensorNoise * w.halfRange));
+    return true;
+}
+
+//! the fitted corner in image coordinates, c1 (and with a lens, its covariance there: J C J^T with
+//! J = d(image) / d(frame)); CORNER_DIVERGED (c1 = c0) when the frame's corner has no image or is
+//! farther than maxShift from c0 in the image
+static void fitToImage(const WindowData& w, Point2d c0, double maxShift, CornerFit& fit, Point2d& c1)
+{
+    if (!w.straight)
+    {
+        c1 = Point2d(w.center.x + fit.x, w.center.y + fit.y);
+        return;
+    }
+    Matx22d J;
+    if (!w.frame.toImage(Point2d(fit.x, fit.y), c1) || !w.frame.jacobianToImage(Point2d(fit.x, fit.y), J) ||
+        !(std::hypot(c1.x - c0.x, c1.y - c0.y) <= maxShift))
+    {
+        // (the fit kept the corner within maxShift in the frame, whose scale is the image's at
+        // the window centre only)
+        CornerFit failed;
+        failed.status = CORNER_DIVERGED;
+        failed.type = fit.type; failed.iterations = fit.iterations; failed.noise = fit.noise;
+        fit = failed;
+        c1 = c0;
+        return;
+    }
+    const Matx22d C = J * Matx22d(fit.covXX, fit.covXY, fit.covXY, fit.covYY) * J.t();
+    fit.covXX = C(0, 0); fit.covXY = 0.5 * (C(0, 1) + C(1, 0)); fit.covYY = C(1, 1);
+}
+
+CornerFit refineCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
+                       StageData& scratch, Point2d& c1)
+{
+    CornerFit fit;
+    c1 = c0;
+    if (!(std::isfinite(c0.x) && std::isfinite(c0.y)) || c0.x < 0 || c0.y < 0 || c0.x > img.cols - 1 ||
+        c0.y > img.rows - 1 || !loadWindow(img, c0, win, zeroZone, s, w))
+        return fit;  // CORNER_OUTSIDE
+    // the type the window suggests (or the one asked for) on the caller's window
+    fitCorner(w, Point2d(c0.x - w.center.x, c0.y - w.center.y), s, s.params.cornerType, fit, scratch);
+    if (fit.status < CORNER_FAILED)
+    {
+        fitToImage(w, c0, s.maxShift, fit, c1);
+        if (fit.status < CORNER_FAILED) return fit;  // (else moved too far in the image: the tries below)
+    }
+    if (fit.status == CORNER_LOW_CONTRAST)
+        return fit;
+    int iterations = fit.iterations;
+    // then, while no fit explains its window: the same type on the central half of the window
+    // (a neighbouring corner, curved edges or uneven light at the rim), and the other type on the
+    // whole window and on its half; the first failure is the one reported
+    const Size half(std::max(2, win.width / 2), std::max(2, win.height / 2));
+    const Size zzHalf(std::min(zeroZone.width, half.width - 1), std::min(zeroZone.height, half.height - 1));
+    const bool autoType = s.params.cornerType == CORNER_TYPE_AUTO;
+    const int first = fit.type >= 0 ? fit.type : (int)s.params.cornerType;  // -1: no start (init failed)
+    const int other = first == CORNER_TYPE_X ? (int)CORNER_TYPE_L : first == CORNER_TYPE_L ? (int)CORNER_TYPE_X : -2;
+    const struct { int type; bool half; } tries[] = {{first, true}, {other, false}, {other, true}};
+    const int ntries = autoType && other != -2 ? 3 : 1;
+    for (int t = 0; t < ntries; t++)
+    {
+        if (tries[t].half && half == win) continue;
+        if (!loadWindow(img, c0, tries[t].half ? half : win, tries[t].half ? zzHalf : zeroZone, s, w)) continue;
+        CornerFit next;
+        fitCorner(w, Point2d(c0.x - w.center.x, c0.y - w.center.y), s, tries[t].type, next, scratch);
+        iterations += next.iterations;
+        if (next.status < CORNER_FAILED) fitToImage(w, c0, s.maxShift, next, c1);
+        if (next.status < CORNER_FAILED)
+        {
+            fit = next;
+            fit.iterations = iterations;
+            return fit;
+        }
+    }
+    w.load(img, c0, win, zeroZone);  // back to the caller's window (the gradient test is on the pixel grid)
+    // no model explains the window: the gradient method of cv::cornerSubPix, where the
+    // gradients show a corner (not one edge, not noise). It keeps its own limit (a point that
+    // moves by more than winSize is reset to the input, which counts as no result) unless
+    // CornerModelParams::maxShift is given.
+    Point2d g;
+    if (s.params.gradientFallback && hasGradientCorner(w) &&
+        gradientCorner(img, c0, win, zeroZone, s.criteria, g) && g != c0 &&
+        (s.params.maxShift <= 0 || std::hypot(g.x - c0.x, g.y - c0.y) <= s.params.maxShift))
+    {
+        const double noise = fit.noise;
+        fit = CornerFit();
+        fit.status = CORNER_GRADIENT;
+        fit.type = CORNER_TYPE_GRADIENT;
+        fit.noise = noise;
+        c1 = g;
+    }
+    fit.iterations = iterations;
+    return fit;
+}
+
+}} // namespace cv::subpix

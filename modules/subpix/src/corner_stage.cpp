@@ -1,0 +1,342 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// The fit's schedule: the Levenberg–Marquardt stages (levenberg_marquardt.hpp) on the coarse grid
+// and on all pixels, the final step, the illumination and curvature tests, the covariance.
+#include "precomp.hpp"
+#include "corner_stage.hpp"
+#include "levenberg_marquardt.hpp"
+
+namespace cv { namespace subpix {
+
+namespace {
+
+/** The illumination planes the window shows (CORNER_LIGHT_AUTO), from the normal equations ne
+(with the planes' rows) near the fit with the parameters free: the offset plane, then the gain
+plane, each freed when the decrease of the cost it adds to a Gauss–Newton step is significant
+(a score test: chi^2 with 2 degrees of freedom in units of the residual variance). The decrease
+g_M^T A_MM^-1 g_M of a leading set M of parameters is |L_M^-1 g_M|^2 with the Cholesky factor of
+all of them, whose order is the free ones, the offset plane, the gain plane (P_*): one factorisation. */
+unsigned lightPlanes(const Normal& ne, unsigned free)
+{
+    const FreeCholesky<NPARAMS> chol(ne.A, free | FREE_PLANES);
+    if (!chol.ok) return free;
+    const int nf = chol.n - 4;  // the free parameters come first, then P_OFFSET_U, P_OFFSET_V, P_GAIN_U, P_GAIN_V
+    double y[NPARAMS], dec[3] = {0, 0, 0};  // decrease with the free ones, + offset plane, + both planes
+    for (int i = 0; i < chol.n; i++)
+    {
+        double s = ne.g[chol.idx[i]];
+        for (int k = 0; k < i; k++) s -= chol.L[i][k] * y[k];
+        y[i] = s / chol.L[i][i];
+        for (int m = i < nf ? 0 : i < nf + 2 ? 1 : 2; m < 3; m++) dec[m] += y[i] * y[i];
+    }
+    const double var = std::max(ne.rss - dec[2], 0.0) / std::max(1, ne.n - chol.n);
+    if (!(var > 0)) return free;
+    const double t = kLightPlaneChi2 * var;
+    if (!(dec[1] - dec[0] > t)) return free;
+    return free | FREE_OFFSET_PLANE | (dec[2] - dec[1] > t ? (unsigned)FREE_GAIN_PLANE : 0u);
+}
+
+struct Stage
+{
+    int status = CORNER_MAX_ITER;
+    int iterations = 0;
+};
+
+//! one stage of the fit as a problem of the Levenberg–Marquardt driver: the model of one corner
+//! type over the stage's pixels, the free parameters free, the corner within maxShift of offset
+struct CornerProblem
+{
+    typedef VecP Vec;
+    struct State { double p[NPARAMS]; };
+    const FitSettings& s;
+    StageData& sd;
+    const PixelQuadrature& quad;
+    int shape;
+    unsigned free;
+    Point2d offset;
+    double maxSigma;  // the blur stays below the window's half-size
+
+    bool set(CornerModel& f, const State& x) const { return f.set(s.params.model, x.p, s.params.tanhRho, shape); }
+    bool accumulate(const State& x, Normal& ne) const
+    {
+        CornerModel f;
+        if (!set(f, x)) return false;
+        subpix::accumulate(f, quad, sd, ne, free);
+        return true;
+    }
+    Vec step(const Normal& ne, double mu) const { return dampedStep<NPARAMS>(ne.A, ne.g, mu, free); }
+    State update(const State& x, const Vec& d) const
+    {
+        State xn;
+        for (int i = 0; i < NPARAMS; i++) xn.p[i] = x.p[i] + d[i];
+        return xn;
+    }
+    bool evaluable(const State& x) const { CornerModel f; return set(f, x); }
+    bool inBound(const State& x) const
+    {
+        const double dx = x.p[P_X] - offset.x, dy = x.p[P_Y] - offset.y;
+        return dx * dx + dy * dy <= s.maxShift * s.maxShift;
+    }
+    bool admissible(const State& x, const Vec& d) const
+    {
+        return d.allFinite() && x.p[P_SIGMA] > kMinSigma && x.p[P_SIGMA] < maxSigma;
+    }
+    //! the corner's move
+    double stepSize2(const State&, const Vec& d) const { return d[P_X] * d[P_X] + d[P_Y] * d[P_Y]; }
+};
+
+/** Levenberg–Marquardt on the stage's pixels (sd), from p (updated in place) for at most maxIters
+steps, stopping when the corner moves by less than eps, the parameters free. ne receives the
+normal equations at the final p (at the previous one after a step below eps). */
+Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shape, const PixelQuadrature& quad,
+              Point2d offset, int maxIters, double eps, double* p, Normal& ne, unsigned free)
+{
+    const CornerProblem pb{s, sd, quad, shape, free, offset, (double)std::max(w.halfW, w.halfH)};
+    CornerProblem::State x;
+    std::copy(p, p + NPARAMS, x.p);
+    LMSettings lm;
+    lm.maxIters = maxIters; lm.eps = eps;
+    lm.mu = s.params.lmDamping; lm.maxRejects = s.params.lmMaxRejects;
+    const LMResult r = levenbergMarquardt(pb, x, ne, lm);
+    std::copy(x.p, x.p + NPARAMS, p);
+    Stage st;
+    st.iterations = r.evaluations;
+    st.status = r.status == LM_CONVERGED ? (int)CORNER_CONVERGED : r.status == LM_MAX_ITER ? (int)CORNER_MAX_ITER
+              : r.status == LM_DIVERGED ? (int)CORNER_DIVERGED : (int)CORNER_DEGENERATE;
+    return st;
+}
+
+//! Reduces alpha to [0, pi) and beta to [alpha, alpha + pi); each half-turn of one edge flips
+//! the sign of sgn(chi_a) sgn(chi_b), which the sign of lambda absorbs, and of that edge's curvature.
+void canonicalAngles(double& alpha, double& beta, double& lambda, double& ca, double& cb)
+{
+    const double m = std::floor(alpha / kPi);
+    alpha -= m * kPi;
+    if (std::fmod(std::abs(m), 2.0) == 1.0) { lambda = -lambda; ca = -ca; }
+    const double n = std::floor((beta - alpha) / kPi);
+    beta -= n * kPi;
+    if (std::fmod(std::abs(n), 2.0) == 1.0) { lambda = -lambda; cb = -cb; }
+}
+
+//! the position block of sigma2 (J^T J)^-1 on the free parameters (two solves with the Cholesky
+//! factor); false when J^T J is singular there or the block is not a covariance
+bool positionCovariance(const MatP& A, unsigned free, double sigma2, Matx22d& cov)
+{
+    const FreeCholesky<NPARAMS> chol(A, free);
+    if (!chol.ok) return false;
+    const VecP cx = chol.solve(VecP::Unit(P_X)) * sigma2, cy = chol.solve(VecP::Unit(P_Y)) * sigma2;
+    cov = Matx22d(cx[P_X], cx[P_Y], cx[P_Y], cy[P_Y]);
+    return std::isfinite(cov(0, 0)) && std::isfinite(cov(0, 1)) && std::isfinite(cov(1, 1)) && cov(0, 0) >= 0 && cov(1, 1) >= 0;
+}
+
+//! the canonical form of the fitted corner: lambda > 0, 0 <= alpha < pi, alpha < beta < alpha + pi
+//! (X); angles in [0, 2 pi) and lambda of either sign (L: a half-turn of an edge moves the wedge)
+void canonicalForm(int shape, double& alpha, double& beta, double& lambda, double& ca, double& cb)
+{
+    if (shape == CORNER_TYPE_L)
+    {
+        alpha -= 2 * kPi * std::floor(alpha / (2 * kPi));
+        beta -= 2 * kPi * std::floor(beta / (2 * kPi));
+        return;
+    }
+    canonicalAngles(alpha, beta, lambda, ca, cb);
+    if (lambda < 0)
+    {
+        // the other quadrant is the bright one: the same corner with the roles of the edges swapped
+        std::swap(alpha, beta); std::swap(ca, cb);
+        canonicalAngles(alpha, beta, lambda, ca, cb);
+    }
+}
+
+} // namespace
+
+//! the edges of a fitted corner are at least this far from parallel, |cos(beta - alpha)| (a shear
+//! above about 26 degrees): closer, the corner is degenerate
+constexpr double kMaxEdgeCos = 0.9;
+//! the coarse stage (a quarter of the pixels) runs until the corner moves by less than this (px)
+constexpr double kCoarseEps = 0.005;
+//! the final step from the coarse solution is taken on the linearised model up to this size (px);
+//! a larger one runs the Levenberg–Marquardt iterations on the fine pixels
+constexpr double kFinalStep = 0.25;
+//! curved edges are kept when the two curvatures lower the cost by this many residual variances:
+//! chi^2 with 2 degrees of freedom at p = 0.001
+constexpr double kCurvatureChi2 = 13.8;
+
+namespace {
+
+//! the fit of one corner in progress: its parameters, the normal equations there, the free ones
+struct FitState
+{
+    double p[NPARAMS];
+    Normal ne;
+    unsigned free;
+    int status = CORNER_MAX_ITER;
+    int iterations = 0;
+};
+
+/** The coarse stage's last step is below kCoarseEps: the solution is within a few hundredths of a
+pixel of the optimum over the fine pixels (sd). One Gauss–Newton step there on the linearised
+model, without evaluating the model again (as cv::cornerSubPix takes its last step); the cost is
+the linearised one. The same normal equations tell whether the window shows uneven light
+(testLight: lightPlanes). False when the step is not one to take on the linearised model. */
+bool finalStep(const FitSettings& s, int shape, const PixelQuadrature& quad, Point2d offset, bool testLight,
+               StageData& sd, FitState& fs)
+{
+    CornerModel f0;
+    if (!f0.set(s.params.model, fs.p, s.params.tanhRho, shape)) return false;
+    Normal& ne = fs.ne;
+    accumulate(f0, quad, sd, ne, false, testLight || (fs.free & FREE_PLANES));
+    if (testLight) fs.free = lightPlanes(ne, fs.free);
+    const VecP delta = dampedStep<NPARAMS>(ne.A, ne.g, 1e-9, fs.free);
+    double pn[NPARAMS];
+    for (int i = 0; i < NPARAMS; i++) pn[i] = fs.p[i] + delta[i];
+    const double dx = pn[P_X] - offset.x, dy = pn[P_Y] - offset.y;
+    CornerModel fn;
+    if (!(delta.allFinite() && std::hypot(delta[P_X], delta[P_Y]) <= kFinalStep &&
+          dx * dx + dy * dy <= s.maxShift * s.maxShift && pn[P_SIGMA] > kMinSigma &&
+          fn.set(s.params.model, pn, s.params.tanhRho, shape)))
+        return false;
+    const double change = linearisedChange<NPARAMS>(ne.A, ne.g, delta);
+    ne.cost = std::max(ne.cost + change, 0.0);
+    ne.rss = std::max(ne.rss + change, 0.0);  // (with censored pixels: near enough)
+    std::copy(pn, pn + NPARAMS, fs.p);
+    return true;
+}
+
+//! curved edges from the straight solution (CornerModelParams::curvedEdges), kept when the two
+//! curvatures lower the cost significantly (kCurvatureChi2)
+void curvatureTest(const WindowData& w, StageData& sd, const FitSettings& s, int shape, const PixelQuadrature& quad,
+                   Point2d offset, int maxIters, FitState& fs)
+{
+    double pc[NPARAMS];
+    std::copy(fs.p, fs.p + NPARAMS, pc);
+    Normal nc;
+    const Stage cs = lmStage(w, sd, s, shape, quad, offset, maxIters, s.eps, pc, nc, fs.free | FREE_CURVED);
+    fs.iterations += cs.iterations;
+    const double var = fs.ne.variance(freeCount(fs.free | FREE_CURVED));
+    if ((cs.status == CORNER_CONVERGED || cs.status == CORNER_MAX_ITER) && fs.ne.cost - nc.cost > kCurvatureChi2 * var)
+    {
+        std::copy(pc, pc + NPARAMS, fs.p);
+        fs.ne = nc; fs.status = cs.status; fs.free |= FREE_CURVED;
+    }
+}
+
+} // namespace
+
+//! the fit's result: its status, the canonical parameters and the position covariance
+static void fitResult(const WindowData& w, Point2d offset, const FitSettings& s, int shape, int nFit, const FitState& fs,
+                      CornerFit& out)
+{
+    const double* p = fs.p;
+    const Normal& ne = fs.ne;
+    const int status = fs.status;
+    const unsigned free = fs.free;
+    CornerModel f;
+    if (status == CORNER_DEGENERATE || !f.set(s.params.model, p, s.params.tanhRho, shape))
+    {
+        out.status = CORNER_DEGENERATE;
+        return;
+    }
+
+    const int N = nFit;
+    const double sigma2 = ne.variance(freeCount(free));
+    if (status == CORNER_DIVERGED)
+    {
+        out.status = status;
+        return;
+    }
+    if (std::abs(f.rho) > kMaxEdgeCos)
+    {
+        out.status = CORNER_DEGENERATE;
+        return;
+    }
+    // the gain and offset at the corner (the planes are in window coordinates)
+    const double gain0 = p[P_GAIN] + p[P_GAIN_U] * p[P_X] + p[P_GAIN_V] * p[P_Y];
+    const double offset0 = p[P_OFFSET] + p[P_OFFSET_U] * p[P_X] + p[P_OFFSET_V] * p[P_Y];
+    if (std::abs(gain0) < s.minContrast || std::abs(gain0) < s.params.minSNR * std::sqrt(sigma2))
+    {
+        // the model check tells a low contrast (the residual is the window's noise) from a misfit
+        out.status = CORNER_LOW_CONTRAST;
+        out.rmse = std::sqrt(ne.rss / std::max(1, N));
+        out.gain = gain0;
+        out.pixels = N;
+        return;
+    }
+    Matx22d cov;
+    if (!positionCovariance(ne.A, free, sigma2, cov))
+    {
+        out.status = CORNER_DEGENERATE;
+        return;
+    }
+    double alpha = p[P_ALPHA], beta = p[P_BETA], lambda = gain0, ca = p[P_CURV_A], cb = p[P_CURV_B];
+    canonicalForm(shape, alpha, beta, lambda, ca, cb);
+    const double gainSign = lambda * gain0 < 0 ? -1.0 : 1.0;  // the gain plane turns with the gain
+    out.status = (status == CORNER_CONVERGED && w.clipped) ? CORNER_CLIPPED : status;
+    out.x = p[P_X]; out.y = p[P_Y];
+    out.rmse = std::sqrt(ne.rss / std::max(1, N));
+    out.sigma = p[P_SIGMA];
+    out.alpha = alpha; out.beta = beta;
+    out.gain = lambda; out.offset = offset0;
+    out.offsetU = p[P_OFFSET_U]; out.offsetV = p[P_OFFSET_V];
+    out.gainU = gainSign * p[P_GAIN_U]; out.gainV = gainSign * p[P_GAIN_V];
+    out.curvA = ca; out.curvB = cb;
+    out.covXX = cov(0, 0); out.covXY = cov(0, 1); out.covYY = cov(1, 1);
+    out.pixels = N;
+    out.shift = std::hypot(p[P_X] - offset.x, p[P_Y] - offset.y);
+}
+
+/** The schedule: a coarse stage on a quarter of the pixels (every other row and column) until the
+corner moves by less than kCoarseEps, then the final step on all pixels (those beyond
+CornerModel::kTail sigmas of both edges enter the normal equations as the ideal step), or the
+Levenberg–Marquardt iterations on them when that step is too large. Small windows (a coarse grid
+below kCoarseGridPixels) run one stage on all pixels: its last step, below eps, is the final step
+(taken without evaluating the model again). Then the optional curvature test and the result. */
+void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int shape, const double* p0, CornerFit& out,
+              StageData& sd)
+{
+    out = CornerFit();
+    out.type = shape;
+    FitState fs;
+    std::copy(p0, p0 + NPARAMS, fs.p);
+    PixelQuadrature quad;
+    quad.set(s.params.pixelQuadrature);
+    const bool sparse = (size_t)w.fitPixels(true).n >= kCoarseGridPixels;
+    // the illumination planes: free throughout (CORNER_LIGHT_PLANES), or freed by the score test
+    // at the final step of large windows (CORNER_LIGHT_AUTO; see lightPlanes)
+    fs.free = s.params.illumination == CORNER_LIGHT_PLANES ? (unsigned)(FREE_STRAIGHT | FREE_PLANES) : (unsigned)FREE_STRAIGHT;
+    // (not in a lens-straightened frame: its pixels are not a uniform grid and the image's blur
+    // varies across it, which the planes' columns partly take up: + lens at k1 = -5 went from
+    // 0.99x to 1.20x its bound with the test, distortion.md)
+    const bool testLight = s.params.illumination == CORNER_LIGHT_AUTO && sparse && !w.straight;
+    Stage coarse, fine;
+    if (s.maxIters > 1 || !sparse)
+    {
+        sd.select(w, sparse);
+        coarse = lmStage(w, sd, s, shape, quad, offset, sparse ? s.maxIters - 1 : s.maxIters, std::max(s.eps, kCoarseEps), fs.p, fs.ne, fs.free);
+        if (coarse.status == CORNER_DIVERGED || coarse.status == CORNER_DEGENERATE)
+        {
+            out.status = coarse.status; out.iterations = coarse.iterations;
+            return;
+        }
+    }
+    const int fineIters = std::max(1, s.maxIters - std::max(0, coarse.iterations - 1));
+    sd.select(w, false);
+    if (!sparse) { fine = coarse; coarse = Stage(); }
+    else if (coarse.status == CORNER_CONVERGED && finalStep(s, shape, quad, offset, testLight, sd, fs))
+    {
+        fine.status = CORNER_CONVERGED;
+        fine.iterations = 1;
+    }
+    else
+        fine = lmStage(w, sd, s, shape, quad, offset, fineIters, s.eps, fs.p, fs.ne, fs.free);
+    fs.status = fine.status;
+    fs.iterations = coarse.iterations + fine.iterations;
+    if (s.params.curvedEdges && fs.status != CORNER_DIVERGED && fs.status != CORNER_DEGENERATE)
+        curvatureTest(w, sd, s, shape, quad, offset, fineIters, fs);
+    out.iterations = fs.iterations;
+    fitResult(w, offset, s, shape, sd.n, fs, out);
+}
+
+}} // namespace cv::subpix

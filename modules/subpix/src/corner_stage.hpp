@@ -1,0 +1,86 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// The stages of the corner fit (corner_normal.cpp, corner_stage.cpp): the normal equations of the
+// model over a stage's pixels, the parameters a stage frees, and the fit's schedule.
+#ifndef OPENCV_SUBPIX_CORNER_STAGE_HPP
+#define OPENCV_SUBPIX_CORNER_STAGE_HPP
+
+#include <Eigen/Dense>
+#include "corner_fit.hpp"
+#include "model_kernel.hpp"
+
+namespace cv { namespace subpix {
+
+typedef Eigen::Matrix<double, NPARAMS, NPARAMS> MatP;
+typedef Eigen::Matrix<double, NPARAMS, 1> VecP;
+
+//! Accumulated normal equations of one model evaluation over the window.
+struct Normal
+{
+    MatP A;       // J^T J
+    VecP g;       // J^T r, r = model - data
+    double cost;  // sum r^2 (with censored pixels: + their terms, accumulateCensored)
+    double rss;   // sum r^2 over the uncensored pixels
+    int n;        // the uncensored pixels
+    //! residual variance with k free parameters (of the uncensored pixels)
+    double variance(int k) const { return rss / std::max(1, n - k); }
+};
+
+//! the pixels one stage of the fit uses (pointers into the WindowData) and the fit's scratch buffers
+struct StageData
+{
+    const float* u = 0;
+    const float* v = 0;
+    const float* val = 0;
+    int n = 0;
+    CensoredSet x = kNoCensoredPixels;  // the censored pixels (WindowData::censor)
+    // the quadrature path's pixel averages, and the kernels' scratch
+    std::vector<float> C, dC[NGEOM];
+    BatchWorkspace ws;
+
+    //! all pixels of the window, or the coarse grid
+    void select(const WindowData& w, bool coarse)
+    {
+        const PixelSet px = w.fitPixels(coarse);
+        u = px.u; v = px.v; val = px.g; n = px.n;
+        x = w.censoredPixels(coarse);
+    }
+};
+
+//! the parameters a stage of the fit frees (bit i: parameter i); the others are held
+enum : unsigned
+{
+    FREE_STRAIGHT = ((1u << NPARAMS) - 1) & ~((1u << P_CURV_A) | (1u << P_CURV_B) | (1u << P_OFFSET_U) |
+                                             (1u << P_OFFSET_V) | (1u << P_GAIN_U) | (1u << P_GAIN_V)),
+    FREE_CURVED = (1u << P_CURV_A) | (1u << P_CURV_B),
+    FREE_OFFSET_PLANE = (1u << P_OFFSET_U) | (1u << P_OFFSET_V),
+    FREE_GAIN_PLANE = (1u << P_GAIN_U) | (1u << P_GAIN_V),
+    FREE_PLANES = FREE_OFFSET_PLANE | FREE_GAIN_PLANE
+};
+
+inline int freeCount(unsigned free)
+{
+    int n = 0;
+    for (int i = 0; i < NPARAMS; i++) n += (free >> i) & 1;
+    return n;
+}
+
+/** normal equations of the model f over the stage's pixels (the kernel chosen for this CPU), with
+the censored pixels' terms: the curvature columns when curved, those of the illumination planes when planes */
+void accumulate(const CornerModel& f, const PixelQuadrature& quad, StageData& sd, Normal& ne, bool curved, bool planes);
+
+inline void accumulate(const CornerModel& f, const PixelQuadrature& quad, StageData& sd, Normal& ne, unsigned free)
+{
+    accumulate(f, quad, sd, ne, (free & FREE_CURVED) != 0, (free & FREE_PLANES) != 0);
+}
+
+//! the fit's schedule for one corner type from the initial parameters p0 (coarse stage, final
+//! step, curved edges, covariance); offset: the caller's corner (the maxShift bound)
+void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int shape, const double* p0, CornerFit& out,
+              StageData& scratch);
+
+}} // namespace cv::subpix
+
+#endif

@@ -1,0 +1,199 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// cornerSubPixModelEx / cornerSubPixModel: validation, settings and the parallel loop over the corners.
+#include "precomp.hpp"
+#include "corner_stage.hpp"
+
+#include <memory>
+
+namespace cv {
+
+namespace {
+
+class CornerRefineBody : public ParallelLoopBody
+{
+public:
+    CornerRefineBody(const Mat& img, Point2d* pts, double* res, const subpix::FitSettings& s,
+                     Size win, Size zz)
+        : img_(img), pts_(pts), res_(res), s_(s), win_(win), zz_(zz) {}
+
+    void operator()(const Range& range) const CV_OVERRIDE
+    {
+        // scratch buffers of this thread, kept between calls (every buffer is rewritten before it
+        // is read: the results do not depend on what a previous call left in them)
+        static thread_local subpix::WindowData w;
+        static thread_local subpix::StageData scratch;
+        for (int n = range.start; n < range.end; n++)
+        {
+            const Point2d c0 = pts_[n];
+            double* row = res_ + (size_t)n * CORNER_RESULT_COLS;
+            std::fill(row, row + CORNER_RESULT_COLS, 0.0);
+            row[CORNER_COL_RMSE] = -1;
+            Point2d c1;
+            const subpix::CornerFit fit = subpix::refineCorner(img_, c0, win_, zz_, s_, w, scratch, c1);
+            row[CORNER_COL_STATUS] = fit.status;
+            row[CORNER_COL_ITERATIONS] = fit.iterations;
+            row[CORNER_COL_TYPE] = fit.status >= CORNER_FAILED ? -1 : fit.type;
+            row[CORNER_COL_NOISE] = fit.noise;
+            if (fit.status >= CORNER_FAILED)
+                continue;  // input position kept
+            pts_[n] = c1;
+            row[CORNER_COL_SHIFT] = std::sqrt((c1.x - c0.x) * (c1.x - c0.x) + (c1.y - c0.y) * (c1.y - c0.y));
+            if (fit.status == CORNER_GRADIENT)
+                continue;  // no model columns
+            row[CORNER_COL_RMSE] = fit.rmse;
+            row[CORNER_COL_SIGMA] = fit.sigma;
+            row[CORNER_COL_ALPHA] = fit.alpha;
+            row[CORNER_COL_BETA] = fit.beta;
+            row[CORNER_COL_GAIN] = fit.gain;
+            row[CORNER_COL_OFFSET] = fit.offset;
+            row[CORNER_COL_CURV_A] = fit.curvA;
+            row[CORNER_COL_CURV_B] = fit.curvB;
+            row[CORNER_COL_COV_XX] = fit.covXX;
+            row[CORNER_COL_COV_XY] = fit.covXY;
+            row[CORNER_COL_COV_YY] = fit.covYY;
+            row[CORNER_COL_OFFSET_U] = fit.offsetU;
+            row[CORNER_COL_OFFSET_V] = fit.offsetV;
+            row[CORNER_COL_GAIN_U] = fit.gainU;
+            row[CORNER_COL_GAIN_V] = fit.gainV;
+        }
+    }
+
+private:
+    const Mat& img_;
+    Point2d* pts_;
+    double* res_;
+    const subpix::FitSettings& s_;
+    Size win_, zz_;
+};
+
+} // namespace
+
+//! the checks of the arguments, once, up front: a clear cv::Exception for each bad one
+static void validateArguments(const Mat& img, Size winSize, Size zeroZone, const CornerModelParams& params)
+{
+    if (img.empty())
+        CV_Error(Error::StsBadArg, "cornerSubPixModel: the image is empty");
+    const int depth = img.depth(), cn = img.channels();
+    CV_CheckType(img.type(), (depth == CV_8U || depth == CV_16U || depth == CV_32F || depth == CV_64F) &&
+                 (cn == 1 || cn == 3 || cn == 4),
+                 "cornerSubPixModel: the image must be 8U, 16U, 32F or 64F with 1, 3 or 4 channels");
+    CV_CheckGE(winSize.width, 2, "cornerSubPixModel: winSize.width must be at least 2");
+    CV_CheckGE(winSize.height, 2, "cornerSubPixModel: winSize.height must be at least 2");
+    CV_CheckLE(winSize.width * 2 + 1, img.cols, "cornerSubPixModel: the window is wider than the image");
+    CV_CheckLE(winSize.height * 2 + 1, img.rows, "cornerSubPixModel: the window is taller than the image");
+    CV_CheckLT(zeroZone.width, winSize.width, "cornerSubPixModel: zeroZone must be smaller than winSize");
+    CV_CheckLT(zeroZone.height, winSize.height, "cornerSubPixModel: zeroZone must be smaller than winSize");
+    CV_Check(params.model, params.model == CORNER_MODEL_EXACT || params.model == CORNER_MODEL_TANH,
+             "cornerSubPixModel: unknown CornerModelParams::model");
+    CV_Check(params.cornerType, params.cornerType >= CORNER_TYPE_AUTO && params.cornerType <= CORNER_TYPE_L,
+             "cornerSubPixModel: CornerModelParams::cornerType must be CORNER_TYPE_AUTO, CORNER_TYPE_X or CORNER_TYPE_L");
+    CV_Check(params.model, !params.curvedEdges || params.model == CORNER_MODEL_EXACT,
+             "cornerSubPixModel: CornerModelParams::curvedEdges needs CORNER_MODEL_EXACT");
+    CV_Check(params.pixelQuadrature, params.pixelQuadrature >= 1 && params.pixelQuadrature <= 4,
+             "cornerSubPixModel: CornerModelParams::pixelQuadrature must be 1..4");
+    CV_Check(params.initialSigma, params.initialSigma <= 0 || (params.initialSigma > subpix::kMinSigma && params.initialSigma < std::max(winSize.width, winSize.height)),
+             "cornerSubPixModel: CornerModelParams::initialSigma must be <= 0 (estimated) or in (0.1, winSize)");
+    CV_Check(params.tanhRho, params.tanhRho > 0 && params.tanhRho < 10, "cornerSubPixModel: CornerModelParams::tanhRho must be in (0, 10)");
+    CV_Check(params.lmDamping, params.lmDamping >= 0 && params.lmDamping < 1e6, "cornerSubPixModel: CornerModelParams::lmDamping must be in [0, 1e6)");
+    CV_Check(params.illumination, params.illumination >= CORNER_LIGHT_UNIFORM && params.illumination <= CORNER_LIGHT_PLANES,
+             "cornerSubPixModel: CornerModelParams::illumination must be CORNER_LIGHT_UNIFORM, CORNER_LIGHT_AUTO or CORNER_LIGHT_PLANES");
+    CV_Check(params.clipLow, std::isfinite(params.clipLow) && std::isfinite(params.clipHigh) &&
+             (params.clipLow < params.clipHigh || (params.clipLow == 0 && params.clipHigh == 0)),
+             "cornerSubPixModel: CornerModelParams::clipLow must be below clipHigh (or both 0: the depth's limits)");
+    CV_Check(params.minSNR, std::isfinite(params.minSNR) && std::isfinite(params.minContrast) && std::isfinite(params.maxShift),
+             "cornerSubPixModel: CornerModelParams::minSNR, minContrast and maxShift must be finite");
+    if (params.cameraMatrix.empty() && (!params.distCoeffs.empty() || params.fisheye))
+        CV_Error(Error::StsBadArg, "cornerSubPixModel: CornerModelParams::distCoeffs and fisheye need CornerModelParams::cameraMatrix");
+}
+
+//! the fit's settings from the caller's arguments (the image depth's defaults where none is given)
+static subpix::FitSettings fitSettings(int depth, Size winSize, TermCriteria criteria, const CornerModelParams& params)
+{
+    subpix::FitSettings s;
+    s.params = params;
+    s.criteria = criteria;
+    s.maxIters = (criteria.type & TermCriteria::COUNT) ? std::min(std::max(criteria.maxCount, 1), 100) : 100;
+    s.eps = (criteria.type & TermCriteria::EPS) ? std::max(criteria.epsilon, 0.0) : 0.0;
+    if (!std::isfinite(s.eps)) s.eps = 0;
+    s.maxShift = params.maxShift > 0 ? params.maxShift : std::max(2.0, 0.5 * std::min(winSize.width, winSize.height));
+    s.quantNoise = depth == CV_8U || depth == CV_16U ? std::sqrt(1.0 / 12) : 0.0;
+    s.minContrast = params.minContrast > 0 ? params.minContrast
+                  : depth == CV_8U ? 0.01 * 255 : depth == CV_16U ? 0.01 * 65535 : 0.0;
+    s.params.lmMaxRejects = std::max(0, std::min(params.lmMaxRejects, 100));
+    if (params.censorClipped)
+    {
+        // the clipping levels: the caller's, or the limits of integer depths
+        const bool given = params.clipLow != 0 || params.clipHigh != 0;
+        if (given) { s.clipLow = (float)params.clipLow; s.clipHigh = (float)params.clipHigh; }
+        else if (depth == CV_8U) { s.clipLow = 0.f; s.clipHigh = 255.f; }
+        else if (depth == CV_16U) { s.clipLow = 0.f; s.clipHigh = 65535.f; }
+    }
+    return s;
+}
+
+
+void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winSize, Size zeroZone,
+                         TermCriteria criteria, OutputArray _results, const CornerModelParams& params)
+{
+    CV_INSTRUMENT_REGION();
+
+    const Mat img = _image.getMat();
+    validateArguments(img, winSize, zeroZone, params);
+    Mat cm = _corners.getMat();
+    int count = cm.empty() ? 0 : cm.checkVector(2, CV_32F);
+    const bool isDouble = count < 0;
+    if (isDouble)
+        count = cm.checkVector(2, CV_64F);
+    CV_Check(count, count >= 0, "cornerSubPixModel: corners must be std::vector<Point2f> or an N×1 / 1×N CV_32FC2 / CV_64FC2 matrix");
+
+    subpix::FitSettings s = fitSettings(img.depth(), winSize, criteria, params);
+    // the calibrated lens: only a distorting one changes the fit (a pinhole's lines are straight)
+    std::unique_ptr<subpix::Lens> lens;
+    if (!params.cameraMatrix.empty())
+    {
+        lens.reset(new subpix::Lens(params.cameraMatrix, params.distCoeffs, params.fisheye, "cornerSubPixModel"));
+        if (lens->distorted()) s.lens = lens.get();
+    }
+
+    std::vector<Point2d> pts(count);
+    for (int n = 0; n < count; n++)
+        pts[n] = isDouble ? cm.ptr<Point2d>()[n] : Point2d(cm.ptr<Point2f>()[n]);
+
+    // N x CORNER_RESULT_COLS also for N = 0
+    Mat results;
+    if (_results.needed())
+    {
+        _results.create(count, CORNER_RESULT_COLS, CV_64F);
+        results = _results.getMat();
+    }
+    const bool copyBack = _results.needed() && !results.isContinuous();  // a caller's ROI
+    if (!_results.needed() || copyBack)
+        results = Mat(count, CORNER_RESULT_COLS, CV_64F);
+    if (count > 0)
+    {
+        CornerRefineBody body(img, pts.data(), results.ptr<double>(), s, winSize, zeroZone);
+        if (params.useThreads)
+            parallel_for_(Range(0, count), body);
+        else
+            body(Range(0, count));
+    }
+    for (int n = 0; n < count; n++)
+    {
+        if (isDouble) cm.ptr<Point2d>()[n] = pts[n];
+        else cm.ptr<Point2f>()[n] = Point2f((float)pts[n].x, (float)pts[n].y);
+    }
+    if (copyBack)
+        results.copyTo(_results.getMat());
+}
+
+void cornerSubPixModel(InputArray image, InputOutputArray corners, Size winSize, Size zeroZone,
+                       TermCriteria criteria)
+{
+    CV_INSTRUMENT_REGION();
+    cornerSubPixModelEx(image, corners, winSize, zeroZone, criteria, noArray(), CornerModelParams());
+}
+
+} // namespace cv

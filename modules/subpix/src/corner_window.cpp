@@ -1,0 +1,194 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// The window of one corner: its gray values (WindowData::load), the lens-straightened frame
+// (straighten), the censored pixels at the clipping levels (censor) and its noise level (windowNoise).
+#include "precomp.hpp"
+#include "corner_fit.hpp"
+
+namespace cv { namespace subpix {
+
+namespace {
+
+//! fills buf with the gray values of the rows/columns that are inside the image
+template<typename T> void fillGray(const Mat& img, Point c, int halfW, int halfH, int stride, float* buf)
+{
+    const int cn = img.channels();
+    for (int j = -halfH - 1; j <= halfH + 1; j++)
+    {
+        const int y = c.y + j;
+        if (y < 0 || y >= img.rows) continue;
+        const int i0 = std::max(-halfW - 1, -c.x), i1 = std::min(halfW + 1, img.cols - 1 - c.x);
+        const T* p = img.ptr<T>(y) + (c.x + i0) * cn;
+        float* out = buf + (size_t)(j + halfH + 1) * stride + (i0 + halfW + 1);
+        const int len = i1 - i0 + 1;
+        if (cn == 1)
+            for (int i = 0; i < len; i++) out[i] = (float)p[i];
+        else  // BGR(A) to gray with the weights of cv::COLOR_BGR2GRAY
+            for (int i = 0; i < len; i++, p += cn) out[i] = (float)(0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2]);
+    }
+}
+
+} // namespace
+
+bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
+{
+    center = Point(cvRound(corner.x), cvRound(corner.y));
+    halfW = win.width; halfH = win.height;
+    stride = 2 * halfW + 3;
+    // gray values of the window plus a one-pixel rim for the gradients; NaN outside the image
+    buf.assign((size_t)stride * (2 * halfH + 3), std::numeric_limits<float>::quiet_NaN());
+    int expected = 0;
+    switch (img.depth())
+    {
+    case CV_8U:  fillGray<uchar>(img, center, halfW, halfH, stride, buf.data()); break;
+    case CV_16U: fillGray<ushort>(img, center, halfW, halfH, stride, buf.data()); break;
+    case CV_32F: fillGray<float>(img, center, halfW, halfH, stride, buf.data()); break;
+    default:     fillGray<double>(img, center, halfW, halfH, stride, buf.data()); break;
+    }
+    // the usable pixels, written through pointers into buffers of the largest size
+    const size_t maxN = (size_t)(2 * halfW + 1) * (2 * halfH + 1);
+    u.resize(maxN); v.resize(maxN); val.resize(maxN);
+    cu.resize(maxN / 2 + halfW + halfH + 2); cv.resize(cu.size()); cval.resize(cu.size());
+    float *pu = u.data(), *pv = v.data(), *pg = val.data(), *qu = cu.data(), *qv = cv.data(), *qg = cval.data();
+    size_t n = 0, nc = 0;
+    float lo = std::numeric_limits<float>::max(), hi = -lo;
+    for (int j = -halfH; j <= halfH; j++)
+    {
+        const float* r = row(j);
+        // the row's pixels outside the zero zone: one run, or two on either side of it
+        const int zw = std::abs(j) <= zeroZone.height ? zeroZone.width : -1;
+        const int runs[2][2] = {{-halfW, zw >= 0 ? -zw - 1 : halfW}, {zw + 1, halfW}};
+        for (int k = 0; k < (zw >= 0 ? 2 : 1); k++)
+        {
+            const int a = runs[k][0], b = runs[k][1];
+            expected += std::max(0, b - a + 1);
+            // branch-free: every pixel is written, the count advances over the finite ones (NaN
+            // outside the image, or a NaN/Inf pixel, or beyond float)
+            for (int i = a; i <= b; i++)
+            {
+                const float g = r[i];
+                const bool ok = std::isfinite(g);
+                pu[n] = (float)i; pv[n] = (float)j; pg[n] = g; n += ok;
+                lo = ok ? std::min(lo, g) : lo; hi = ok ? std::max(hi, g) : hi;
+            }
+            if (j & 1) continue;
+            for (int i = a + (a & 1); i <= b; i += 2)  // the coarse grid: even rows and columns
+            {
+                const float g = r[i];
+                qu[nc] = (float)i; qv[nc] = (float)j; qg[nc] = g; nc += std::isfinite(g);
+            }
+        }
+    }
+    u.resize(n); v.resize(n); val.resize(n); cu.resize(nc); cv.resize(nc); cval.resize(nc);
+    minValue = n > 0 ? lo : 0.f;
+    maxValue = n > 0 ? hi : 0.f;
+    halfRange = 0.5 * ((double)maxValue - (double)minValue);
+    clipped = (int)val.size() < expected;
+    straight = false;
+    censored = false;
+    clipLow = -std::numeric_limits<float>::infinity(); clipHigh = std::numeric_limits<float>::infinity();
+    return (int)val.size() >= std::max(25, expected / 2);
+}
+
+bool WindowData::straighten(const Lens& lens)
+{
+    straight = false;
+    if (!frame.set(lens, Point2d(center))) return false;
+    // the frame coordinates of the window's grid (interpolated between exact ones), or, where some
+    // of those have no ray (near the fold of a strong distortion), each pixel's own
+    static thread_local std::vector<Point2d> grid;
+    const bool onGrid = frame.gridToFrame(halfW, halfH, grid);
+    const int W = 2 * halfW + 1;
+    const size_t n = u.size();
+    su.resize(n); sv.resize(n); sval.resize(n);
+    scu.clear(); scv.clear(); scval.clear();
+    size_t m = 0;
+    Vec3d near(0, 0, 0);  // the previous pixel's ray, where the lens inversion starts (none yet)
+    for (size_t k = 0; k < n; k++)
+    {
+        const int i = (int)u[k], j = (int)v[k];
+        Point2d s;
+        if (onGrid) s = grid[(size_t)(j + halfH) * W + i + halfW];
+        else if (!frame.toFrame(Point2d(center.x + i, center.y + j), s, &near))
+        {
+            near = Vec3d(0, 0, 0);
+            if (2 * (k + 1 - m) > n) return false;  // more than half of the pixels have no ray
+            continue;
+        }
+        su[m] = (float)s.x; sv[m] = (float)s.y; sval[m] = val[k]; m++;
+        if ((i & 1) == 0 && (j & 1) == 0)
+        {
+            scu.push_back((float)s.x); scv.push_back((float)s.y); scval.push_back(val[k]);
+        }
+    }
+    su.resize(m); sv.resize(m); sval.resize(m);
+    if (m < n) clipped = true;
+    straight = true;
+    return 2 * m >= n;
+}
+
+void WindowData::censor(float lo, float hi, double rounding, double noiseFloor)
+{
+    censored = false;
+    if (!(lo > -std::numeric_limits<float>::infinity()) && !(hi < std::numeric_limits<float>::infinity())) return;
+    if (minValue > lo + kClipTolerance && maxValue < hi - kClipTolerance) return;  // no pixel at a clipping level
+    clipLow = lo; clipHigh = hi;  // (windowNoise leaves the clipped pixels out)
+    const PixelSet all = fitPixels(false), coarse = fitPixels(true);
+    auto side = [&](float g) { return g <= lo + kClipTolerance ? -1.f : g >= hi - kClipTolerance ? 1.f : 0.f; };
+    int n = 0;
+    for (int m = 0; m < all.n; m++) n += side(all.g[m]) == 0;
+    if (n == all.n || n < std::max(25, (int)(kMinUncensoredShare * all.n))) return;
+    auto split = [&](const PixelSet& px, std::vector<float>& ku_, std::vector<float>& kv_, std::vector<float>& kg,
+                     std::vector<float>& xu_, std::vector<float>& xv_, std::vector<float>& xs) {
+        ku_.clear(); kv_.clear(); kg.clear(); xu_.clear(); xv_.clear(); xs.clear();
+        for (int m = 0; m < px.n; m++)
+        {
+            const float sd = side(px.g[m]);
+            if (sd == 0) { ku_.push_back(px.u[m]); kv_.push_back(px.v[m]); kg.push_back(px.g[m]); }
+            else { xu_.push_back(px.u[m]); xv_.push_back(px.v[m]); xs.push_back(sd); }
+        }
+    };
+    split(all, ku, kv, kval, xu, xv, xside);
+    split(coarse, kcu, kcv, kcval, xcu, xcv, xcside);
+    censorLow = lo + rounding; censorHigh = hi - rounding;
+    // the likelihood's noise: the window's, where no pixel is clipped (a clipped plateau has none)
+    censorNoise = std::max(windowNoise(*this), noiseFloor);
+    censored = censorNoise > 0 && std::isfinite(censorNoise);  // (else fitted as it reads)
+}
+
+double windowNoise(const WindowData& w)
+{
+    // Immerkaer's operator, the product of the second differences along x and y: flat and
+    // linear gray levels give 0, blurred edges little (a fourth derivative), white noise of
+    // variance s^2 a response of variance 36 s^2. The median of |response| is robust to the
+    // pixels near the apex: s = median / (0.6745 * 6). On every other pixel of large windows.
+    static thread_local std::vector<float> resp;
+    // (not where a pixel of the 3 x 3 neighbourhood is at a clipping level: a clipped plateau is flat)
+    const bool clip = w.clipLow > -std::numeric_limits<float>::infinity() || w.clipHigh < std::numeric_limits<float>::infinity();
+    const float lo = w.clipLow + kClipTolerance, hi = w.clipHigh - kClipTolerance;
+    auto clippedAround = [lo, hi](const float* a, const float* b, const float* c) {
+        const float mn = std::min({a[-1], a[0], a[1], b[-1], b[0], b[1], c[-1], c[0], c[1]});
+        const float mx = std::max({a[-1], a[0], a[1], b[-1], b[0], b[1], c[-1], c[0], c[1]});
+        return mn <= lo || mx >= hi;
+    };
+    const int step = (2 * w.halfW + 1) * (2 * w.halfH + 1) >= kNoiseSparsePixels ? 2 : 1;
+    resp.clear();
+    for (int j = -w.halfH; j <= w.halfH; j += step)
+    {
+        const float* r0 = w.row(j - 1); const float* r1 = w.row(j); const float* r2 = w.row(j + 1);
+        for (int i = -w.halfW; i <= w.halfW; i += step)
+        {
+            const float a = r0[i - 1] - 2 * r0[i] + r0[i + 1], b = r1[i - 1] - 2 * r1[i] + r1[i + 1],
+                        c = r2[i - 1] - 2 * r2[i] + r2[i + 1];
+            const float x = a - 2 * b + c;
+            if (std::isfinite(x) && !(clip && clippedAround(r0 + i, r1 + i, r2 + i))) resp.push_back(std::abs(x));
+        }
+    }
+    if (resp.empty()) return 0;
+    std::nth_element(resp.begin(), resp.begin() + resp.size() / 2, resp.end());
+    return resp[resp.size() / 2] / (0.6745 * 6);
+}
+
+}} // namespace cv::subpix

@@ -1,0 +1,209 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// One Levenberg–Marquardt driver for the module's least-squares problems (the corner fit,
+// corner_stage.cpp; the weighted PnP, pnp_weighted.cpp), and the one way parameters are held
+// fixed: a Cholesky factorisation of the block of the free ones (FreeCholesky).
+#ifndef OPENCV_SUBPIX_LEVENBERG_MARQUARDT_HPP
+#define OPENCV_SUBPIX_LEVENBERG_MARQUARDT_HPP
+
+#include <algorithm>
+#include <cmath>
+#include <Eigen/Dense>
+
+namespace cv { namespace subpix {
+
+/** Cholesky factorisation M = L L^T of the block of the free parameters (bit i of free: parameter
+i) of a symmetric N x N matrix, damped: of M + mu diag(M) (diagonal entries at least 1e-12 for the
+damping); ok = false when that block is not positive definite. */
+template<int N> struct FreeCholesky
+{
+    typedef Eigen::Matrix<double, N, N> Mat;
+    typedef Eigen::Matrix<double, N, 1> Vec;
+    int n = 0;       // free parameters
+    int idx[N];      // their indices, in order
+    double L[N][N];
+    bool ok = false;
+
+    FreeCholesky(const Mat& M, unsigned free, double mu = 0)
+    {
+        for (int i = 0; i < N; i++)
+            if ((free >> i) & 1) idx[n++] = i;
+        for (int j = 0; j < n; j++)
+        {
+            const double mjj = M(idx[j], idx[j]);
+            double d = mjj + mu * std::max(mjj, 1e-12);
+            for (int k = 0; k < j; k++) d -= L[j][k] * L[j][k];
+            if (!(d > 0)) return;  // also NaN
+            L[j][j] = std::sqrt(d);
+            const double inv = 1 / L[j][j];
+            for (int i = j + 1; i < n; i++)
+            {
+                double s = M(idx[i], idx[j]);
+                for (int k = 0; k < j; k++) s -= L[i][k] * L[j][k];
+                L[i][j] = s * inv;
+            }
+        }
+        ok = true;
+    }
+    //! x = M^-1 b on the free parameters, 0 on the held ones
+    Vec solve(const Vec& b) const
+    {
+        double y[N];
+        for (int i = 0; i < n; i++)
+        {
+            double s = b[idx[i]];
+            for (int k = 0; k < i; k++) s -= L[i][k] * y[k];
+            y[i] = s / L[i][i];
+        }
+        Vec x = Vec::Zero();
+        for (int i = n - 1; i >= 0; i--)
+        {
+            double s = y[i];
+            for (int k = i + 1; k < n; k++) s -= L[k][i] * x[idx[k]];
+            x[idx[i]] = s / L[i][i];
+        }
+        return x;
+    }
+};
+
+/** The damped Gauss–Newton step (A + mu diag(A)) delta = -g on the free parameters (0 on the held
+ones). Where that block is not positive definite (a rank-deficient Jacobian), the pivoting LDLT of
+the same block, which stays finite or gives a non-finite step that the caller rejects. */
+template<int N>
+Eigen::Matrix<double, N, 1> dampedStep(const Eigen::Matrix<double, N, N>& A, const Eigen::Matrix<double, N, 1>& g,
+                                       double mu, unsigned free)
+{
+    const FreeCholesky<N> chol(A, free, mu);
+    if (chol.ok)
+        return chol.solve(-g);
+    const int n = chol.n;
+    Eigen::MatrixXd M(n, n);
+    Eigen::VectorXd rhs(n);
+    for (int i = 0; i < n; i++)
+    {
+        for (int j = 0; j < n; j++) M(i, j) = A(chol.idx[i], chol.idx[j]);
+        M(i, i) += mu * std::max(A(chol.idx[i], chol.idx[i]), 1e-12);
+        rhs[i] = -g[chol.idx[i]];
+    }
+    const Eigen::VectorXd x = M.ldlt().solve(rhs);
+    Eigen::Matrix<double, N, 1> delta = Eigen::Matrix<double, N, 1>::Zero();
+    for (int i = 0; i < n; i++) delta[chol.idx[i]] = x[i];
+    return delta;
+}
+
+//! the change of the cost sum r^2 that the linearised model predicts for the step delta:
+//! 2 g^T delta + delta^T A delta (A = J^T J, g = J^T r)
+template<int N>
+double linearisedChange(const Eigen::Matrix<double, N, N>& A, const Eigen::Matrix<double, N, 1>& g,
+                        const Eigen::Matrix<double, N, 1>& delta)
+{
+    double q = 0;
+    for (int i = 0; i < N; i++)
+    {
+        if (delta[i] == 0) continue;
+        double r = 0;
+        for (int j = 0; j < N; j++) r += A(i, j) * delta[j];
+        q += delta[i] * (2 * g[i] + r);
+    }
+    return q;
+}
+
+struct LMSettings
+{
+    int maxIters = 100;           // steps (each evaluates the problem at most once)
+    double eps = 0;               // converged when Problem::stepSize2 of a step is at most eps^2
+    double mu = 1e-3;             // initial damping, relative to diag(A)
+    int maxRejects = 10;          // consecutive rejected steps before the driver stops
+    double costTolerance = 1e-6;  // a step is accepted when its cost is at most (1 + this) x the current one
+};
+
+enum LMStatus { LM_CONVERGED, LM_MAX_ITER, LM_DIVERGED, LM_INVALID };
+
+struct LMResult
+{
+    LMStatus status = LM_MAX_ITER;
+    int evaluations = 0;  // of the normal equations, the one at the start included
+};
+
+/** Levenberg–Marquardt from x (updated in place); ne receives the normal equations at the last
+point evaluated (at the final x, except after a converged step below eps, which is taken without
+evaluating the problem again, as cv::cornerSubPix takes its last step). The problem provides
+
+    typedef ... State;  typedef ... Vec;  Normal, with members A, g (J^T J, J^T r) and cost (sum r^2)
+    bool accumulate(const State& x, Normal& ne)  the normal equations at x; false: x is not evaluable
+    Vec step(const Normal& ne, double mu)         the damped step (dampedStep over the free parameters)
+    State update(const State& x, const Vec& d)    x moved by d
+    bool evaluable(const State& x)                the problem can be evaluated at x
+    bool inBound(const State& x)                  x is inside the region the caller allows (e.g. maxShift)
+    bool admissible(const State& x, const Vec& d) a step that may be tried (finite, inside the model's domain)
+    double stepSize2(const State& x, const Vec& d) the squared size that eps bounds
+
+The damping follows the gain ratio of each accepted step (Nielsen 1999: the actual over the
+predicted decrease); each rejected step multiplies it by 10. Stops: a step of size at most eps
+(LM_CONVERGED); a rejected step within 10 eps (at the minimum: LM_CONVERGED); more than maxRejects
+rejected steps in a row (LM_CONVERGED at a minimum, LM_DIVERGED when the steps kept leaving the
+bound); maxIters steps (LM_MAX_ITER); a start that cannot be evaluated (LM_INVALID). */
+template<class Problem, class State, class Normal>
+LMResult levenbergMarquardt(Problem& pb, State& x, Normal& ne, const LMSettings& s)
+{
+    LMResult res;
+    if (!pb.accumulate(x, ne)) { res.status = LM_INVALID; return res; }
+    res.evaluations = 1;
+    double mu = s.mu;
+    int rejects = 0;
+    Normal trial;
+    for (int it = 0; it < s.maxIters; it++)
+    {
+        const typename Problem::Vec delta = pb.step(ne, mu);
+        const State xn = pb.update(x, delta);
+        const double size2 = pb.stepSize2(x, delta);
+        const bool inBound = pb.inBound(xn);
+        if (size2 <= s.eps * s.eps && inBound && pb.evaluable(xn))
+        {
+            x = xn;
+            res.status = LM_CONVERGED;
+            return res;
+        }
+        bool accepted = false;
+        if (inBound && pb.admissible(xn, delta) && pb.accumulate(xn, trial))
+        {
+            res.evaluations++;
+            // (costs summed from float residuals: changes below costTolerance of them are rounding)
+            accepted = std::isfinite(trial.cost) && trial.cost <= ne.cost * (1 + s.costTolerance);
+        }
+        if (!accepted)
+        {
+            if (inBound && size2 <= 100 * s.eps * s.eps)
+            {
+                res.status = LM_CONVERGED;  // a step within 10 eps that does not lower the cost
+                return res;
+            }
+            mu *= 10;
+            if (++rejects > s.maxRejects)
+            {
+                res.status = inBound ? LM_CONVERGED : LM_DIVERGED;
+                return res;
+            }
+            continue;
+        }
+        rejects = 0;
+        // a poor gain ratio (a step that overshoots along a curved valley) raises the damping
+        const double predicted = -linearisedChange(ne.A, ne.g, delta);
+        const double ratio = predicted > 0 ? (ne.cost - trial.cost) / predicted : 0.0;
+        mu = std::max(mu * std::max(1.0 / 3, 1 - std::pow(2 * ratio - 1, 3)), 1e-10);
+        x = xn;
+        ne = trial;
+        if (size2 <= s.eps * s.eps)
+        {
+            res.status = LM_CONVERGED;
+            return res;
+        }
+    }
+    return res;
+}
+
+}} // namespace cv::subpix
+
+#endif
