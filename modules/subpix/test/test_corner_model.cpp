@@ -309,3 +309,105 @@ TEST(Subpix_Model, batch_float_path_matches_reference)
 }
 
 }} // namespace
+
+namespace opencv_test { namespace {
+using namespace cv::subpix;
+
+// the Cramér–Rao bound in a closed case: an orthogonal X-corner (alpha = 0, beta = pi/2) at the
+// centre of a square window, sampled at pixel centres, is the product E(u) E(v) of two blurred
+// steps E(t) = erf(t / (sqrt2 sigma)); by the parities of the Jacobian's columns the position
+// decouples from the other five parameters, so var(x0) = sigma_n^2 / (lambda^2 sum E'(u)^2 E(v)^2)
+TEST(Subpix_CRLB, closed_form_of_the_orthogonal_corner)
+{
+    for (double sigma : {0.8, 1.5, 2.5})
+        for (int win : {3, 7, 15})
+        {
+            const double gain = 90, noise = 5;
+            double s = 0;
+            for (int v = -win; v <= win; v++)
+                for (int u = -win; u <= win; u++)
+                {
+                    const double dE = std::sqrt(2 / CV_PI) / sigma * std::exp(-0.5 * u * u / (sigma * sigma));
+                    const double E = std::erf(v / (std::sqrt(2.0) * sigma));
+                    s += dE * dE * E * E;
+                }
+            const double expected = std::sqrt(2 * noise * noise / (gain * gain * s));
+            Mat C;
+            const double b = cornerPositionCRLB(Point2d(0, 0), 0, CV_PI / 2, sigma, gain, 120, noise, Size(win, win),
+                                                CornerModelParams(), C);
+            // (within the model's own approximations of erf and of the tails beyond kTail sigmas: 1e-5)
+            EXPECT_NEAR(b, expected, 5e-5 * expected) << "sigma " << sigma << " win " << win;
+            EXPECT_NEAR(C.at<double>(0, 0), C.at<double>(1, 1), 1e-6 * C.at<double>(0, 0));
+            EXPECT_NEAR(C.at<double>(0, 1), 0, 1e-6 * C.at<double>(0, 0));
+        }
+}
+
+// the bound from a Fisher information whose Jacobian is taken by central differences of the
+// model's value (modelAt), for X- and L-corners, with the curvatures and the planes free
+TEST(Subpix_CRLB, matches_finite_difference_fisher_information)
+{
+    const double p0[NPARAMS] = {0.23, -0.31, 0.4, 2.0, 1.3, 0, 0, 80, 120, 0, 0, 0, 0};
+    const double noise = 4;
+    const int win = 7;
+    for (int shape : {(int)CORNER_TYPE_X, (int)CORNER_TYPE_L})
+        for (int variant = 0; variant < 3; variant++)
+        {
+            CornerModelParams prm;
+            prm.cornerType = shape;
+            prm.pixelQuadrature = 2;
+            prm.curvedEdges = variant == 1;
+            prm.illumination = variant == 2 ? CORNER_LIGHT_PLANES : CORNER_LIGHT_UNIFORM;
+            std::vector<int> idx = {P_X, P_Y, P_ALPHA, P_BETA, P_SIGMA, P_GAIN, P_OFFSET};
+            if (variant == 1) { idx.push_back(P_CURV_A); idx.push_back(P_CURV_B); }
+            if (variant == 2) for (int k : {P_OFFSET_U, P_OFFSET_V, P_GAIN_U, P_GAIN_V}) idx.push_back(k);
+            const int np = (int)idx.size();
+            PixelQuadrature quad;
+            quad.set(prm.pixelQuadrature);
+            Mat F = Mat::zeros(np, np, CV_64F);
+            for (int v = -win; v <= win; v++)
+                for (int u = -win; u <= win; u++)
+                {
+                    std::vector<double> J(np);
+                    for (int i = 0; i < np; i++)
+                    {
+                        const double h = 1e-6;
+                        double pp[NPARAMS], pm[NPARAMS], Jd[NPARAMS];
+                        std::copy(p0, p0 + NPARAMS, pp); std::copy(p0, p0 + NPARAMS, pm);
+                        pp[idx[i]] += h; pm[idx[i]] -= h;
+                        CornerModel fp, fm;
+                        ASSERT_TRUE(fp.set(CORNER_MODEL_EXACT, pp, 1.203, shape) && fm.set(CORNER_MODEL_EXACT, pm, 1.203, shape));
+                        J[i] = (modelAt(fp, quad, u, v, Jd) - modelAt(fm, quad, u, v, Jd)) / (2 * h);
+                    }
+                    for (int i = 0; i < np; i++)
+                        for (int k = 0; k < np; k++) F.at<double>(i, k) += J[i] * J[k] / (noise * noise);
+                }
+            const Mat Fi = F.inv(DECOMP_SVD);
+            const double expected = std::sqrt(Fi.at<double>(0, 0) + Fi.at<double>(1, 1));
+            Mat C;
+            const double b = cornerPositionCRLB(Point2d(p0[P_X], p0[P_Y]), p0[P_ALPHA], p0[P_BETA], p0[P_SIGMA], p0[P_GAIN],
+                                                p0[P_OFFSET], noise, Size(win, win), prm, C);
+            EXPECT_NEAR(b, expected, 1e-4 * expected) << "shape " << shape << " variant " << variant;
+            EXPECT_NEAR(C.at<double>(0, 1), Fi.at<double>(0, 1), 1e-3 * expected * expected);
+        }
+}
+
+TEST(Subpix_CRLB, scales_with_noise_and_contrast_and_rejects_bad_input)
+{
+    const Size win(7, 7);
+    const double b = cornerPositionCRLB(Point2d(0.1, 0.2), 0.5, 2.1, 1.2, 60, 128, 3, win);
+    ASSERT_GT(b, 0);
+    EXPECT_NEAR(cornerPositionCRLB(Point2d(0.1, 0.2), 0.5, 2.1, 1.2, 60, 128, 6, win), 2 * b, 1e-9 * b);
+    EXPECT_NEAR(cornerPositionCRLB(Point2d(0.1, 0.2), 0.5, 2.1, 1.2, 120, 128, 3, win), 0.5 * b, 1e-9 * b);
+    // the offset does not change the bound; a wider window lowers it; more unknowns raise it
+    EXPECT_NEAR(cornerPositionCRLB(Point2d(0.1, 0.2), 0.5, 2.1, 1.2, 60, 10, 3, win), b, 1e-9 * b);
+    EXPECT_LT(cornerPositionCRLB(Point2d(0.1, 0.2), 0.5, 2.1, 1.2, 60, 128, 3, Size(15, 15)), b);
+    CornerModelParams planes; planes.illumination = CORNER_LIGHT_PLANES;
+    EXPECT_GT(cornerPositionCRLB(Point2d(0.1, 0.2), 0.5, 2.1, 1.2, 60, 128, 3, win, planes), b);
+    // parallel edges: degenerate, 0
+    EXPECT_EQ(0.0, cornerPositionCRLB(Point2d(0, 0), 0.5, 0.5, 1.2, 60, 128, 3, win));
+    EXPECT_THROW(cornerPositionCRLB(Point2d(0, 0), 0.5, 2.1, 0, 60, 128, 3, win), cv::Exception);
+    EXPECT_THROW(cornerPositionCRLB(Point2d(0, 0), 0.5, 2.1, 1.2, 60, 128, 0, win), cv::Exception);
+    EXPECT_THROW(cornerPositionCRLB(Point2d(NAN, 0), 0.5, 2.1, 1.2, 60, 128, 3, win), cv::Exception);
+}
+
+}} // namespace

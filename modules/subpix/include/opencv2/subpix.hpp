@@ -291,6 +291,41 @@ CV_EXPORTS_W void cornerSubPixModelEx(InputArray image, InputOutputArray corners
                                       Size zeroZone, TermCriteria criteria, OutputArray results,
                                       const CornerModelParams& params = CornerModelParams());
 
+/** @brief Cramér–Rao lower bound of the corner position for the model that cornerSubPixModelEx() fits.
+
+The Fisher information of the model (the blurred corner of Eq. 1–10, the exact one or the tanh
+approximation as params.model says; an X-corner, or an L-corner when params.cornerType is
+#CORNER_TYPE_L) over the \f$(2\,\mathrm{winSize.width} + 1) \times (2\,\mathrm{winSize.height} + 1)\f$
+pixels of a window centred on the pixel nearest to the corner, for white Gaussian noise:
+\f[
+F = \frac{1}{\sigma_n^2} \sum_{\text{pixels}} \nabla_\theta I \, \nabla_\theta I^T, \qquad
+\mathrm{CRLB} = \sqrt{(F^{-1})_{xx} + (F^{-1})_{yy}},
+\f]
+the RMS radial error an unbiased estimator cannot go below, with all the parameters the fit frees
+unknown: the seven of Eq. 1 (position, the two edge inclinations, blur, gain, offset), the two
+edge curvatures when params.curvedEdges (at curvature 0), the four slopes of the illumination
+planes when params.illumination is #CORNER_LIGHT_PLANES (at slope 0). Each pixel's value is
+the model's average over the pixel by params.pixelQuadrature × params.pixelQuadrature
+Gauss–Legendre points (1: at the pixel centre). For 8-bit images add the quantisation's variance,
+\f$\sigma_n^2 = \sigma^2 + 1/12\f$.
+
+@param corner Corner position relative to the centre of the window's central pixel (px, each
+coordinate within ±0.5 for the window cornerSubPixModel would use).
+@param alpha, beta Edge inclinations (rad), as in the result columns #CORNER_COL_ALPHA, #CORNER_COL_BETA.
+@param sigma Blur \f$\sigma\f$ (px, > 0).
+@param gain Gain \f$\lambda\f$ (half the contrast; its sign picks the bright quadrants).
+@param offset Offset \f$\kappa\f$ (mean gray level).
+@param noiseSigma Noise standard deviation \f$\sigma_n\f$ (gray levels, > 0).
+@param winSize Half size of the window, as in cornerSubPix().
+@param params Model, corner type, free parameters and pixel integration (other fields unused).
+@param covariance Optional output: the 2×2 CV_64F position block of \f$F^{-1}\f$ (px²).
+@return The bound (px), or 0 when the model is degenerate there (edges within the model's
+smallest shear, or a singular Fisher information).
+ */
+CV_EXPORTS_W double cornerPositionCRLB(Point2d corner, double alpha, double beta, double sigma, double gain, double offset,
+                                       double noiseSigma, Size winSize, const CornerModelParams& params = CornerModelParams(),
+                                       OutputArray covariance = noArray());
+
 //! How cornerWeights() turns per-corner fit results into weights.
 enum CornerWeightMethod
 {

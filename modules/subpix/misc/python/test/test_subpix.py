@@ -103,6 +103,17 @@ class subpix_test(NewOpenCVTests):
         with self.assertRaises(cv.error):
             cv.cornerSubPixModelEx(lit, init.copy(), (15, 15), (-1, -1), crit, params=prm)
 
+    def test_position_crlb(self):
+        # the bound of the default model, its covariance, and how it scales with the noise
+        b, cov = cv.cornerPositionCRLB((0.2, -0.1), 0.4, 2.0, 1.5, 90.0, 120.0, 5.0, (7, 7))
+        self.assertGreater(b, 0.01)
+        self.assertLess(b, 0.1)
+        self.assertAlmostEqual(b * b, cov[0, 0] + cov[1, 1], places=12)
+        b2, _ = cv.cornerPositionCRLB((0.2, -0.1), 0.4, 2.0, 1.5, 90.0, 120.0, 10.0, (7, 7))
+        self.assertAlmostEqual(b2, 2 * b, places=10)
+        with self.assertRaises(cv.error):
+            cv.cornerPositionCRLB((0, 0), 0.4, 2.0, 0.0, 90.0, 120.0, 5.0, (7, 7))
+
     def test_bad_input_raises(self):
         img, truth, init = scene()
         crit = (cv.TERM_CRITERIA_COUNT, 10, 0)

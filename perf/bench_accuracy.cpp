@@ -1,0 +1,192 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// The accuracy studies: the paper's protocol (Sec. 4.1), robustness, radial distortion, fisheye.
+#include "bench_common.hpp"
+
+namespace bench {
+
+std::string accuracy(int trials)
+{
+    const double psfs[] = {0.5, 1, 1.5, 2, 2.5, 3};
+    const double noises[] = {2, 5, 10, 20};
+    std::ostringstream o;
+    o << header("Accuracy vs the Cramér–Rao bound (paper Sec. 4.1 protocol)", "subpix_bench accuracy --trials " + std::to_string(trials));
+    o << "Pinhole f = 7000 px, principal point (1296, 972), 2592×1944, 10×8 board of 20 mm squares, poses and gray levels "
+         "from Table 1 (shear limited to 30°..150°), rendered exactly (16×16 supersampling, Gaussian PSF σ_f, pixel "
+         "integration), Gaussian noise σ_n in gray levels (the paper's \"σ_n = 0.2\" has no unit), 8-bit quantisation; "
+         "window 31×31, initial corner = truth + U(−1, 1) px, " << trials << " trials per cell, the same images for every method; "
+         "cornerSubPix with eps 1e-4 and 100 iterations. RMS and p95 of the radial error in px (failures, error > 0.5 px or "
+         "a reported failure, are counted and left out); CRLB: exact model with pixel integration, all 7 parameters unknown, "
+         "noise variance σ_n² + 1/12; ratio = RMS / CRLB.\n\n";
+    o << "| σ_f | σ_n | CRLB | " ;
+    for (int m = 0; m < M_COUNT; m++) o << kMethodName[m] << " RMS | p95 | ×CRLB | fail | ";
+    o << "\n|---|---|---|";
+    for (int m = 0; m < M_COUNT; m++) o << "---|---|---|---|";
+    o << "\n";
+    RNG rng(20181101);
+    for (double psf : psfs)
+        for (double noise : noises)
+        {
+            Stats st[M_COUNT]; double cr;
+            runCell(rng, trials, psf, noise, Mat(), 0, st, cr);
+            char buf[128];
+            snprintf(buf, sizeof(buf), "| %.1f | %.0f | %.4f | ", psf, noise, cr);
+            o << buf;
+            for (int m = 0; m < M_COUNT; m++)
+            {
+                snprintf(buf, sizeof(buf), "%.4f | %.4f | %.2f | %d | ", st[m].rms(), st[m].p95(), st[m].rms() / cr, st[m].failures);
+                o << buf;
+            }
+            o << "\n";
+            std::cerr << "." << std::flush;
+        }
+    std::cerr << "\n";
+    return o.str();
+}
+
+//! the robustness study: the Sec. 4.1 protocol (sigma_f 1.5, sigma_n 5, 31x31) under uneven light,
+//! clipping, compression and other PSFs
+std::string robustness(int trials)
+{
+    const double psf = 1.5, noise = 5;
+    const Condition conds[] = {{"ideal corner", C_IDEAL, 0},
+                               {"additive ramp 5 % / 31 px", C_RAMP, 0.05}, {"additive ramp 10 % / 31 px", C_RAMP, 0.10},
+                               {"additive ramp 30 % / 31 px", C_RAMP, 0.30}, {"falloff 10 % / 31 px", C_FALLOFF, 0.10},
+                               {"falloff 20 % / 31 px", C_FALLOFF, 0.20}, {"clipped, bright 25 % over", C_CLIP, 0.25},
+                               {"clipped, bright 50 % over", C_CLIP, 0.50}, {"JPEG quality 75", C_JPEG, 75},
+                               {"JPEG quality 50", C_JPEG, 50}, {"defocus, disk r = 2 px", C_DEFOCUS, 2},
+                               {"motion blur, 3 px line", C_MOTION, 3}};
+    struct Variant { const char* name; int light; bool censor; };
+    const Variant vars[] = {{"cornerSubPixModel (default)", CORNER_LIGHT_AUTO, true},
+                            {"CORNER_LIGHT_UNIFORM, no censoring (the paper's model)", CORNER_LIGHT_UNIFORM, false},
+                            {"CORNER_LIGHT_PLANES", CORNER_LIGHT_PLANES, true}};
+    const int NV = 3;
+    std::ostringstream o;
+    o << header("Robustness: uneven light, clipping, compression, other PSFs", "subpix_bench robustness --trials " + std::to_string(trials));
+    o << "The Sec. 4.1 protocol of accuracy.md (poses and gray levels of Table 1, σ_f = 1.5 px, σ_n = 5, window 31×31, initial "
+         "corner = truth ± U(−1, 1) px, " << trials << " trials per row, the same images for every method) with one condition "
+         "each. Ramp: an additive plane through the corner in a random direction, the given share of the contrast "
+         "(bright − dark) per 31 px; falloff: the gray levels × (1 + share · t / 31 px) (vignetting); both with the levels then mapped "
+         "affinely into 0..255 where they left it. Clipped: the bright level past 255 by the share of the visible contrast "
+         "(255 − dark). JPEG: cv::imencode at that quality. Defocus: a uniform disk instead of the Gaussian PSF (σ_f = 1.5 px "
+         "Gaussian on top), motion: a 3 px segment in a random direction (same Gaussian on top), both rendered at 4× the "
+         "resolution, blurred and pixel-integrated (the corner of a point-symmetric PSF stays the geometric corner). "
+         "CRLB: the ideal corner's bound (7 parameters, accuracy.md); CRLB 11: the bound with the four slopes of the "
+         "illumination planes also unknown (the price of not knowing the light). RMS of the radial error in px over the "
+         "trials without failure (error > 0.5 px or a reported failure), ratio = RMS / CRLB.\n\n";
+    o << "| condition | CRLB | CRLB 11 | cv::cornerSubPix RMS | ×CRLB | fail | ";
+    for (int v = 0; v < NV; v++) o << vars[v].name << " RMS | ×CRLB | fail | ";
+    o << "\n|---|---|---|---|---|---|";
+    for (int v = 0; v < NV; v++) o << "---|---|---|";
+    o << "\n";
+    RNG rng(20181102);
+    for (const Condition& cond : conds)
+    {
+        Stats sc, sv[NV];
+        double c2 = 0, c11 = 0;
+        for (int k = 0; k < trials; k++)
+        {
+            const Trial tr = makeTrial(rng, psf, noise, Mat(), 0, false, &cond);
+            const double b = crlb(tr, psf, noise), b11 = crlb(tr, psf, noise, false, kWin, true);
+            c2 += b * b; c11 += b11 * b11;
+            auto score = [&](Stats& st, bool ok, Point2d r) {
+                const double e = std::hypot(r.x - tr.truth.x, r.y - tr.truth.y);
+                if (!ok || e > 0.5) st.failures++; else st.err.push_back(e);
+            };
+            Point2d r;
+            score(sc, refine(M_CORNERSUBPIX, tr, r), r);
+            for (int v = 0; v < NV; v++)
+            {
+                CornerModelParams prm;
+                prm.illumination = vars[v].light;
+                prm.censorClipped = vars[v].censor;
+                score(sv[v], refineWith(tr, prm, r), r);
+            }
+        }
+        const double cr = std::sqrt(c2 / trials), cr11 = std::sqrt(c11 / trials);
+        o << format("| %s | %.4f | %.4f | %.4f | %.2f | %d | ", cond.name, cr, cr11, sc.rms(), sc.rms() / cr, sc.failures);
+        for (int v = 0; v < NV; v++) o << format("%.4f | %.2f | %d | ", sv[v].rms(), sv[v].rms() / cr, sv[v].failures);
+        o << "\n";
+        std::cerr << "." << std::flush;
+    }
+    std::cerr << "\n";
+    return o.str();
+}
+
+//! one row of a lens sweep: the methods' RMS and failures, the lens fit against CRLB 7 and the curved fit against CRLB 9
+std::string lensRow(const std::string& label, const Stats* st, double cr, double cr9)
+{
+    char buf[128];
+    snprintf(buf, sizeof(buf), "| %s | %.4f | %.4f | ", label.c_str(), cr, cr9);
+    std::string o = buf;
+    for (int m = 0; m < M_WITH_LENS; m++)
+    {
+        snprintf(buf, sizeof(buf), "%.4f | %d | ", st[m].rms(), st[m].failures);
+        o += buf;
+    }
+    snprintf(buf, sizeof(buf), "%.2f | %.2f |\n", st[M_CURVED].rms() / cr9, st[M_LENS].rms() / cr);
+    return o + buf;
+}
+
+std::string lensHeader(const char* first)
+{
+    std::string o = std::string("| ") + first + " | CRLB 7 | CRLB 9 | ";
+    for (int m = 0; m < M_WITH_LENS; m++) o += std::string(kMethodName[m]) + " RMS | fail | ";
+    o += "curvedEdges ÷ CRLB 9 | lens ÷ CRLB 7 |\n|---|---|---|";
+    for (int m = 0; m < M_WITH_LENS; m++) o += "---|---|";
+    return o + "---|---|\n";
+}
+
+std::string distortion(int trials)
+{
+    std::ostringstream o;
+    o << header("Radial distortion sweep (paper Fig. 9)", "subpix_bench distortion --trials " + std::to_string(trials));
+    o << "σ_f = 1.5, σ_n = 2 gray levels, board centre at t = (115, 80, 1000) mm, other settings as above; k1 from −5 to 5 "
+         "(first-order radial distortion on normalised coordinates). RMS radial error in px over " << trials << " trials. "
+         "CRLB 7: straight edges at the true tangent directions (it ignores the curvature of the distorted edges); "
+         "CRLB 9: the two edge curvatures also unknown, the bound of any unbiased estimator from the window that does "
+         "not know the distortion (EXACT + curvedEdges fits those 9 parameters). \"+ lens\": the default call given "
+         "the lens (CornerModelParams::cameraMatrix and distCoeffs), which fits straight edges in the straightened frame: "
+         "its bound is CRLB 7.\n\n";
+    o << lensHeader("k1");
+    RNG rng(9);
+    const Vec3d t(115, 80, 1000);
+    for (int k1 = -5; k1 <= 5; k1++)
+    {
+        const Mat dist = (Mat_<double>(1, 5) << k1, 0, 0, 0, 0);
+        Stats st[M_WITH_LENS]; double cr, cr9;
+        runCell(rng, trials, 1.5, 2, dist, &t, st, cr, &cr9, M_WITH_LENS);
+        o << lensRow(std::to_string(k1), st, cr, cr9);
+        std::cerr << "." << std::flush;
+    }
+    std::cerr << "\n";
+    return o.str();
+}
+
+std::string fisheyeSweep(int trials)
+{
+    std::ostringstream o;
+    o << header("Fisheye sweep (cv::fisheye lens, field angle of the corner)", "subpix_bench fisheye --trials " + std::to_string(trials));
+    o << "A 180° lens of cv::fisheye's model: f = " << kFisheyeF << " px, k = (" << kFisheyeK[0] << ", " << kFisheyeK[1] << ", "
+      << kFisheyeK[2] << ", " << kFisheyeK[3] << "), the image circle of radius 3190 px. The 10×8 board of 20 mm squares "
+         "with its centre " << kFisheyeDistance << " mm away at field angle θ (random azimuth), facing the camera and turned "
+         "by the protocol's yaw, pitch and roll (±45°); σ_f = 1.5, σ_n = 2 gray levels, window 31×31, other settings as "
+         "above (16×16 supersampled renders through the lens, " << trials << " trials per row). CRLB 7 and 9 as in the "
+         "distortion sweep; \"+ lens\": the default call given the lens (CornerModelParams::fisheye).\n\n";
+    o << lensHeader("θ (°)");
+    RNG rng(180);
+    for (int deg : {0, 20, 40, 60, 70, 80})
+    {
+        Stats st[M_WITH_LENS]; double cr, cr9;
+        const double theta = deg * CV_PI / 180;
+        runTrials(trials, 1.5, 2, M_WITH_LENS, [&]() { return makeFisheyeTrial(rng, 1.5, 2, theta); }, st, cr, &cr9);
+        o << lensRow(std::to_string(deg), st, cr, cr9);
+        std::cerr << "." << std::flush;
+    }
+    std::cerr << "\n";
+    return o.str();
+}
+
+} // namespace bench

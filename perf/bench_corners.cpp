@@ -1,0 +1,109 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// Corners that are not X-corners: the L-corner protocol and general features on photos.
+#include "bench_common.hpp"
+
+namespace bench {
+
+// ---- corners that are not X-corners: the L-corner protocol and general features on photos
+std::string lcorners(int trials)
+{
+    std::ostringstream o;
+    o << header("L-corners: accuracy vs the L-model's Cramér–Rao bound", "subpix_bench lcorner --trials " + std::to_string(trials));
+    o << "The protocol above with a single 20 mm square (one dark square on a bright ground, a 1×1 board) and one of its "
+         "four corners per trial: same camera, poses, gray levels, renders (16×16 supersampling, PSF σ_f, pixel integration), "
+         "noise and 8-bit quantisation, initial corner = truth + U(−1, 1) px, " << trials << " trials per cell, windows "
+         "11×11 (winSize 5) and 31×31 (winSize 15). CRLB: the exact L-model (2Φ₂(h, k; ρ) − 1) with pixel integration, 7 "
+         "parameters unknown, noise variance σ_n² + 1/12, over the same window. cornerSubPixModel is the default call "
+         "(CORNER_TYPE_AUTO); \"as L\" counts the trials it fitted with the L-model, \"grad\" those it handed to the "
+         "gradient fallback. Failures: error > 0.5 px or a reported failure, left out of the RMS.\n\n";
+    o << "\"fail at CRLB\" is the number of failures an unbiased estimator at the bound would have: "
+         "trials × exp(−0.5² / CRLB²) for an isotropic Gaussian error of RMS CRLB.\n\n";
+    o << "| win | σ_f | σ_n | CRLB | fail at CRLB | cv::cornerSubPix RMS | ×CRLB | fail | cornerSubPixModel RMS | p95 | ×CRLB | fail | as L | grad |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    RNG rng(20260102);
+    for (int win : {5, 15})
+        for (double psf : {0.5, 1.0, 1.5, 2.0, 3.0})
+            for (double noise : {2.0, 5.0, 10.0, 20.0})
+            {
+                Stats sg, sm;
+                double c2 = 0;
+                int asL = 0, grad = 0;
+                for (int k = 0; k < trials; k++)
+                {
+                    const Trial tr = makeTrial(rng, psf, noise, Mat(), 0, true);
+                    const double b = crlb(tr, psf, noise, false, win);
+                    c2 += b * b;
+                    std::vector<Point2f> c(1, Point2f((float)tr.init.x, (float)tr.init.y)), g = c;
+                    cornerSubPix(tr.image, g, Size(win, win), Size(-1, -1), kCrit);
+                    Mat res;
+                    cornerSubPixModelEx(tr.image, c, Size(win, win), Size(-1, -1), kCrit, res);
+                    const int st = (int)res.at<double>(0, CORNER_COL_STATUS), type = (int)res.at<double>(0, CORNER_COL_TYPE);
+                    asL += type == CORNER_TYPE_L; grad += st == CORNER_GRADIENT;
+                    const double eg = std::hypot(g[0].x - tr.truth.x, g[0].y - tr.truth.y);
+                    const double em = std::hypot(c[0].x - tr.truth.x, c[0].y - tr.truth.y);
+                    if (eg > 0.5) sg.failures++; else sg.err.push_back(eg);
+                    if (st >= CORNER_FAILED || em > 0.5) sm.failures++; else sm.err.push_back(em);
+                }
+                const double cr = std::sqrt(c2 / trials);
+                char buf[256];
+                snprintf(buf, sizeof(buf), "| %d | %.1f | %.0f | %.4f | %.1f | %.4f | %.2f | %d | %.4f | %.4f | %.2f | %d | %d | %d |\n",
+                         win, psf, noise, cr, trials * std::exp(-0.25 / (cr * cr)), sg.rms(), sg.rms() / cr, sg.failures,
+                         sm.rms(), sm.p95(), sm.rms() / cr, sm.failures, asL, grad);
+                o << buf;
+                std::cerr << "." << std::flush;
+            }
+    std::cerr << "\n";
+    return o.str();
+}
+
+std::string features(const std::string& dataDir)
+{
+    std::ostringstream o;
+    o << header("General corners on photos (goodFeaturesToTrack, as before optical flow)", "subpix_bench features --data <opencv>/samples/data");
+    o << "goodFeaturesToTrack(gray, 200, 0.01, 10) on OpenCV's sample photos, then cv::cornerSubPix and the default "
+         "cornerSubPixModel with the same corners, window and criteria (eps 1e-4, 100 iterations). No ground truth: the "
+         "table says what each does. \"moved\": corners whose position changed by more than 1e-3 px; X / L / grad: "
+         "corners the model refined as X-corners, as L-corners, or by the gradient fallback (exactly cv::cornerSubPix's "
+         "point); kept: failure statuses (input kept), of which \"moved by cSP\" are corners cv::cornerSubPix moved.\n\n";
+    o << "| photo | win | corners | cornerSubPix moved | median / max shift | model refined | X | L | grad | kept | kept, moved by cSP | model median / max shift |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const char* name : {"building.jpg", "blox.jpg", "pic3.png", "home.jpg"})
+    {
+        const Mat gray = imread(dataDir + "/" + name, IMREAD_GRAYSCALE);
+        if (gray.empty()) { std::cerr << "cannot read " << dataDir << "/" << name << "\n"; continue; }
+        std::vector<Point2f> c0;
+        goodFeaturesToTrack(gray, c0, 200, 0.01, 10);
+        for (int win : {5, 10})
+        {
+            std::vector<Point2f> g = c0, m = c0;
+            cornerSubPix(gray, g, Size(win, win), Size(-1, -1), kCrit);
+            Mat res;
+            cornerSubPixModelEx(gray, m, Size(win, win), Size(-1, -1), kCrit, res);
+            int moved = 0, nx = 0, nl = 0, ng = 0, kept = 0, keptFar = 0;
+            std::vector<double> sg, sm;
+            for (size_t i = 0; i < c0.size(); i++)
+            {
+                const double dg = cv::norm(g[i] - c0[i]), dm = cv::norm(m[i] - c0[i]);
+                if (dg > 1e-3) { moved++; sg.push_back(dg); }
+                const int st = (int)res.at<double>((int)i, CORNER_COL_STATUS), type = (int)res.at<double>((int)i, CORNER_COL_TYPE);
+                if (st >= CORNER_FAILED) { kept++; keptFar += dg > 1e-3; continue; }
+                sm.push_back(dm);
+                nx += type == CORNER_TYPE_X; nl += type == CORNER_TYPE_L; ng += type == CORNER_TYPE_GRADIENT;
+            }
+            const auto mm = [](std::vector<double> v) {
+                if (v.empty()) return std::string("–");
+                std::sort(v.begin(), v.end());
+                return format("%.2f / %.2f", v[v.size() / 2], v.back());
+            };
+            const int n = (int)c0.size();
+            o << "| " << name << " | " << win << " | " << n << " | " << moved << " | " << mm(sg) << " | " << (n - kept) << " | "
+              << nx << " | " << nl << " | " << ng << " | " << kept << " | " << keptFar << " | " << mm(sm) << " |\n";
+        }
+    }
+    return o.str();
+}
+
+} // namespace bench
