@@ -95,8 +95,7 @@ std::string features(const std::string& dataDir)
             }
             const auto mm = [](std::vector<double> v) {
                 if (v.empty()) return std::string("–");
-                std::sort(v.begin(), v.end());
-                return format("%.2f / %.2f", v[v.size() / 2], v.back());
+                return format("%.2f / %.2f", medianOf(v), *std::max_element(v.begin(), v.end()));
             };
             const int n = (int)c0.size();
             o << "| " << name << " | " << win << " | " << n << " | " << moved << " | " << mm(sg) << " | " << (n - kept) << " | "
