@@ -4,6 +4,7 @@
 
 // The weighted PnP on the standard synthetic protocol, and pose end to end on rendered boards.
 #include "bench_common.hpp"
+#include "samples_utility.hpp"  // the window from the corner spacing, as the samples choose it
 
 namespace bench {
 
@@ -173,7 +174,7 @@ std::string pose(int trials)
                                            (float)(truth.at<Vec2d>(i)[1] - box.y + rng.uniform(-1.0, 1.0))));
                     obj.push_back(Point3f((float)((i % inner.width + 1) * kSquare), (float)((i / inner.width + 1) * kSquare), 0.f));
                 }
-                const int win = std::max(2, std::min(15, (int)std::floor(spacing / 2) - 1));
+                const int win = subpix_samples::windowForSpacing(spacing);
                 const Mat Kroi = (Mat_<double>(3, 3) << f, 0, 648 - box.x, 0, f, 486 - box.y, 0, 0, 1);
                 std::vector<Point2f> ca = init, cb = init;
                 cornerSubPix(img, ca, Size(win, win), Size(-1, -1), kCrit);

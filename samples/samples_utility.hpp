@@ -31,6 +31,13 @@ inline void drawLabel(cv::Mat& img, const std::string& text, cv::Point org, doub
     catch (const cv::Exception& e) { if (e.code != cv::Error::StsNotImplemented) throw; }
 }
 
+//! the refinement window (winSize) for corners spacing px apart: half the spacing minus one pixel
+//! (a margin for the blur), within 2..15, so that no window reaches the next corner
+inline int windowForSpacing(double spacing)
+{
+    return std::max(2, std::min(15, (int)std::floor(spacing / 2) - 1));
+}
+
 //! the refinement window (winSize) for chessboard views with board.width x board.height corners
 //! (cv::findChessboardCorners order): half the smallest distance between neighbouring corners
 //! minus one pixel (a margin for the blur), within 2..15, so that no window reaches the next corner
@@ -45,7 +52,7 @@ inline int windowFromSpacing(const std::vector<std::vector<cv::Point2f> >& views
                 if (i + 1 < board.width) dmin = std::min(dmin, (double)cv::norm(p - c[j * board.width + i + 1]));
                 if (j + 1 < board.height) dmin = std::min(dmin, (double)cv::norm(p - c[(j + 1) * board.width + i]));
             }
-    return std::max(2, std::min(15, (int)std::floor(dmin / 2) - 1));
+    return windowForSpacing(dmin);
 }
 
 } // namespace subpix_samples
