@@ -1,0 +1,118 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+#include "test_precomp.hpp"
+#include "../src/levenberg_marquardt.hpp"
+
+namespace opencv_test { namespace {
+using namespace cv::subpix;
+
+//! Rosenbrock's function as least squares, r = (10 (y - x^2), 1 - x), minimum 0 at (1, 1); the
+//! parameters free (bit mask) and a bound |(x, y) - start| <= radius
+struct Rosenbrock
+{
+    typedef Eigen::Vector2d Vec;
+    struct State { double x, y; };
+    struct Normal { Eigen::Matrix2d A; Eigen::Vector2d g; double cost = 0; };
+    unsigned free = 3;
+    State start{-1.2, 1.0};
+    double radius = 1e9;
+    int evaluations = 0;
+
+    bool accumulate(const State& s, Normal& ne)
+    {
+        evaluations++;
+        const Eigen::Vector2d r(10 * (s.y - s.x * s.x), 1 - s.x);
+        Eigen::Matrix2d J;
+        J << -20 * s.x, 10, -1, 0;
+        ne.A = J.transpose() * J;
+        ne.g = J.transpose() * r;
+        ne.cost = r.squaredNorm();
+        return true;
+    }
+    Vec step(const Normal& ne, double mu) const { return dampedStep<2>(ne.A, ne.g, mu, free); }
+    State update(const State& s, const Vec& d) const { return State{s.x + d[0], s.y + d[1]}; }
+    bool evaluable(const State&) const { return true; }
+    bool inBound(const State& s) const { return std::hypot(s.x - start.x, s.y - start.y) <= radius; }
+    bool admissible(const State&, const Vec& d) const { return d.allFinite(); }
+    double stepSize2(const State&, const Vec& d) const { return d.squaredNorm(); }
+};
+
+TEST(Subpix_LevenbergMarquardt, finds_the_rosenbrock_minimum)
+{
+    Rosenbrock pb;
+    Rosenbrock::State x = pb.start;
+    Rosenbrock::Normal ne;
+    LMSettings s;
+    s.eps = 1e-10;
+    const LMResult r = levenbergMarquardt(pb, x, ne, s);
+    EXPECT_EQ(LM_CONVERGED, r.status);
+    EXPECT_NEAR(1.0, x.x, 1e-8);
+    EXPECT_NEAR(1.0, x.y, 1e-8);
+    EXPECT_EQ(pb.evaluations, r.evaluations);
+    EXPECT_LT(r.evaluations, 60);
+}
+
+TEST(Subpix_LevenbergMarquardt, holds_the_parameters_that_are_not_free)
+{
+    // y held at 1: the minimum over x of 100 (1 - x^2)^2 + (1 - x)^2 from x = -1.2 is near x = -1
+    Rosenbrock pb;
+    pb.free = 1;
+    Rosenbrock::State x = pb.start;
+    Rosenbrock::Normal ne;
+    LMSettings s;
+    s.eps = 1e-12;
+    EXPECT_EQ(LM_CONVERGED, levenbergMarquardt(pb, x, ne, s).status);
+    EXPECT_EQ(1.0, x.y);
+    // d/dx: -400 x (1 - x^2) - 2 (1 - x) = 0
+    EXPECT_NEAR(0.0, -400 * x.x * (1 - x.x * x.x) - 2 * (1 - x.x), 1e-6);
+    EXPECT_LT(x.x, -0.9);
+}
+
+TEST(Subpix_LevenbergMarquardt, stops_at_max_iterations_and_at_the_bound)
+{
+    Rosenbrock pb;
+    Rosenbrock::State x = pb.start;
+    Rosenbrock::Normal ne;
+    LMSettings s;
+    s.maxIters = 2;
+    EXPECT_EQ(LM_MAX_ITER, levenbergMarquardt(pb, x, ne, s).status);
+    // a bound the minimum is outside of: every step that leaves it is rejected until the damping
+    // keeps the steps inside; the result stays inside
+    Rosenbrock bounded;
+    bounded.radius = 0.3;
+    x = bounded.start;
+    s.maxIters = 100;
+    levenbergMarquardt(bounded, x, ne, s);
+    EXPECT_LE(std::hypot(x.x - bounded.start.x, x.y - bounded.start.y), 0.3);
+    Rosenbrock none = bounded;
+    none.radius = -1;  // no point is inside: the first step already leaves, and so do all others
+    x = none.start;
+    EXPECT_EQ(LM_DIVERGED, levenbergMarquardt(none, x, ne, s).status);
+    EXPECT_EQ(none.start.x, x.x);
+}
+
+TEST(Subpix_LevenbergMarquardt, free_cholesky_solves_the_free_block)
+{
+    Eigen::Matrix3d M;
+    M << 4, 1, 2, 1, 3, 0, 2, 0, 5;
+    const Eigen::Vector3d b(1, 2, 3);
+    // all free: M^-1 b
+    const FreeCholesky<3> all(M, 7);
+    ASSERT_TRUE(all.ok);
+    EXPECT_LT((M * all.solve(b) - b).norm(), 1e-12);
+    // parameter 1 held: the block {0, 2} alone, 0 at parameter 1
+    const FreeCholesky<3> held(M, 5);
+    ASSERT_TRUE(held.ok);
+    const Eigen::Vector3d x = held.solve(b);
+    EXPECT_EQ(0.0, x[1]);
+    EXPECT_NEAR(4 * x[0] + 2 * x[2], 1.0, 1e-12);
+    EXPECT_NEAR(2 * x[0] + 5 * x[2], 3.0, 1e-12);
+    // not positive definite: ok = false, and dampedStep falls back to the pivoting LDLT (finite)
+    Eigen::Matrix3d S;
+    S << 1, 2, 0, 2, 1, 0, 0, 0, 1;
+    EXPECT_FALSE(FreeCholesky<3>(S, 7).ok);
+    EXPECT_TRUE(dampedStep<3>(S, b, 0.0, 7).allFinite());
+}
+
+}} // namespace
