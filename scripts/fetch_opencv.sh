@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Fetches OpenCV's source (with the sample data) into a cache outside the clone and prints the
 # source directory on stdout.
-#   SUBPIX_OPENCV_VERSION=4.6.0 (default) | 4.10.0   Debian's source package (bookworm | trixie,
-#                                                    with opencv_contrib), through a private apt
-#                                                    directory (the system's apt sources are not touched)
-#                        4.14.0 | 5.1.0            the PyPI sdist opencv-python==<v>.<build> (full source
+#   SUBPIX_OPENCV_VERSION=4.6.0 (default)           Debian 12's source package (with opencv_contrib),
+#                                                    through a private apt directory (the system's
+#                                                    apt sources are not touched)
+#                        4.10.0 | 4.14.0 | 5.1.0   the PyPI sdist opencv-python==<v>.<build> (full source
 #                                                    with 3rdparty under opencv/), fetched from PyPI's
 #                                                    index and checked against its sha256
 #   SUBPIX_OPENCV_SUITE=bookworm|trixie  (older spelling of 4.6.0|4.10.0)
@@ -46,8 +46,11 @@ fi
 
 # ---- the PyPI sdist opencv-python==$OCV_PYPI
 SRCROOT=$CACHE/opencv-src-$OCV_VERSION
-src=$SRCROOT/opencv_python-$OCV_PYPI/opencv
-if [ -f "$src/CMakeLists.txt" ] && [ -f "$SRCROOT/.complete" ]; then echo "$src"; exit 0; fi
+# (the sdist's top directory is opencv_python-<v> or, in older ones, opencv-python-<v>)
+for top in opencv_python-$OCV_PYPI opencv-python-$OCV_PYPI; do
+  src=$SRCROOT/$top/opencv
+  if [ -f "$src/CMakeLists.txt" ] && [ -f "$SRCROOT/.complete" ]; then echo "$src"; exit 0; fi
+done
 mkdir -p "$CACHE/pypi" "$SRCROOT"
 tarball=$CACHE/pypi/opencv_python-$OCV_PYPI.tar.gz
 if [ ! -f "$tarball" ] || ! echo "$OCV_SHA256  $tarball" | sha256sum -c --quiet - 2>/dev/null; then
@@ -62,8 +65,10 @@ if [ ! -f "$tarball" ] || ! echo "$OCV_SHA256  $tarball" | sha256sum -c --quiet 
   mv "$tarball.part" "$tarball"
 fi
 echo "[subpix] unpacking $tarball into $SRCROOT" >&2
-rm -rf "${SRCROOT:?}/opencv_python-$OCV_PYPI"
-tar -xzf "$tarball" -C "$SRCROOT" "opencv_python-$OCV_PYPI/opencv"
+top=$(tar -tzf "$tarball" | head -n 1 | cut -d/ -f1)
+rm -rf "${SRCROOT:?}/$top"
+tar -xzf "$tarball" -C "$SRCROOT" "$top/opencv"
+src=$SRCROOT/$top/opencv
 [ -f "$src/CMakeLists.txt" ] || { echo "OpenCV source not found in $tarball" >&2; exit 1; }
 touch "$SRCROOT/.complete"
 echo "$src"
