@@ -30,8 +30,8 @@ OPTS=(
   ${OCV_OPTIONS[@]+"${OCV_OPTIONS[@]}"}
 )
 KEY=$(printf '%s\n' "$SRC" "${OPTS[@]}" | sha1sum | cut -c1-10)
-case $OCV_VERSION in 4.6.0) TAG=bookworm ;; 4.10.0) TAG=trixie ;; *) TAG=$OCV_VERSION ;; esac
-BUILD=$CACHE/build-$TAG-$KEY  # 4.6.0/4.10.0 keep the names of the trees cached before versions
+case $OCV_VERSION in 4.6.0) TAG=bookworm ;; *) TAG=$OCV_VERSION ;; esac
+BUILD=$CACHE/build-$TAG-$KEY  # (4.6.0 keeps the name of the trees cached before versions)
 export CCACHE_DIR=$CACHE/ccache CCACHE_BASEDIR=/ CCACHE_MAXSIZE=5G CCACHE_COMPILERCHECK=content
 [ -z "${SUBPIX_PRINT_TREE:-}" ] || { echo "$BUILD"; exit 0; }  # (where it would build)
 fresh=1; [ -f "$BUILD/CMakeCache.txt" ] && fresh=0
