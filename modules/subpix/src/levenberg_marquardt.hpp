@@ -30,7 +30,7 @@ template<int N> struct FreeCholesky
     {
         for (int i = 0; i < N; i++)
             if ((free >> i) & 1) idx[n++] = i;
-        for (int j = 0; j < n; j++)
+        for (int j = 0; j < n && j < N; j++)  // (j < N: n <= N, which the compiler cannot see)
         {
             const double mjj = M(idx[j], idx[j]);
             double d = mjj + mu * std::max(mjj, 1e-12);

@@ -101,18 +101,18 @@ SUBPIX_CHUNK_INLINE void loadPoints(const CornerModel& f, const float* u, const 
 chunk through onChunk(idx, i0, cnt, C, d, du, dv) with the chunk's points idx[i0 .. i0+cnt) (i0.. when idx
 is null), its values C and Jacobian columns d (onChunk may overwrite them). */
 template<typename OnFar, typename OnChunk>
-SUBPIX_CHUNK_INLINE void forEachChunk(const CornerModel& f, const float* u, const float* v, int n, unsigned char* tier,
+SUBPIX_CHUNK_INLINE void forEachChunk(const CornerModel& f, const float* u, const float* v, int n, unsigned char* tiers,
                                       const KernelScratch& sc, OnFar onFar, OnChunk onChunk)
 {
     const int* idxs[2] = {0, 0};
     int counts[2] = {n, 0};
     if (f.model == CORNER_MODEL_TANH)
     {
-        if (tier) for (int i = 0; i < n; i++) tier[i] = 1;
+        if (tiers) for (int i = 0; i < n; i++) tiers[i] = 1;
     }
     else
     {
-        classify(f, u, v, n, tier, sc, counts[0], counts[1], onFar);
+        classify(f, u, v, n, tiers, sc, counts[0], counts[1], onFar);
         idxs[0] = sc.idx1; idxs[1] = sc.idx2;
     }
     FloatChunk du, dv, C, d[NGEOM];
