@@ -65,7 +65,7 @@ if [ ! -f "$tarball" ] || ! echo "$OCV_SHA256  $tarball" | sha256sum -c --quiet 
   mv "$tarball.part" "$tarball"
 fi
 echo "[subpix] unpacking $tarball into $SRCROOT" >&2
-top=$(tar -tzf "$tarball" | head -n 1 | cut -d/ -f1)
+top=$(set +o pipefail; tar -tzf "$tarball" | head -n 1 | cut -d/ -f1)  # (tar ends on SIGPIPE when head has its line)
 rm -rf "${SRCROOT:?}/$top"
 tar -xzf "$tarball" -C "$SRCROOT" "$top/opencv"
 src=$SRCROOT/$top/opencv
