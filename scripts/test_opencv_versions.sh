@@ -69,7 +69,7 @@ if [ $doc = 1 ]; then
     echo "(test/run_python_tests.sh) and the main job (samples/ built against the tree, subpix_calibrate on that"
     echo "version's samples/data/left*.jpg; its calibration RMS with cornerSubPixModel EXACT and with cv::cornerSubPix)."
     echo "Build times: configure + build; cold is the tree's first build (empty build tree and no ccache hits"
-    echo "for that version's sources; \"not recorded\": the tree predates the build-time log), warm this run's (the tree"
+    echo "for that version's sources; \"not recorded\": no log of the tree's first build, which predates the log or was cut short), warm this run's (the tree"
     echo "and ccache kept: the subpix module's sources only, and only those that changed since the tree's last build)."
     echo
     echo "| version | OpenCV configured | cold build | warm build | opencv_test_subpix | opencv_perf_subpix | Python tests | main job |"
