@@ -30,7 +30,9 @@ else CACHE=${XDG_CACHE_HOME:-$HOME/.cache}/subpix; fi
 if [ ! -f "$sdist/setup.py" ]; then
   tar -xzf "$CACHE/pypi/opencv_python-$OCV_PYPI.tar.gz" -C "$(dirname "$sdist")" --exclude="opencv_python-$OCV_PYPI/opencv"
 fi
-# without ts and the Python-free modules; features is a dependency of objdetect (5.x) / calib3d (4.x)
+# without ts and the Python-free modules; features is a dependency of objdetect (5.x) / calib3d (4.x).
+# OpenCV's own kernels get one dispatched copy, AVX2 (besides the SSE3 baseline): PyPI's wheels also
+# carry SSE4.x, AVX, FP16 and AVX-512 copies, which would make the build on 2 cores far longer
 case $version in
   4.*) modules=core,imgproc,imgcodecs,calib3d,features2d,flann,python3,subpix ;;
   5.*) modules=core,imgproc,imgcodecs,features,flann,geometry,calib,stereo,objdetect,python3,subpix ;;
@@ -41,7 +43,7 @@ export CMAKE_ARGS="-DOPENCV_EXTRA_MODULES_PATH=$REPO/modules -DBUILD_LIST=$modul
   -DWITH_IPP=OFF -DWITH_ITT=OFF -DWITH_OPENCL=OFF -DWITH_PROTOBUF=OFF -DWITH_FFMPEG=OFF -DWITH_GSTREAMER=OFF
   -DWITH_V4L=OFF -DWITH_1394=OFF -DWITH_TIFF=OFF -DWITH_WEBP=OFF -DWITH_OPENEXR=OFF -DBUILD_OPENEXR=OFF
   -DWITH_JASPER=OFF -DWITH_OPENJPEG=OFF -DWITH_LAPACK=OFF -DWITH_HARFBUZZ=OFF -DWITH_AVIF=OFF
-  -DWITH_IMGCODEC_GIF=OFF -DWITH_ADE=OFF -DWITH_QUIRC=OFF
+  -DWITH_IMGCODEC_GIF=OFF -DWITH_ADE=OFF -DWITH_QUIRC=OFF -DCPU_DISPATCH=AVX2
   -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
 mkdir -p "$out"
 log=$out/build_wheel-$version.log
