@@ -37,6 +37,16 @@ case $version in
   4.*) modules=core,imgproc,imgcodecs,calib3d,features2d,flann,python3,subpix ;;
   5.*) modules=core,imgproc,imgcodecs,features,flann,geometry,calib,stereo,objdetect,python3,subpix ;;
 esac
+# numpy's headers before Python's: Debian's python3-numpy puts a symlink /usr/include/python3.X/numpy
+# (numpy 1.x) into Python's include directory, which OpenCV's python module lists first, and a cv2
+# compiled against numpy 1.x does not import under numpy 2 ("_ARRAY_API not found"); the build's own
+# numpy 2 headers then come first (a one-line change to the cached sdist's modules/python/common.cmake)
+/usr/bin/python3 - "$src/modules/python/common.cmake" <<'PY'
+import sys
+p = sys.argv[1]; s = open(p).read()
+a, b = '    "${${PYTHON}_INCLUDE_PATH}"\n', '    ${${PYTHON}_NUMPY_INCLUDE_DIRS}\n'
+if a + b in s: open(p, 'w').write(s.replace(a + b, b + a))
+PY
 export CCACHE_DIR=$CACHE/ccache CCACHE_BASEDIR=/ CCACHE_MAXSIZE=5G CCACHE_COMPILERCHECK=content
 export ENABLE_HEADLESS=1 ENABLE_CONTRIB=0 CMAKE_BUILD_PARALLEL_LEVEL=${SUBPIX_JOBS:-$(nproc)}
 export CMAKE_ARGS="-DOPENCV_EXTRA_MODULES_PATH=$REPO/modules -DBUILD_LIST=$modules -DWITH_EIGEN=ON
