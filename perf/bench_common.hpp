@@ -163,6 +163,8 @@ void runTrials(int trials, double psf, double noise, int methods, MakeTrial make
 // ---- the studies (one file each), each returning its markdown
 std::string accuracy(int trials);
 std::string robustness(int trials);
+//! neighbouring corners inside the window: error vs winSize on boards with small squares (bench_neighbours.cpp)
+std::string neighbours(int boards);
 std::string distortion(int trials);
 std::string fisheyeSweep(int trials);
 std::string lcorners(int trials);

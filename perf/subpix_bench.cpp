@@ -18,6 +18,7 @@
 //   subpix_bench features   [--data DIR] [--out FILE.md]   (goodFeaturesToTrack corners on photos)
 //   subpix_bench markers    [--trials N] [--out FILE.md]   (ArUco and ChArUco corners, bench_markers.cpp)
 //   subpix_bench robustness [--trials N] [--out FILE.md]   (uneven light, clipping, JPEG, defocus, motion blur)
+//   subpix_bench neighbours [--trials N] [--out FILE.md]   (boards with small squares: error vs winSize)
 //   subpix_bench plot       [--outdir DIR]   (figures from DIR/accuracy.md and DIR/distortion.md)
 //   subpix_bench all        [--trials N] [--outdir DIR]
 #include "bench_common.hpp"
@@ -68,6 +69,7 @@ int main(int argc, char** argv)
         else if (what == "lcorner") emit(lcorners(trials > 0 ? trials : 100), out);
         else if (what == "markers") emit(markerStudy(trials > 0 ? trials : 30), out);
         else if (what == "robustness") emit(robustness(trials > 0 ? trials : 100), out);
+        else if (what == "neighbours") emit(neighbours(trials > 0 ? trials : 3), out);
         else if (what == "features") emit(features(data.empty() ? std::string("samples/data") : data), out);
         else if (what == "all")
         {
@@ -81,7 +83,7 @@ int main(int argc, char** argv)
         }
         else
         {
-            std::cerr << "usage: subpix_bench accuracy|distortion|fisheye|speed|windows|pnp|pose|lcorner|features|markers|robustness|plot|all [--trials N] [--out FILE] [--outdir DIR] [--data DIR]\n";
+            std::cerr << "usage: subpix_bench accuracy|distortion|fisheye|speed|windows|pnp|pose|lcorner|features|markers|robustness|neighbours|plot|all [--trials N] [--out FILE] [--outdir DIR] [--data DIR]\n";
             return 2;
         }
     }

@@ -7,6 +7,8 @@
 // rejects, calibrate; then refine again with the calibrated lens (CornerModelParams::cameraMatrix,
 // distCoeffs, fisheye) and recalibrate, until the RMS stops falling.
 //   subpix_calibrate --charuco [--views N] [--win N] [--out calib.yml]   (rendered ChArUco views)
+//   subpix_calibrate --rendered D [--views N] [--win N] [--out calib.yml]   (rendered chessboard views,
+//                    the board D m away: 0.4 gives squares of about 32 px, 1.0 of about 13 px)
 //
 // With no images it uses OpenCV's sample photos samples/data/left*.jpg (9x6 board), looked up in
 // $SUBPIX_DATA, then in the OpenCV source fetched by scripts/fetch_opencv.sh, and renders views of
@@ -85,8 +87,9 @@ std::string saveView(const Mat& render, RNG& rng, double noise, const std::strin
 }
 
 //! fallback data: views of a board rendered by cv::renderChessboard (640x480, f = 520 px, k1 = -0.25,
-//! blur 1 px, noise 2 gray levels), written as PNG files into dir
-std::vector<std::string> renderViews(const std::string& dir, Size board, int count)
+//! blur 1 px, noise 2 gray levels, 25 mm squares, the board's centre about depth m away), written as
+//! PNG files into dir
+std::vector<std::string> renderViews(const std::string& dir, Size board, int count, double depth = 0.4)
 {
     // (Matx, not the Mat_ comma initializer: OpenCV 5 has none)
     const Mat K(Matx33d(520, 0, 320, 0, 520, 240, 0, 0, 1));
@@ -100,9 +103,9 @@ std::vector<std::string> renderViews(const std::string& dir, Size board, int cou
         const double rx = rng.uniform(-0.5, 0.5), ry = rng.uniform(-0.5, 0.5), rz = rng.uniform(-0.3, 0.3);
         const Mat rvec(Vec3d(rx, ry, rz));
         const Mat R = [&]() { Mat r; Rodrigues(rvec, r); return r; }();
-        // board centre about 0.4 m in front of the camera, squares of 25 mm
+        // board centre about depth in front of the camera, squares of 25 mm
         const Mat centre(Vec3d(squares.width * 0.0125, squares.height * 0.0125, 0));
-        const double tx = rng.uniform(-0.03, 0.03), ty = rng.uniform(-0.03, 0.03), tz = rng.uniform(0.38, 0.45);
+        const double tx = rng.uniform(-0.03, 0.03), ty = rng.uniform(-0.03, 0.03), tz = rng.uniform(0.38, 0.45) * (depth / 0.4);
         const Mat tvec = Mat(Vec3d(tx, ty, tz)) - R * centre;
         Mat f;
         renderChessboard(f, Rect(0, 0, 640, 480), K, dist, rvec, tvec, squares, 0.025, 40, 210, 1.0, 4);
@@ -285,6 +288,7 @@ struct Options
     std::string out = "subpix_calibration.yml";
     std::vector<std::string> inputs;
     bool charuco = false;
+    double renderDepth = 0;  // --rendered: the rendered board's distance (m), 0 for none
     int views = 12;
     int lensModel = LENS_STANDARD;
 };
@@ -300,6 +304,11 @@ int parseArgs(int argc, char** argv, Options& o)
         else if (a == "--win" && i + 1 < argc) o.win = std::atoi(argv[++i]);
         else if (a == "--out" && i + 1 < argc) o.out = argv[++i];
         else if (a == "--charuco") o.charuco = true;
+        else if (a == "--rendered" && i + 1 < argc)
+        {
+            o.renderDepth = std::atof(argv[++i]);
+            if (!(o.renderDepth >= 0.2 && o.renderDepth <= 2.0)) { std::cerr << "bad --rendered (0.2 to 2 m)\n"; return 2; }
+        }
         else if (a == "--model" && i + 1 < argc)
         {
             const std::string mdl = argv[++i];
@@ -312,7 +321,8 @@ int parseArgs(int argc, char** argv, Options& o)
         else if (a == "-h" || a == "--help")
         {
             std::cout << "usage: subpix_calibrate [--board WxH] [--square S] [--win N] [--model standard|rational|fisheye] [--out FILE] images...|folder\n"
-                         "       subpix_calibrate --charuco [--views N] [--win N] [--out FILE]   (rendered ChArUco views)\n";
+                         "       subpix_calibrate --charuco [--views N] [--win N] [--out FILE]   (rendered ChArUco views)\n"
+                         "       subpix_calibrate --rendered D [--views N] [--win N] [--out FILE]   (rendered 9x6 chessboard views, D m away)\n";
             return 0;
         }
         else o.inputs.push_back(a);
@@ -345,6 +355,14 @@ int inputFiles(Options& o, const std::string& outDir, std::vector<std::string>& 
         std::cerr << "error: --charuco needs OpenCV's aruco module (not found when this sample was built)\n";
         return 2;
 #endif
+    }
+    else if (o.renderDepth > 0)
+    {
+        if (!o.inputs.empty()) { std::cerr << "--rendered renders its own views: no image arguments\n"; return 2; }
+        const std::string dir = outDir + "/rendered";
+        std::cout << "rendered: " << o.views << " views of a 9x6 board " << o.renderDepth << " m away, in " << dir << "\n";
+        o.board = Size(9, 6);
+        files = renderViews(dir, o.board, o.views, o.renderDepth);
     }
     else if (o.inputs.empty())
     {

@@ -33,6 +33,23 @@ struct CensoredSet
 };
 const CensoredSet kNoCensoredPixels = {0, 0, 0, 0, 0, 0, 1};
 
+/** The cell of a corner among the other corners of the call (corner_cell.cpp): a chessboard's
+neighbouring corners, a marker's or a polygon's other corners lie on the corner's edges, and the
+edges through them cross the window once it is wider than about half the spacing. The cell keeps
+the pixels on the corner's side of the lines through those neighbours, a margin of the blur away:
+the half-planes nx u + ny v <= c (window coordinates), at most one per neighbour found. */
+struct CornerCell
+{
+    int n = 0;
+    double nx[4] = {0}, ny[4] = {0}, c[4] = {0};
+    bool contains(double u, double v) const
+    {
+        bool in = true;
+        for (int k = 0; k < n; k++) in = in && nx[k] * u + ny[k] * v <= c[k];
+        return in;
+    }
+};
+
 //! Gray values of one window; pixel coordinates relative to the window centre (an image pixel).
 struct WindowData
 {
@@ -45,8 +62,9 @@ struct WindowData
     float minValue = 0, maxValue = 0; // range of the gray values
     double halfRange = 0;             // (maxValue - minValue) / 2
 
-    //! false when too few pixels are usable (less than half of the window or 25 pixels)
-    bool load(const Mat& img, Point2d corner, Size win, Size zeroZone);
+    //! false when too few pixels are usable (less than half of the window or 25 pixels); with a
+    //! cell, the pixels outside it are left out (NaN in buf, not counted as outside the image)
+    bool load(const Mat& img, Point2d corner, Size win, Size zeroZone, const CornerCell* cell = 0);
     //! the coarse grid (every other row and column) or all the pixels the fit uses
     PixelSet pixels(bool coarse) const
     {
@@ -149,6 +167,7 @@ struct CornerFit
     double covXX = 0, covXY = 0, covYY = 0;
     double curvA = 0, curvB = 0;
     double offsetU = 0, offsetV = 0, gainU = 0, gainV = 0;  // slopes of the illumination planes (fit coordinates)
+    double initAlpha = 0, initBeta = 0, initSigma = 0;       // the initial edges and blur (0: no start)
 };
 
 
@@ -244,8 +263,33 @@ bool hasGradientCorner(const WindowData& w);
 bool gradientCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const TermCriteria& crit, Point2d& out);
 //! one corner of cornerSubPixModelEx (image coordinates): the suggested type in the caller's
 //! window, then on its central half, then the other type on both, then the gradient fallback; c1 the result
+//! neighbours: the other input corners near c0 (CornerIndex::near), which bound its cell when
+//! CornerModelParams::neighbourCells is set
 CornerFit refineCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
-                       StageData& scratch, Point2d& c1);
+                       StageData& scratch, const std::vector<Point2d>& neighbours, Point2d& c1);
+
+//! The input corners of one call, in buckets, for the neighbours of each (corner_cell.cpp).
+class CornerIndex
+{
+public:
+    //! the finite points of pts; queries reach up to radius
+    CornerIndex(const std::vector<Point2d>& pts, double radius);
+    //! the points within radius of pts[self], other than itself
+    void near(int self, std::vector<Point2d>& out) const;
+private:
+    const std::vector<Point2d>& pts_;
+    double radius_ = 0, cell_ = 1, x0_ = 0, y0_ = 0;
+    int gx_ = 0, gy_ = 0;
+    std::vector<int> start_, order_;  // bucket b holds order_[start_[b] .. start_[b + 1])
+};
+//! how far (px) the neighbours of a corner are looked for in a window of half-size (halfW, halfH):
+//! lines through neighbours beyond it cannot reach the window (edges at least 26 degrees apart)
+double neighbourRadius(int halfW, int halfH);
+//! the cell of the corner at c (window coordinates, relative to w.center) with the edges and blur
+//! of fit (its initial ones when it ended without), bounded by the lines through the neighbours nb
+//! (image coordinates) along its edges;
+//! true when one of them comes near enough to the window to leave pixels out
+bool cornerCell(const CornerFit& fit, const WindowData& w, Point2d c, const std::vector<Point2d>& nb, CornerCell& cell);
 
 //! the window's noise level (gray levels) from the high-pass residual of its pixels
 double windowNoise(const WindowData& w);

@@ -31,15 +31,17 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int ty
         offset = w.toFit(offset);
     }
     fitModel(w, offset, s, type, p0, out, scratch);
+    out.initAlpha = p0[P_ALPHA]; out.initBeta = p0[P_BETA]; out.initSigma = p0[P_SIGMA];
     double noise = 0;
     out.status = modelCheck(out, w, s, noise);
     out.noise = noise;
 }
 
 //! the window of the corner c0 (and its straightened frame when the lens is known)
-static bool loadWindow(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w)
+static bool loadWindow(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
+                       const CornerCell* cell = 0)
 {
-    if (!w.load(img, c0, win, zeroZone) || (s.lens && !w.straighten(*s.lens))) return false;
+    if (!w.load(img, c0, win, zeroZone, cell) || (s.lens && !w.straighten(*s.lens))) return false;
     w.censor(s.clipLow, s.clipHigh, s.quantNoise > 0 ? 0.5 : 0.0, std::max(s.quantNoise, kMinCensorNoise * w.halfRange));
     return true;
 }
@@ -72,7 +74,7 @@ static void fitToImage(const WindowData& w, Point2d c0, double maxShift, CornerF
 }
 
 CornerFit refineCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
-                       StageData& scratch, Point2d& c1)
+                       StageData& scratch, const std::vector<Point2d>& neighbours, Point2d& c1)
 {
     CornerFit fit;
     c1 = c0;
@@ -80,7 +82,29 @@ CornerFit refineCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, cons
         c0.y > img.rows - 1 || !loadWindow(img, c0, win, zeroZone, s, w))
         return fit;  // CORNER_OUTSIDE
     // the type the window suggests (or the one asked for) on the caller's window
-    fitCorner(w, Point2d(c0.x - w.center.x, c0.y - w.center.y), s, s.params.cornerType, fit, scratch);
+    const Point2d offset0(c0.x - w.center.x, c0.y - w.center.y);
+    fitCorner(w, offset0, s, s.params.cornerType, fit, scratch);
+    // where the lines through neighbours on the fitted edges cross the window, the fit again on
+    // the corner's cell (the fitted corner places it, or the input where the fit moved it too far)
+    CornerCell cellData;
+    const CornerCell* cell = 0;
+    // (in a lens-straightened frame the fit's corner maps back to the image; its edges' angles are
+    // the image's at the window centre)
+    Point2d at(fit.x, fit.y), image;
+    if (w.straight) at = w.frame.toImage(at, image) ? image - Point2d(w.center) : offset0;
+    if (!(fit.status < CORNER_FAILED && std::hypot(at.x - offset0.x, at.y - offset0.y) <= s.maxShift)) at = offset0;
+    if (s.params.neighbourCells && cornerCell(fit, w, at, neighbours, cellData))
+    {
+        if (loadWindow(img, c0, win, zeroZone, s, w, &cellData))
+        {
+            cell = &cellData;
+            const int iterations = fit.iterations;
+            fitCorner(w, offset0, s, s.params.cornerType, fit, scratch);
+            fit.iterations += iterations;
+        }
+        else
+            loadWindow(img, c0, win, zeroZone, s, w);  // (too few pixels in the cell: the whole window)
+    }
     if (fit.status < CORNER_FAILED)
     {
         fitToImage(w, c0, s.maxShift, fit, c1);
@@ -102,7 +126,7 @@ CornerFit refineCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, cons
     for (int t = 0; t < ntries; t++)
     {
         if (tries[t].half && half == win) continue;
-        if (!loadWindow(img, c0, tries[t].half ? half : win, tries[t].half ? zzHalf : zeroZone, s, w)) continue;
+        if (!loadWindow(img, c0, tries[t].half ? half : win, tries[t].half ? zzHalf : zeroZone, s, w, cell)) continue;
         CornerFit next;
         fitCorner(w, Point2d(c0.x - w.center.x, c0.y - w.center.y), s, tries[t].type, next, scratch);
         iterations += next.iterations;

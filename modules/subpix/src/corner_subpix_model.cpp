@@ -16,8 +16,8 @@ class CornerRefineBody : public ParallelLoopBody
 {
 public:
     CornerRefineBody(const Mat& img, Point2d* pts, double* res, const subpix::FitSettings& s,
-                     Size win, Size zz)
-        : img_(img), pts_(pts), res_(res), s_(s), win_(win), zz_(zz) {}
+                     Size win, Size zz, const subpix::CornerIndex& index)
+        : img_(img), pts_(pts), res_(res), s_(s), win_(win), zz_(zz), index_(index) {}
 
     void operator()(const Range& range) const CV_OVERRIDE
     {
@@ -25,6 +25,7 @@ public:
         // is read: the results do not depend on what a previous call left in them)
         static thread_local subpix::WindowData w;
         static thread_local subpix::StageData scratch;
+        static thread_local std::vector<Point2d> neighbours;
         for (int n = range.start; n < range.end; n++)
         {
             const Point2d c0 = pts_[n];
@@ -32,7 +33,9 @@ public:
             std::fill(row, row + CORNER_RESULT_COLS, 0.0);
             row[CORNER_COL_RMSE] = -1;
             Point2d c1;
-            const subpix::CornerFit fit = subpix::refineCorner(img_, c0, win_, zz_, s_, w, scratch, c1);
+            if (s_.params.neighbourCells) index_.near(n, neighbours);  // (the input corners: any thread count)
+            else neighbours.clear();
+            const subpix::CornerFit fit = subpix::refineCorner(img_, c0, win_, zz_, s_, w, scratch, neighbours, c1);
             row[CORNER_COL_STATUS] = fit.status;
             row[CORNER_COL_ITERATIONS] = fit.iterations;
             row[CORNER_COL_TYPE] = fit.status >= CORNER_FAILED ? -1 : fit.type;
@@ -67,6 +70,7 @@ private:
     double* res_;
     const subpix::FitSettings& s_;
     Size win_, zz_;
+    const subpix::CornerIndex& index_;
 };
 
 } // namespace
@@ -174,7 +178,10 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
         results = Mat(count, CORNER_RESULT_COLS, CV_64F);
     if (count > 0)
     {
-        CornerRefineBody body(img, pts.data(), results.ptr<double>(), s, winSize, zeroZone);
+        // the input corners, as given, for the neighbours of each (refined ones are written to pts)
+        const std::vector<Point2d> input(pts);
+        const subpix::CornerIndex index(input, subpix::neighbourRadius(winSize.width, winSize.height));
+        CornerRefineBody body(img, pts.data(), results.ptr<double>(), s, winSize, zeroZone, index);
         if (params.useThreads)
             parallel_for_(Range(0, count), body);
         else

@@ -32,7 +32,7 @@ template<typename T> void fillGray(const Mat& img, Point c, int halfW, int halfH
 
 } // namespace
 
-bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
+bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone, const CornerCell* cell)
 {
     center = Point(cvRound(corner.x), cvRound(corner.y));
     halfW = win.width; halfH = win.height;
@@ -46,6 +46,19 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
     case CV_16U: fillGray<ushort>(img, center, halfW, halfH, stride, buf.data()); break;
     case CV_32F: fillGray<float>(img, center, halfW, halfH, stride, buf.data()); break;
     default:     fillGray<double>(img, center, halfW, halfH, stride, buf.data()); break;
+    }
+    // the pixels outside the corner's cell (the rim too: no gradient reaches across its border)
+    int outsideCell = 0;
+    for (int j = -halfH - 1; cell && cell->n > 0 && j <= halfH + 1; j++)
+    {
+        float* r = buf.data() + (size_t)(j + halfH + 1) * stride + (halfW + 1);
+        for (int i = -halfW - 1; i <= halfW + 1; i++)
+        {
+            if (cell->contains(i, j)) continue;
+            const bool zero = std::abs(i) <= zeroZone.width && std::abs(j) <= zeroZone.height;
+            outsideCell += std::abs(i) <= halfW && std::abs(j) <= halfH && !zero && std::isfinite(r[i]);
+            r[i] = std::numeric_limits<float>::quiet_NaN();
+        }
     }
     // the usable pixels, written through pointers into buffers of the largest size
     const size_t maxN = (size_t)(2 * halfW + 1) * (2 * halfH + 1);
@@ -82,6 +95,7 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone)
         }
     }
     u.resize(n); v.resize(n); val.resize(n); cu.resize(nc); cv.resize(nc); cval.resize(nc);
+    expected -= outsideCell;
     minValue = n > 0 ? lo : 0.f;
     maxValue = n > 0 ? hi : 0.f;
     halfRange = 0.5 * ((double)maxValue - (double)minValue);

@@ -109,6 +109,18 @@ no longer pulls the corner, and levels within the noise's reach of the limits (a
 few gray levels) are not biased by the clipped or by the truncated noise. The covariance is that of
 the censored likelihood. The initial values and the gradient test still see every pixel; a window
 where fewer than a quarter of the pixels would be left uncensored is fitted as it reads.
+
+Neighbouring corners (CornerModelParams::neighbourCells): the corners of one call are each other's
+neighbours. A chessboard's neighbouring corners, or a marker's other corners, lie on the corner's
+edges, and the edges through them enter the window once it is wider than about half the spacing,
+where they bias any fit of a single corner. When the lines through the nearest input corner on
+either side along a fitted edge (within 12° of it), drawn along the other edge, come into the
+window, the corner is fitted again on its cell: the pixels on its side of those lines, a margin of
+\f$3\sigma + 1\f$ px and half a pixel away (the neighbours are taken as given, to within 1 px).
+The result then no longer degrades as the window grows past the spacing. The cell comes from the
+input corners, so the results do not depend on the order or the threads; corners passed one at a
+time are fitted whole. With a known lens the cell's lines are straight in the image (the bend of
+the distortion within a window is left to the margin).
 */
 
 namespace cv
@@ -223,7 +235,8 @@ struct CV_EXPORTS_W_SIMPLE CornerModelParams
         : model(CORNER_MODEL_EXACT), initialSigma(0.0), tanhRho(1.203), pixelQuadrature(1),
           lmDamping(1e-3), lmMaxRejects(12), maxShift(0.0), minContrast(0.0), minSNR(1.0),
           curvedEdges(false), useThreads(true), cornerType(CORNER_TYPE_AUTO), gradientFallback(true), fisheye(false),
-          illumination(CORNER_LIGHT_AUTO), censorClipped(true), clipLow(0.0), clipHigh(0.0)
+          illumination(CORNER_LIGHT_AUTO), censorClipped(true), clipLow(0.0), clipHigh(0.0),
+          neighbourCells(true)
     {}
     CV_PROP_RW int    model;           //!< #CornerModelType
     CV_PROP_RW double initialSigma;    //!< starting blur \f$\sigma\f$ (px); <= 0: estimated from the window's gradient profile (paper: 1)
@@ -248,6 +261,7 @@ struct CV_EXPORTS_W_SIMPLE CornerModelParams
     CV_PROP_RW bool   censorClipped;   //!< pixels at the clipping levels are censored observations (a Tobit likelihood: an overexposed square's true level is only known to be beyond the level)
     CV_PROP_RW double clipLow;         //!< with censorClipped: pixels <= clipLow or >= clipHigh are censored; clipLow = clipHigh = 0 (default): the depth's limits, 0 and 255 for 8U, 0 and 65535 for 16U, none for float images
     CV_PROP_RW double clipHigh;        //!< see clipLow
+    CV_PROP_RW bool   neighbourCells;  //!< the other corners of the call on a corner's fitted edges bound its window (see @ref subpix, "Neighbouring corners"); false: every window is fitted whole
 };
 
 /** @brief Refines corner locations by fitting a blurred-corner model; a drop-in for cv::cornerSubPix.

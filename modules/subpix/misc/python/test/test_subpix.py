@@ -78,6 +78,28 @@ class subpix_test(NewOpenCVTests):
         b = cv.renderPlanarTarget((0, 0, 64, 64), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]), pattern, 1.0, 40, 210, 1.0, 4)
         np.testing.assert_array_equal(a, b)
 
+    def test_neighbouring_corners(self):
+        # 12 px squares, winSize 11: the neighbours' edges are inside every window; passed in one
+        # call, the corners bound each other's cells (CornerModelParams.neighbourCells, default on)
+        f, z = 12.0 * 14, 14.0
+        K = np.array([[f, 0, 96.0], [0, f, 84.0], [0, 0, 1]])
+        rvec, tvec = np.array([0.05, -0.08, 0.1]), np.array([-6.0, -5.0, z])
+        img = cv.renderChessboard((0, 0, 192, 168), K, None, rvec, tvec, (12, 10), 1.0, 30, 220, 1.0, 4)
+        truth = cv.projectChessboardCorners(K, None, rvec, tvec, (12, 10), 1.0).reshape(-1, 2)
+        rng = np.random.default_rng(12)
+        img = np.clip(np.round(img + rng.normal(0, 3, img.shape)), 0, 255).astype(np.uint8)
+        init = (truth + rng.uniform(-1, 1, truth.shape)).astype(np.float32).reshape(-1, 1, 2)
+        crit = (cv.TERM_CRITERIA_EPS + cv.TERM_CRITERIA_COUNT, 100, 1e-4)
+        prm = cv.CornerModelParams()
+        self.assertTrue(prm.neighbourCells)
+        rms = []
+        for cells in (True, False):
+            prm.neighbourCells = cells
+            corners, res = cv.cornerSubPixModelEx(img, init.copy(), (11, 11), (-1, -1), crit, params=prm)
+            rms.append(np.sqrt(np.mean(np.sum((corners.reshape(-1, 2) - truth) ** 2, axis=1))))
+        self.assertLess(rms[0], 0.02)
+        self.assertLess(rms[0], 0.6 * rms[1])
+
     def test_uneven_light_and_clipping(self):
         # an additive ramp of (1.2, -0.9) gray levels per px through the corner: the default call
         # frees the offset plane (result columns CORNER_COL_OFFSET_U/V), the paper's model is biased
