@@ -289,6 +289,7 @@ struct Options
     std::vector<std::string> inputs;
     bool charuco = false;
     double renderDepth = 0;  // --rendered: the rendered board's distance (m), 0 for none
+    bool cells = true;       // --whole-windows: CornerModelParams::neighbourCells = false
     int views = 12;
     int lensModel = LENS_STANDARD;
 };
@@ -304,6 +305,7 @@ int parseArgs(int argc, char** argv, Options& o)
         else if (a == "--win" && i + 1 < argc) o.win = std::atoi(argv[++i]);
         else if (a == "--out" && i + 1 < argc) o.out = argv[++i];
         else if (a == "--charuco") o.charuco = true;
+        else if (a == "--whole-windows") o.cells = false;
         else if (a == "--rendered" && i + 1 < argc)
         {
             o.renderDepth = std::atof(argv[++i]);
@@ -320,7 +322,8 @@ int parseArgs(int argc, char** argv, Options& o)
         else if (a == "--views" && i + 1 < argc) o.views = std::max(3, std::atoi(argv[++i]));
         else if (a == "-h" || a == "--help")
         {
-            std::cout << "usage: subpix_calibrate [--board WxH] [--square S] [--win N] [--model standard|rational|fisheye] [--out FILE] images...|folder\n"
+            std::cout << "usage: subpix_calibrate [--board WxH] [--square S] [--win N] [--model standard|rational|fisheye] [--whole-windows] [--out FILE] images...|folder\n"
+                         "       (--whole-windows: the model fits each window whole, CornerModelParams::neighbourCells = false)\n"
                          "       subpix_calibrate --charuco [--views N] [--win N] [--out FILE]   (rendered ChArUco views)\n"
                          "       subpix_calibrate --rendered D [--views N] [--win N] [--out FILE]   (rendered 9x6 chessboard views, D m away)\n";
             return 0;
@@ -477,6 +480,7 @@ MethodRun runRounds(const Method& m, const Views& vs, const Options& o, int win,
         CornerModelParams prm;
         prm.model = m.kind == 3 ? CORNER_MODEL_TANH : CORNER_MODEL_EXACT;
         prm.curvedEdges = m.kind == 4;
+        prm.neighbourCells = o.cells;
         if (round > 1) { prm.cameraMatrix = r.cal.K; prm.distCoeffs = r.cal.D; prm.fisheye = o.lensModel == LENS_FISHEYE; }
         std::vector<std::vector<Point2f> > rp;
         std::vector<std::vector<Point3f> > ro;

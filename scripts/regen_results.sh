@@ -16,6 +16,7 @@ SRC=$(bash "$REPO/scripts/fetch_opencv.sh")
 # corners that are not X-corners: L-corners, general features on photos, ArUco and ChArUco
 "$BUILD/perf/subpix_bench" lcorner --trials "${TRIALS:-100}" --out "$OUT/lcorner.md" >/dev/null
 "$BUILD/perf/subpix_bench" robustness --trials "${TRIALS:-100}" --out "$OUT/robustness.md" >/dev/null
+"$BUILD/perf/subpix_bench" neighbours --trials 3 --out "$OUT/neighbours.md" >/dev/null
 bash "$REPO/scripts/window_sweep.sh" > "$OUT/window_sweep.md"
 "$BUILD/perf/subpix_bench" features --data "$SRC/samples/data" --out "$OUT/features.md" >/dev/null
 "$BUILD/perf/subpix_bench" markers --trials 30 --out "$OUT/markers.md" >/dev/null

@@ -19,8 +19,6 @@ constexpr double kCellAlignment = 0.21;
 constexpr double kMinNeighbourDistance = 2.0;
 //! the cell ends this many blurs before a neighbour's line (its edge's tail: 0.13 % of the contrast)
 constexpr double kCellSigmas = 3.0;
-//! and this much more (px): the neighbours are where the caller's corners are, within 1 px
-constexpr double kCellSlack = 1.0;
 //! a neighbour's line this close to the corner (px, beyond the margin) leaves no cell: not used
 constexpr double kMinCellHalfWidth = 2.0;
 //! the smallest sine of the angle between a corner's edges (the fit's kMaxEdgeCos = 0.9)
@@ -32,7 +30,7 @@ double neighbourRadius(int halfW, int halfH)
 {
     // a neighbour at distance d along one edge has its line d sin(theta) from the corner; it
     // reaches the window when that is below the half-diagonal R plus the margin (at most R)
-    return (2 * std::hypot(halfW, halfH) + kCellSlack + 1) / kMinEdgeSine;
+    return (2 * std::hypot(halfW, halfH) + kInputSlack + 1) / kMinEdgeSine;
 }
 
 CornerIndex::CornerIndex(const std::vector<Point2d>& pts, double radius) : pts_(pts), radius_(radius)
@@ -62,7 +60,7 @@ CornerIndex::CornerIndex(const std::vector<Point2d>& pts, double radius) : pts_(
         if (std::isfinite(pts[k].x) && std::isfinite(pts[k].y)) order_[fill[bucket(pts[k])]++] = k;
 }
 
-void CornerIndex::near(int self, std::vector<Point2d>& out) const
+void CornerIndex::near(int self, std::vector<int>& out) const
 {
     out.clear();
     const Point2d p = pts_[self];
@@ -73,14 +71,14 @@ void CornerIndex::near(int self, std::vector<Point2d>& out) const
             for (int m = start_[y * gx_ + x]; m < start_[y * gx_ + x + 1]; m++)
             {
                 const Point2d& q = pts_[order_[m]];
-                if (order_[m] != self && std::hypot(q.x - p.x, q.y - p.y) <= radius_) out.push_back(q);
+                if (order_[m] != self && std::hypot(q.x - p.x, q.y - p.y) <= radius_) out.push_back(order_[m]);
             }
 }
 
-bool cornerCell(const CornerFit& fit, const WindowData& w, Point2d c, const std::vector<Point2d>& nb, CornerCell& cell)
+bool cornerCell(const CornerFit& fit, Point center, Size win, Point2d c, const std::vector<Neighbour>& nb, CornerCell& cell)
 {
     cell = CornerCell();
-    const double R = std::hypot(w.halfW, w.halfH);
+    const double R = std::hypot(win.width, win.height);
     // the fitted edges and blur, or where the fit failed (the neighbours' edges may have drawn it
     // away) the initial ones, which those edges, parallel to the corner's, do not turn
     const bool fitted = fit.status < CORNER_FAILED && fit.sigma > 0;
@@ -95,13 +93,14 @@ bool cornerCell(const CornerFit& fit, const WindowData& w, Point2d c, const std:
         const double ex = std::cos(angle[k]), ey = std::sin(angle[k]);
         double best[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
         Point2d near[2];
-        for (const Point2d& q : nb)
+        double slack[2] = {0, 0};
+        for (const Neighbour& q : nb)
         {
-            const Point2d r(q.x - w.center.x - c.x, q.y - w.center.y - c.y);
+            const Point2d r(q.p.x - center.x - c.x, q.p.y - center.y - c.y);
             const double along = r.x * ex + r.y * ey, across = r.x * ey - r.y * ex;
             if (std::abs(along) < kMinNeighbourDistance || std::abs(across) > kCellAlignment * std::abs(along)) continue;
             const int side = along > 0;
-            if (std::abs(along) < best[side]) { best[side] = std::abs(along); near[side] = r; }
+            if (std::abs(along) < best[side]) { best[side] = std::abs(along); near[side] = r; slack[side] = q.slack; }
         }
         // a side without one mirrors the other (a board's outer squares end a spacing beyond its
         // last corners; a marker's corner loses only pixels it does not need)
@@ -110,6 +109,7 @@ bool cornerCell(const CornerFit& fit, const WindowData& w, Point2d c, const std:
             {
                 best[side] = best[1 - side];
                 near[side] = -near[1 - side];
+                slack[side] = slack[1 - side];
             }
         // the line through each along the other edge: keep n . x <= n . q - margin, n its normal
         // towards the neighbour
@@ -120,12 +120,12 @@ bool cornerCell(const CornerFit& fit, const WindowData& w, Point2d c, const std:
             const Point2d r = near[side];
             double nx = std::sin(o), ny = -std::cos(o);
             if (nx * r.x + ny * r.y < 0) { nx = -nx; ny = -ny; }
-            const double margin = kCellSigmas * sigma + kCellSlack + 0.5 * (std::abs(nx) + std::abs(ny));
+            const double margin = kCellSigmas * sigma + slack[side] + 0.5 * (std::abs(nx) + std::abs(ny));
             const double gap = nx * r.x + ny * r.y - margin;  // from the corner to the cell's border
             if (gap < kMinCellHalfWidth) continue;
             const double limit = nx * c.x + ny * c.y + gap;
             // (the window's farthest pixel along n)
-            if (std::abs(nx) * w.halfW + std::abs(ny) * w.halfH <= limit) continue;
+            if (std::abs(nx) * win.width + std::abs(ny) * win.height <= limit) continue;
             cell.nx[cell.n] = nx; cell.ny[cell.n] = ny; cell.c[cell.n] = limit;
             cell.n++;
         }

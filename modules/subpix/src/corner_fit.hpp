@@ -261,12 +261,29 @@ bool hasGradientCorner(const WindowData& w);
 //! cv::cornerSubPix of one corner (on the image when it is 8UC1 or 32FC1, else on a 32F gray
 //! patch around it); false when it cannot run or gives a non-finite point
 bool gradientCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const TermCriteria& crit, Point2d& out);
-//! one corner of cornerSubPixModelEx (image coordinates): the suggested type in the caller's
-//! window, then on its central half, then the other type on both, then the gradient fallback; c1 the result
-//! neighbours: the other input corners near c0 (CornerIndex::near), which bound its cell when
-//! CornerModelParams::neighbourCells is set
-CornerFit refineCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
-                       StageData& scratch, const std::vector<Point2d>& neighbours, Point2d& c1);
+//! the first fit of a corner of cornerSubPixModelEx, on the caller's window (startCorner)
+struct CornerStart
+{
+    CornerFit fit;         // its status CORNER_OUTSIDE when the corner has no window
+    bool loaded = false;   // the window was loaded (else fit is the result)
+    Point center;          // the window's centre pixel
+    Point2d at;            // the fitted corner in window coordinates (the input where the fit failed)
+    Point2d c1;            // the fitted corner in the image (the input where the fit failed)
+};
+//! a neighbour of a corner: its position (image) and how far from it the true corner may be (px)
+struct Neighbour
+{
+    Point2d p;
+    double slack;
+};
+//! a corner of cornerSubPixModelEx, first: the suggested type on the caller's window
+CornerStart startCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
+                        StageData& scratch);
+//! then: the fit on the cell the neighbours bound (CornerModelParams::neighbourCells), and while no
+//! fit explains its window, on its central half, the other type on both, the gradient fallback;
+//! c1 the result (image coordinates)
+CornerFit finishCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
+                       StageData& scratch, const CornerStart& start, const std::vector<Neighbour>& neighbours, Point2d& c1);
 
 //! The input corners of one call, in buckets, for the neighbours of each (corner_cell.cpp).
 class CornerIndex
@@ -274,22 +291,27 @@ class CornerIndex
 public:
     //! the finite points of pts; queries reach up to radius
     CornerIndex(const std::vector<Point2d>& pts, double radius);
-    //! the points within radius of pts[self], other than itself
-    void near(int self, std::vector<Point2d>& out) const;
+    //! the indices of the points within radius of pts[self], other than itself
+    void near(int self, std::vector<int>& out) const;
 private:
     const std::vector<Point2d>& pts_;
     double radius_ = 0, cell_ = 1, x0_ = 0, y0_ = 0;
     int gx_ = 0, gy_ = 0;
     std::vector<int> start_, order_;  // bucket b holds order_[start_[b] .. start_[b + 1])
 };
+//! a neighbour's cell line is this much farther from its fitted corner (px): the fits' spread and
+//! the bias the neighbours' own windows leave
+constexpr double kFittedSlack = 0.3;
+//! and from a caller's corner that was not fitted: detectors give corners within 1 px
+constexpr double kInputSlack = 1.0;
 //! how far (px) the neighbours of a corner are looked for in a window of half-size (halfW, halfH):
 //! lines through neighbours beyond it cannot reach the window (edges at least 26 degrees apart)
 double neighbourRadius(int halfW, int halfH);
-//! the cell of the corner at c (window coordinates, relative to w.center) with the edges and blur
-//! of fit (its initial ones when it ended without), bounded by the lines through the neighbours nb
-//! (image coordinates) along its edges;
-//! true when one of them comes near enough to the window to leave pixels out
-bool cornerCell(const CornerFit& fit, const WindowData& w, Point2d c, const std::vector<Point2d>& nb, CornerCell& cell);
+//! the cell of the corner at c (window coordinates: offsets from the window's centre pixel) with
+//! the edges and blur of fit (its initial ones where it failed), bounded by the lines through the
+//! neighbours nb along its edges; true when one of them comes near enough to the window (half-size
+//! win) to leave pixels out
+bool cornerCell(const CornerFit& fit, Point center, Size win, Point2d c, const std::vector<Neighbour>& nb, CornerCell& cell);
 
 //! the window's noise level (gray levels) from the high-pass residual of its pixels
 double windowNoise(const WindowData& w);

@@ -2,8 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// One corner of cornerSubPixModelEx: the window, the fit of the suggested type, the retries
-// (central half, other type) and the gradient fallback.
+// One corner of cornerSubPixModelEx: the window, the fit of the suggested type (startCorner), then
+// the fit on the cell the neighbours bound, the retries (central half, other type) and the gradient
+// fallback (finishCorner).
 #include "precomp.hpp"
 #include "corner_stage.hpp"
 
@@ -73,45 +74,51 @@ static void fitToImage(const WindowData& w, Point2d c0, double maxShift, CornerF
     fit.covXX = C(0, 0); fit.covXY = 0.5 * (C(0, 1) + C(1, 0)); fit.covYY = C(1, 1);
 }
 
-CornerFit refineCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
-                       StageData& scratch, const std::vector<Point2d>& neighbours, Point2d& c1)
+CornerStart startCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
+                        StageData& scratch)
 {
-    CornerFit fit;
-    c1 = c0;
+    CornerStart st;
+    st.c1 = c0;
     if (!(std::isfinite(c0.x) && std::isfinite(c0.y)) || c0.x < 0 || c0.y < 0 || c0.x > img.cols - 1 ||
         c0.y > img.rows - 1 || !loadWindow(img, c0, win, zeroZone, s, w))
-        return fit;  // CORNER_OUTSIDE
+        return st;  // CORNER_OUTSIDE
+    st.loaded = true;
+    st.center = w.center;
     // the type the window suggests (or the one asked for) on the caller's window
     const Point2d offset0(c0.x - w.center.x, c0.y - w.center.y);
+    CornerFit& fit = st.fit;
     fitCorner(w, offset0, s, s.params.cornerType, fit, scratch);
-    // where the lines through neighbours on the fitted edges cross the window, the fit again on
-    // the corner's cell (the fitted corner places it, or the input where the fit moved it too far)
-    CornerCell cellData;
-    const CornerCell* cell = 0;
-    // (in a lens-straightened frame the fit's corner maps back to the image; its edges' angles are
-    // the image's at the window centre)
+    // the fitted corner in window coordinates (in a lens-straightened frame it maps back to the
+    // image; the edges' angles there are the image's at the window centre), else the input
     Point2d at(fit.x, fit.y), image;
     if (w.straight) at = w.frame.toImage(at, image) ? image - Point2d(w.center) : offset0;
-    if (!(fit.status < CORNER_FAILED && std::hypot(at.x - offset0.x, at.y - offset0.y) <= s.maxShift)) at = offset0;
-    if (s.params.neighbourCells && cornerCell(fit, w, at, neighbours, cellData))
+    st.at = fit.status < CORNER_FAILED && std::hypot(at.x - offset0.x, at.y - offset0.y) <= s.maxShift ? at : offset0;
+    if (fit.status < CORNER_FAILED) fitToImage(w, c0, s.maxShift, fit, st.c1);  // (may find it too far: failed)
+    return st;
+}
+
+CornerFit finishCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
+                       StageData& scratch, const CornerStart& start, const std::vector<Neighbour>& neighbours, Point2d& c1)
+{
+    CornerFit fit = start.fit;
+    c1 = start.c1;
+    if (!start.loaded || fit.status == CORNER_LOW_CONTRAST) return fit;  // CORNER_OUTSIDE, or a flat window
+    // where the lines through neighbours on the fitted edges cross the window, the fit again on
+    // the corner's cell
+    CornerCell cellData;
+    const CornerCell* cell = 0;
+    if (s.params.neighbourCells && cornerCell(fit, start.center, win, start.at, neighbours, cellData))
     {
         if (loadWindow(img, c0, win, zeroZone, s, w, &cellData))
         {
             cell = &cellData;
-            const int iterations = fit.iterations;
-            fitCorner(w, offset0, s, s.params.cornerType, fit, scratch);
-            fit.iterations += iterations;
+            fitCorner(w, Point2d(c0.x - w.center.x, c0.y - w.center.y), s, s.params.cornerType, fit, scratch);
+            fit.iterations += start.fit.iterations;
+            c1 = c0;
+            if (fit.status < CORNER_FAILED) fitToImage(w, c0, s.maxShift, fit, c1);
         }
-        else
-            loadWindow(img, c0, win, zeroZone, s, w);  // (too few pixels in the cell: the whole window)
     }
-    if (fit.status < CORNER_FAILED)
-    {
-        fitToImage(w, c0, s.maxShift, fit, c1);
-        if (fit.status < CORNER_FAILED) return fit;  // (else moved too far in the image: the tries below)
-    }
-    if (fit.status == CORNER_LOW_CONTRAST)
-        return fit;
+    if (fit.status < CORNER_FAILED) return fit;
     int iterations = fit.iterations;
     // then, while no fit explains its window: the same type on the central half of the window
     // (a neighbouring corner, curved edges or uneven light at the rim), and the other type on the
@@ -137,6 +144,14 @@ CornerFit refineCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, cons
             fit.iterations = iterations;
             return fit;
         }
+    }
+    if (cell && start.fit.status < CORNER_FAILED)
+    {
+        // no fit on the cell: the caller's window explained, if biased by the neighbours' edges
+        fit = start.fit;
+        fit.iterations = iterations;
+        c1 = start.c1;
+        return fit;
     }
     w.load(img, c0, win, zeroZone);  // back to the caller's window (the gradient test is on the pixel grid)
     // no model explains the window: the gradient method of cv::cornerSubPix, where the

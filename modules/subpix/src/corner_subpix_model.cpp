@@ -12,12 +12,13 @@ namespace cv {
 
 namespace {
 
-class CornerRefineBody : public ParallelLoopBody
+//! the first fit of every corner on the caller's window (startCorner)
+class CornerStartBody : public ParallelLoopBody
 {
 public:
-    CornerRefineBody(const Mat& img, Point2d* pts, double* res, const subpix::FitSettings& s,
-                     Size win, Size zz, const subpix::CornerIndex& index)
-        : img_(img), pts_(pts), res_(res), s_(s), win_(win), zz_(zz), index_(index) {}
+    CornerStartBody(const Mat& img, const Point2d* pts, subpix::CornerStart* starts, const subpix::FitSettings& s,
+                    Size win, Size zz)
+        : img_(img), pts_(pts), starts_(starts), s_(s), win_(win), zz_(zz) {}
 
     void operator()(const Range& range) const CV_OVERRIDE
     {
@@ -25,52 +26,91 @@ public:
         // is read: the results do not depend on what a previous call left in them)
         static thread_local subpix::WindowData w;
         static thread_local subpix::StageData scratch;
-        static thread_local std::vector<Point2d> neighbours;
         for (int n = range.start; n < range.end; n++)
-        {
-            const Point2d c0 = pts_[n];
-            double* row = res_ + (size_t)n * CORNER_RESULT_COLS;
-            std::fill(row, row + CORNER_RESULT_COLS, 0.0);
-            row[CORNER_COL_RMSE] = -1;
-            Point2d c1;
-            if (s_.params.neighbourCells) index_.near(n, neighbours);  // (the input corners: any thread count)
-            else neighbours.clear();
-            const subpix::CornerFit fit = subpix::refineCorner(img_, c0, win_, zz_, s_, w, scratch, neighbours, c1);
-            row[CORNER_COL_STATUS] = fit.status;
-            row[CORNER_COL_ITERATIONS] = fit.iterations;
-            row[CORNER_COL_TYPE] = fit.status >= CORNER_FAILED ? -1 : fit.type;
-            row[CORNER_COL_NOISE] = fit.noise;
-            if (fit.status >= CORNER_FAILED)
-                continue;  // input position kept
-            pts_[n] = c1;
-            row[CORNER_COL_SHIFT] = std::sqrt((c1.x - c0.x) * (c1.x - c0.x) + (c1.y - c0.y) * (c1.y - c0.y));
-            if (fit.status == CORNER_GRADIENT)
-                continue;  // no model columns
-            row[CORNER_COL_RMSE] = fit.rmse;
-            row[CORNER_COL_SIGMA] = fit.sigma;
-            row[CORNER_COL_ALPHA] = fit.alpha;
-            row[CORNER_COL_BETA] = fit.beta;
-            row[CORNER_COL_GAIN] = fit.gain;
-            row[CORNER_COL_OFFSET] = fit.offset;
-            row[CORNER_COL_CURV_A] = fit.curvA;
-            row[CORNER_COL_CURV_B] = fit.curvB;
-            row[CORNER_COL_COV_XX] = fit.covXX;
-            row[CORNER_COL_COV_XY] = fit.covXY;
-            row[CORNER_COL_COV_YY] = fit.covYY;
-            row[CORNER_COL_OFFSET_U] = fit.offsetU;
-            row[CORNER_COL_OFFSET_V] = fit.offsetV;
-            row[CORNER_COL_GAIN_U] = fit.gainU;
-            row[CORNER_COL_GAIN_V] = fit.gainV;
-        }
+            starts_[n] = subpix::startCorner(img_, pts_[n], win_, zz_, s_, w, scratch);
     }
 
 private:
     const Mat& img_;
-    Point2d* pts_;
+    const Point2d* pts_;
+    subpix::CornerStart* starts_;
+    const subpix::FitSettings& s_;
+    Size win_, zz_;
+};
+
+//! then the rest of each corner (finishCorner), its neighbours where the first fits put them
+class CornerFinishBody : public ParallelLoopBody
+{
+public:
+    CornerFinishBody(const Mat& img, const std::vector<Point2d>& pts, const std::vector<subpix::CornerStart>& starts,
+                     const subpix::CornerIndex* index, Point2d* out, double* res, const subpix::FitSettings& s, Size win, Size zz)
+        : img_(img), pts_(pts), starts_(starts), index_(index), out_(out), res_(res), s_(s), win_(win), zz_(zz) {}
+
+    void operator()(const Range& range) const CV_OVERRIDE
+    {
+        static thread_local subpix::WindowData w;
+        static thread_local subpix::StageData scratch;
+        static thread_local std::vector<int> near;
+        static thread_local std::vector<subpix::Neighbour> neighbours;
+        for (int n = range.start; n < range.end; n++)
+        {
+            // (the first fits of all corners are done: the same neighbours for any thread count)
+            neighbours.clear();
+            if (index_) index_->near(n, near);
+            for (size_t k = 0; index_ && k < near.size(); k++)
+            {
+                const subpix::CornerStart& q = starts_[near[k]];
+                const bool fitted = q.fit.status < CORNER_FAILED;
+                neighbours.push_back(subpix::Neighbour{fitted ? q.c1 : pts_[near[k]], fitted ? subpix::kFittedSlack : subpix::kInputSlack});
+            }
+            const Point2d c0 = pts_[n];
+            Point2d c1;
+            const subpix::CornerFit fit = subpix::finishCorner(img_, c0, win_, zz_, s_, w, scratch, starts_[n], neighbours, c1);
+            writeRow(fit, c0, c1, res_ + (size_t)n * CORNER_RESULT_COLS);
+            if (fit.status < CORNER_FAILED) out_[n] = c1;  // (else the input position kept)
+        }
+    }
+
+private:
+    //! the result row of a corner (#CornerResultColumn)
+    static void writeRow(const subpix::CornerFit& fit, Point2d c0, Point2d c1, double* row)
+    {
+        std::fill(row, row + CORNER_RESULT_COLS, 0.0);
+        row[CORNER_COL_RMSE] = -1;
+        row[CORNER_COL_STATUS] = fit.status;
+        row[CORNER_COL_ITERATIONS] = fit.iterations;
+        row[CORNER_COL_TYPE] = fit.status >= CORNER_FAILED ? -1 : fit.type;
+        row[CORNER_COL_NOISE] = fit.noise;
+        if (fit.status >= CORNER_FAILED)
+            return;
+        row[CORNER_COL_SHIFT] = std::sqrt((c1.x - c0.x) * (c1.x - c0.x) + (c1.y - c0.y) * (c1.y - c0.y));
+        if (fit.status == CORNER_GRADIENT)
+            return;  // no model columns
+        row[CORNER_COL_RMSE] = fit.rmse;
+        row[CORNER_COL_SIGMA] = fit.sigma;
+        row[CORNER_COL_ALPHA] = fit.alpha;
+        row[CORNER_COL_BETA] = fit.beta;
+        row[CORNER_COL_GAIN] = fit.gain;
+        row[CORNER_COL_OFFSET] = fit.offset;
+        row[CORNER_COL_CURV_A] = fit.curvA;
+        row[CORNER_COL_CURV_B] = fit.curvB;
+        row[CORNER_COL_COV_XX] = fit.covXX;
+        row[CORNER_COL_COV_XY] = fit.covXY;
+        row[CORNER_COL_COV_YY] = fit.covYY;
+        row[CORNER_COL_OFFSET_U] = fit.offsetU;
+        row[CORNER_COL_OFFSET_V] = fit.offsetV;
+        row[CORNER_COL_GAIN_U] = fit.gainU;
+        row[CORNER_COL_GAIN_V] = fit.gainV;
+    }
+
+    const Mat& img_;
+    const std::vector<Point2d>& pts_;
+    const std::vector<subpix::CornerStart>& starts_;
+    const subpix::CornerIndex* index_;
+    Point2d* out_;
     double* res_;
     const subpix::FitSettings& s_;
     Size win_, zz_;
-    const subpix::CornerIndex& index_;
 };
 
 } // namespace
@@ -178,14 +218,25 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
         results = Mat(count, CORNER_RESULT_COLS, CV_64F);
     if (count > 0)
     {
-        // the input corners, as given, for the neighbours of each (refined ones are written to pts)
+        // two passes: the first fit of every corner, then the rest, where the neighbours (other
+        // corners on a corner's edges) are the first fits' corners
         const std::vector<Point2d> input(pts);
-        const subpix::CornerIndex index(input, subpix::neighbourRadius(winSize.width, winSize.height));
-        CornerRefineBody body(img, pts.data(), results.ptr<double>(), s, winSize, zeroZone, index);
+        std::vector<subpix::CornerStart> starts(count);
+        std::unique_ptr<subpix::CornerIndex> index;
+        if (params.neighbourCells && count > 1)
+            index.reset(new subpix::CornerIndex(input, subpix::neighbourRadius(winSize.width, winSize.height)));
+        CornerStartBody first(img, input.data(), starts.data(), s, winSize, zeroZone);
+        CornerFinishBody rest(img, input, starts, index.get(), pts.data(), results.ptr<double>(), s, winSize, zeroZone);
         if (params.useThreads)
-            parallel_for_(Range(0, count), body);
+        {
+            parallel_for_(Range(0, count), first);
+            parallel_for_(Range(0, count), rest);
+        }
         else
-            body(Range(0, count));
+        {
+            first(Range(0, count));
+            rest(Range(0, count));
+        }
     }
     for (int n = 0; n < count; n++)
     {

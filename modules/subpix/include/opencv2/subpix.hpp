@@ -114,13 +114,16 @@ Neighbouring corners (CornerModelParams::neighbourCells): the corners of one cal
 neighbours. A chessboard's neighbouring corners, or a marker's other corners, lie on the corner's
 edges, and the edges through them enter the window once it is wider than about half the spacing,
 where they bias any fit of a single corner. When the lines through the nearest input corner on
-either side along a fitted edge (within 12° of it), drawn along the other edge, come into the
-window, the corner is fitted again on its cell: the pixels on its side of those lines, a margin of
-\f$3\sigma + 1\f$ px and half a pixel away (the neighbours are taken as given, to within 1 px).
-The result then no longer degrades as the window grows past the spacing. The cell comes from the
-input corners, so the results do not depend on the order or the threads; corners passed one at a
-time are fitted whole. With a known lens the cell's lines are straight in the image (the bend of
-the distortion within a window is left to the margin).
+either side along a fitted edge (within 12° of it; a side without one mirrors the other, as a
+board's outer squares end a spacing beyond its last corners), drawn along the other edge, come into
+the window, the corner is fitted again on its cell: the pixels on its side of those lines, a margin of
+\f$3\sigma\f$, half a pixel and the neighbour's uncertainty away (0.3 px where the neighbour's own
+first fit converged and is taken, 1 px where the caller's corner is).
+The result then no longer degrades as the window grows past the spacing. All corners are first fitted
+on the caller's window, then the cells are drawn from those fits, so the results do not depend on the
+order or the threads; corners passed one at a time are fitted whole. Where no fit on the cell explains
+it, the first fit is kept when it did. With a known lens the cell's lines are straight in the image
+(the bend of the distortion within a window is left to the margin).
 */
 
 namespace cv
