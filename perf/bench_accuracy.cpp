@@ -19,7 +19,7 @@ std::string accuracy(int trials)
          "window 31×31, initial corner = truth + U(−1, 1) px, " << trials << " trials per cell, the same images for every method; "
          "cornerSubPix with eps 1e-4 and 100 iterations. RMS and p95 of the radial error in px (failures, error > 0.5 px or "
          "a reported failure, are counted and left out); CRLB: exact model with pixel integration, all 7 parameters unknown, "
-         "noise variance σ_n² + 1/12; ratio = RMS / CRLB.\n\n";
+         "noise variance σ_n² + 1/12; ratio = RMS / CRLB (and / CRLB 8-bit).\n\n";
     o << "| σ_f | σ_n | CRLB | " ;
     for (int m = 0; m < M_COUNT; m++) o << kMethodName[m] << " RMS | p95 | ×CRLB | fail | ";
     o << "\n|---|---|---|";
@@ -74,23 +74,27 @@ std::string robustness(int trials)
          "Gaussian on top), motion: a 3 px segment in a random direction (same Gaussian on top), both rendered at 4× the "
          "resolution, blurred and pixel-integrated (the corner of a point-symmetric PSF stays the geometric corner). "
          "CRLB: the ideal corner's bound (7 parameters, accuracy.md); CRLB 11: the bound with the four slopes of the "
-         "illumination planes also unknown (the price of not knowing the light). RMS of the radial error in px over the "
-         "trials without failure (error > 0.5 px or a reported failure), ratio = RMS / CRLB.\n\n";
-    o << "| condition | CRLB | CRLB 11 | cv::cornerSubPix RMS | ×CRLB | fail | ";
-    for (int v = 0; v < NV; v++) o << vars[v].name << " RMS | ×CRLB | fail | ";
-    o << "\n|---|---|---|---|---|---|";
-    for (int v = 0; v < NV; v++) o << "---|---|---|";
+         "illumination planes also unknown (the price of not knowing the light); CRLB 8-bit: the ideal corner's bound for the "
+         "8-bit data the trial is, its pixels' levels below 0.5 or above 254.5 censored (the Fisher information of a "
+         "censored observation, cv::cornerPositionCRLB with clipLow, clipHigh): the bound of the clipped rows' data, "
+         "about the ideal one elsewhere. RMS of the radial error in px over the "
+         "trials without failure (error > 0.5 px or a reported failure), ratio = RMS / CRLB (and / CRLB 8-bit).\n\n";
+    o << "| condition | CRLB | CRLB 11 | CRLB 8-bit | cv::cornerSubPix RMS | ×CRLB | fail | ";
+    for (int v = 0; v < NV; v++) o << vars[v].name << " RMS | ×CRLB | ×CRLB 8-bit | fail | ";
+    o << "\n|---|---|---|---|---|---|---|";
+    for (int v = 0; v < NV; v++) o << "---|---|---|---|";
     o << "\n";
     RNG rng(20181102);
     for (const Condition& cond : conds)
     {
         Stats sc, sv[NV];
-        double c2 = 0, c11 = 0;
+        double c2 = 0, c11 = 0, c8 = 0;
         for (int k = 0; k < trials; k++)
         {
             const Trial tr = makeTrial(rng, psf, noise, Mat(), 0, false, &cond);
             const double b = crlb(tr, psf, noise), b11 = crlb(tr, psf, noise, false, kWin, true);
-            c2 += b * b; c11 += b11 * b11;
+            const double b8 = crlb(tr, psf, noise, false, kWin, false, true);
+            c2 += b * b; c11 += b11 * b11; c8 += b8 * b8;
             auto score = [&](Stats& st, bool ok, Point2d r) {
                 const double e = std::hypot(r.x - tr.truth.x, r.y - tr.truth.y);
                 if (!ok || e > 0.5) st.failures++; else st.err.push_back(e);
@@ -105,9 +109,10 @@ std::string robustness(int trials)
                 score(sv[v], refineWith(tr, prm, r), r);
             }
         }
-        const double cr = std::sqrt(c2 / trials), cr11 = std::sqrt(c11 / trials);
-        o << format("| %s | %.4f | %.4f | %.4f | %.2f | %d | ", cond.name, cr, cr11, sc.rms(), sc.rms() / cr, sc.failures);
-        for (int v = 0; v < NV; v++) o << format("%.4f | %.2f | %d | ", sv[v].rms(), sv[v].rms() / cr, sv[v].failures);
+        const double cr = std::sqrt(c2 / trials), cr11 = std::sqrt(c11 / trials), cr8 = std::sqrt(c8 / trials);
+        o << format("| %s | %.4f | %.4f | %.4f | %.4f | %.2f | %d | ", cond.name, cr, cr11, cr8, sc.rms(), sc.rms() / cr, sc.failures);
+        for (int v = 0; v < NV; v++)
+            o << format("%.4f | %.2f | %.2f | %d | ", sv[v].rms(), sv[v].rms() / cr, sv[v].rms() / cr8, sv[v].failures);
         o << "\n";
         std::cerr << "." << std::flush;
     }

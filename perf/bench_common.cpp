@@ -230,7 +230,7 @@ Trial makeFisheyeTrial(RNG& rng, double psf, double noise, double theta)
 //! Cramér–Rao bound of the radial position error (sqrt of trace of the 2x2 block of F^-1), exact
 //! model with pixel integration, all 7 parameters unknown (9 with the two edge curvatures, at
 //! curvature 0; 11 with the slopes of the illumination planes, at slope 0), noise variance noise^2 + 1/12.
-double crlb(const Trial& tr, double psf, double noise, bool curved, int win, bool planes)
+double crlb(const Trial& tr, double psf, double noise, bool curved, int win, bool planes, bool censored)
 {
     const Point c(cvRound(tr.init.x), cvRound(tr.init.y));
     // X: the quadrant ccw from alpha to beta is dark, lambda = (gMax - gMin)/2; L: the wedge is dark
@@ -240,6 +240,7 @@ double crlb(const Trial& tr, double psf, double noise, bool curved, int win, boo
     prm.curvedEdges = curved;
     prm.illumination = planes ? CORNER_LIGHT_PLANES : CORNER_LIGHT_UNIFORM;
     prm.pixelQuadrature = 4;  // the renders are pixel-integrated
+    if (censored) { prm.censorClipped = true; prm.clipLow = 0.5; prm.clipHigh = 254.5; }
     return cornerPositionCRLB(Point2d(tr.truth.x - c.x, tr.truth.y - c.y), tr.alpha, tr.beta, std::max(psf, 0.05), gain,
                               0.5 * (tr.gMax + tr.gMin), std::sqrt(noise * noise + 1.0 / 12), Size(win, win), prm);
 }

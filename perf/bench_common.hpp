@@ -105,7 +105,9 @@ Camera fisheyeCamera();
 //! a corner of the fisheye sweep at the field angle theta (rad)
 Trial makeFisheyeTrial(RNG& rng, double psf, double noise, double theta);
 //! Cramér–Rao bound of the radial position error of a trial (cv::cornerPositionCRLB)
-double crlb(const Trial& tr, double psf, double noise, bool curved = false, int win = kWin, bool planes = false);
+//! (censored: 8-bit data, levels below 0.5 or above 254.5 censored, as clipping leaves them)
+double crlb(const Trial& tr, double psf, double noise, bool curved = false, int win = kWin, bool planes = false,
+            bool censored = false);
 //! refines tr.init with cornerSubPixModelEx and the given parameters; false when it reports a failure
 bool refineWith(const Trial& tr, const CornerModelParams& prm, Point2d& out);
 //! refines tr.init with a method; false when the method reports a failure

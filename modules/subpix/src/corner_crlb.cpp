@@ -9,6 +9,24 @@
 
 namespace cv {
 
+namespace {
+
+/** The Fisher information of one pixel's mean, in units of 1/sigma_n^2, when its true level is
+only known to be <= a or >= b once beyond them (a Tobit observation, censored on both sides at the
+standardised levels za = (a - mu) / sigma_n, zb = (b - mu) / sigma_n): the variance of the score,
+the integral of z^2 phi(z) over (za, zb), Phi(zb) - Phi(za) - zb phi(zb) + za phi(za), plus the
+censored tails' phi(zb)^2 / (1 - Phi(zb)) + phi(za)^2 / Phi(za); 1 without censoring, 0 far beyond a level. */
+double censoredInformation(double za, double zb)
+{
+    using subpix::normPdf; using subpix::normCdf;
+    // (each tail's term phi^2 / Q is about z phi(z) -> 0 where Q underflows)
+    auto tail = [](double z) { return z > 35 ? 0.0 : normPdf(z) * normPdf(z) / normCdf(-z); };
+    const double inner = normCdf(zb) - normCdf(za) - zb * normPdf(zb) + za * normPdf(za);
+    return std::max(0.0, inner + tail(zb) + tail(-za));
+}
+
+} // namespace
+
 double cornerPositionCRLB(Point2d corner, double alpha, double beta, double sigma, double gain, double offset,
                           double noiseSigma, Size winSize, const CornerModelParams& params, OutputArray covariance)
 {
@@ -20,6 +38,8 @@ double cornerPositionCRLB(Point2d corner, double alpha, double beta, double sigm
              std::isfinite(gain) && std::isfinite(offset), "cornerPositionCRLB: the corner's parameters must be finite");
     CV_Check(winSize.width, winSize.width >= 1 && winSize.height >= 1 && winSize.width <= 1000 && winSize.height <= 1000,
              "cornerPositionCRLB: winSize must be 1..1000");
+    CV_Check(params.clipLow, std::isfinite(params.clipLow) && std::isfinite(params.clipHigh),
+             "cornerPositionCRLB: CornerModelParams::clipLow and clipHigh must be finite");
     CV_Check(params.model, params.model == CORNER_MODEL_EXACT || params.model == CORNER_MODEL_TANH,
              "cornerPositionCRLB: unknown CornerModelParams::model");
     CV_Check(params.pixelQuadrature, params.pixelQuadrature >= 1 && params.pixelQuadrature <= 4,
@@ -40,15 +60,18 @@ double cornerPositionCRLB(Point2d corner, double alpha, double beta, double sigm
     int np = params.curvedEdges ? 9 : 7;
     if (params.illumination == CORNER_LIGHT_PLANES)
         for (int k : {P_OFFSET_U, P_OFFSET_V, P_GAIN_U, P_GAIN_V}) idx[np++] = k;
+    // censored levels: both given (the default 0, 0: none)
+    const bool censored = params.censorClipped && params.clipLow < params.clipHigh;
     Eigen::MatrixXd F = Eigen::MatrixXd::Zero(np, np);
     Eigen::VectorXd J(np);
     double Jall[NPARAMS];
     for (int v = -winSize.height; v <= winSize.height; v++)
         for (int u = -winSize.width; u <= winSize.width; u++)
         {
-            modelAt(f, quad, u, v, Jall);
+            const double mu = modelAt(f, quad, u, v, Jall);
             for (int i = 0; i < np; i++) J[i] = Jall[idx[i]];
-            F += J * J.transpose();
+            const double w = censored ? censoredInformation((params.clipLow - mu) / noiseSigma, (params.clipHigh - mu) / noiseSigma) : 1.0;
+            F += w * (J * J.transpose());
         }
     F /= noiseSigma * noiseSigma;
     const Eigen::MatrixXd Fi = F.inverse();

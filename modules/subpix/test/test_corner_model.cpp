@@ -391,6 +391,37 @@ TEST(Subpix_CRLB, matches_finite_difference_fisher_information)
         }
 }
 
+TEST(Subpix_CRLB, censored_levels_lower_the_information)
+{
+    // dark 68, bright 188 (gain 60, offset 128), noise 3
+    const Size win(7, 7);
+    const double b = cornerPositionCRLB(Point2d(0.1, 0.2), 0.5, 2.1, 1.2, 60, 128, 3, win);
+    CornerModelParams prm;
+    prm.clipLow = -1000; prm.clipHigh = 1000;  // far outside the levels: as uncensored
+    EXPECT_NEAR(cornerPositionCRLB(Point2d(0.1, 0.2), 0.5, 2.1, 1.2, 60, 128, 3, win, prm), b, 1e-12 * b);
+    prm.censorClipped = false;  // (not censoring: the levels are unused)
+    prm.clipHigh = 150;
+    EXPECT_EQ(b, cornerPositionCRLB(Point2d(0.1, 0.2), 0.5, 2.1, 1.2, 60, 128, 3, win, prm));
+    // the bright level beyond the upper level, then farther beyond it: less information each time,
+    // finite while the blurred edges keep levels below it
+    prm.censorClipped = true;
+    double last = b;
+    for (double high : {190.0, 170.0, 150.0, 130.0})
+    {
+        prm.clipHigh = high;
+        const double bc = cornerPositionCRLB(Point2d(0.1, 0.2), 0.5, 2.1, 1.2, 60, 128, 3, win, prm);
+        EXPECT_GT(bc, last) << "clipHigh " << high;
+        EXPECT_TRUE(std::isfinite(bc));
+        last = bc;
+    }
+    // both sides alike: a symmetric range gives the bound of the mirrored contrast
+    prm.clipLow = 90; prm.clipHigh = 166;
+    const double both = cornerPositionCRLB(Point2d(0.1, 0.2), 0.5, 2.1, 1.2, 60, 128, 3, win, prm);
+    EXPECT_NEAR(cornerPositionCRLB(Point2d(0.1, 0.2), 0.5, 2.1, 1.2, -60, 128, 3, win, prm), both, 1e-9 * both);
+    prm.clipLow = NAN;
+    EXPECT_THROW(cornerPositionCRLB(Point2d(0.1, 0.2), 0.5, 2.1, 1.2, 60, 128, 3, win, prm), cv::Exception);
+}
+
 TEST(Subpix_CRLB, scales_with_noise_and_contrast_and_rejects_bad_input)
 {
     const Size win(7, 7);

@@ -326,6 +326,16 @@ the model's average over the pixel by params.pixelQuadrature × params.pixelQuad
 Gauss–Legendre points (1: at the pixel centre). For 8-bit images add the quantisation's variance,
 \f$\sigma_n^2 = \sigma^2 + 1/12\f$.
 
+Clipped data (params.censorClipped with params.clipLow < params.clipHigh; the default 0, 0 is
+none): a pixel's true level is only known to be below clipLow or above clipHigh once beyond
+them, as for the censored fit (\cite Tobin1958). Its term in \f$F\f$ is weighted by the Fisher
+information of a doubly censored normal observation of mean \f$\mu\f$ (the model's level),
+\f$\Phi(z_b) - \Phi(z_a) - z_b\varphi(z_b) + z_a\varphi(z_a) + \varphi(z_b)^2/(1 - \Phi(z_b)) +
+\varphi(z_a)^2/\Phi(z_a)\f$ with \f$z_a = (\mathrm{clipLow} - \mu)/\sigma_n\f$,
+\f$z_b = (\mathrm{clipHigh} - \mu)/\sigma_n\f$: 1 far inside the range, 0 far beyond it. The levels
+are the true ones where the reading saturates: for 8-bit images read at 0 and 255 after rounding,
+0.5 and 254.5. Pass the gain and offset of the unclipped levels (a bright level past 255).
+
 @param corner Corner position relative to the centre of the window's central pixel (px, each
 coordinate within ±0.5 for the window cornerSubPixModel would use).
 @param alpha, beta Edge inclinations (rad), as in the result columns #CORNER_COL_ALPHA, #CORNER_COL_BETA.
@@ -334,7 +344,7 @@ coordinate within ±0.5 for the window cornerSubPixModel would use).
 @param offset Offset \f$\kappa\f$ (mean gray level).
 @param noiseSigma Noise standard deviation \f$\sigma_n\f$ (gray levels, > 0).
 @param winSize Half size of the window, as in cornerSubPix().
-@param params Model, corner type, free parameters and pixel integration (other fields unused).
+@param params Model, corner type, free parameters, pixel integration and censoring levels (other fields unused).
 @param covariance Optional output: the 2×2 CV_64F position block of \f$F^{-1}\f$ (px²).
 @return The bound (px), or 0 when the model is degenerate there (edges within the model's
 smallest shear, or a singular Fisher information).
