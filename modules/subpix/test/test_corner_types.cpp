@@ -141,6 +141,37 @@ double blurredStep(double d, double sigma) { return 0.5 * (1 + std::erf(d / (std
 // what cornerSubPix is also called on: no corner model explains these windows, so each is either
 // refined by the gradient method (exactly cv::cornerSubPix's point; required for the T-junction and
 // the blob) or kept with a failure status (required for the flat patch)
+TEST(Subpix_CornerTypes, blurred_L_corner_in_a_small_window_is_not_fitted_as_x_far_away)
+{
+    // an X-corner can fake the wedge of a blurred L-corner in a small window by moving ~3 px, so
+    // that its fourth quadrant leaves the window; the residual floor explained it (rmse 3-4x the
+    // noise). The L-model explains such a window better and is taken.
+    const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+    int far = 0, fitted = 0;
+    for (int k = 0; k < 60; k++)
+    {
+        CornerScene sc = CornerScene::lCorner();
+        sc.rotation = 0.1 + 0.53 * k;
+        sc.shearDeg = 60 + 10 * (k % 7);
+        sc.psf = 2.0;
+        sc.noise = 2;
+        sc.corner = Point2d(31.3 + 0.11 * (k % 5), 32.6 - 0.09 * (k % 4));
+        const Mat img = sc.render(100 + k);
+        const Point2d t = sc.truth();
+        std::vector<Point2f> c(1, Point2f((float)(t.x + 0.9 * std::cos(1.3 * k)), (float)(t.y + 0.9 * std::sin(1.7 * k))));
+        Mat res;
+        cornerSubPixModelEx(img, c, Size(5, 5), Size(-1, -1), crit, res);
+        if (res.at<double>(0, CORNER_COL_STATUS) >= CORNER_FAILED || res.at<double>(0, CORNER_COL_TYPE) == CORNER_TYPE_GRADIENT)
+            continue;
+        fitted++;
+        const double e = cv::norm(Point2d(c[0]) - t);
+        far += e > 1.5;
+        EXPECT_LT(e, 1.5) << "trial " << k << ": type " << res.at<double>(0, CORNER_COL_TYPE) << ", rmse " << res.at<double>(0, CORNER_COL_RMSE);
+    }
+    EXPECT_GE(fitted, 40);
+    EXPECT_EQ(0, far);
+}
+
 TEST(Subpix_CornerTypes, other_structures_are_never_reported_as_model_fits)
 {
     const Point2f p0(31.6f, 32.3f);
