@@ -166,7 +166,7 @@ bool edgeAngles(const GradientStats& st, double& alpha, double& beta)
 }
 
 //! the X-corner's gray levels kappa +- lambda: least squares of the pixels far from both edges
-//! (margin kLevelMargin, or 0 when too few are) on sgn(chi_a) sgn(chi_b)
+//! (margin kLevelMargin, or 0 when too few are or they all have one sign) on sgn(chi_a) sgn(chi_b)
 struct Levels { double kappa = 0, lambda = 0, n = 0, sse = 0; float margin = 0; };
 
 bool levelRegression(const PixelSet& px, float cx, float cy, double alpha, double beta, Levels& out)
@@ -175,7 +175,9 @@ bool levelRegression(const PixelSet& px, float cx, float cy, double alpha, doubl
     const float* U = px.u; const float* V = px.v; const float* G = px.g;
     double s1 = 0, ss = 0, sv = 0, ssv = 0, svv = 0;
     float margin = kLevelMargin;
-    for (int pass = 0; pass < 2 && s1 < kMinLevelPixels; pass++)
+    // (all pixels when too few are far from the edges, or those that are see one sign only: the
+    // wedge of a blurred L-corner in a small window can leave just two quadrants of one sign)
+    for (int pass = 0; pass < 2 && (s1 < kMinLevelPixels || !(std::abs(s1 * s1 - ss * ss) > 1e-9 * s1 * s1)); pass++)
     {
         margin = pass == 0 ? kLevelMargin : 0.f;
         // per-block partial sums in float (at most 64 gray levels), the total in double
