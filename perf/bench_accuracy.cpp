@@ -19,7 +19,7 @@ std::string accuracy(int trials)
          "window 31×31, initial corner = truth + U(−1, 1) px, " << trials << " trials per cell, the same images for every method; "
          "cornerSubPix with eps 1e-4 and 100 iterations. RMS and p95 of the radial error in px (failures, error > 0.5 px or "
          "a reported failure, are counted and left out); CRLB: exact model with pixel integration, all 7 parameters unknown, "
-         "noise variance σ_n² + 1/12; ratio = RMS / CRLB (and / CRLB 8-bit).\n\n";
+         "noise variance σ_n² + 1/12; ratio = RMS / CRLB.\n\n";
     o << "| σ_f | σ_n | CRLB | " ;
     for (int m = 0; m < M_COUNT; m++) o << kMethodName[m] << " RMS | p95 | ×CRLB | fail | ";
     o << "\n|---|---|---|";

@@ -9,14 +9,6 @@
 
 namespace cv { namespace subpix {
 
-bool residualWithinNoise(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise)
-{
-    if (!(noise > 0)) noise = windowNoise(w);
-    const double tau = kResidualNoiseRatio + kResidualNoiseSpread / std::sqrt((double)std::max(fit.pixels, 1));
-    const double level = std::max(std::max(noise, s.quantNoise), kNoiseFloorShare * 2 * std::abs(fit.gain));
-    return fit.rmse <= tau * level;
-}
-
 //! the fit's RMSE is what the window's noise explains (or below kResidualFloor of the gain)
 static bool residualExplained(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise)
 {
@@ -24,7 +16,10 @@ static bool residualExplained(const CornerFit& fit, const WindowData& w, const F
     // the gain far beyond the gray levels there are)
     if (fit.rmse <= kResidualFloor * std::min(std::abs(fit.gain), w.halfRange))
         return true;
-    return residualWithinNoise(fit, w, s, noise);
+    if (!(noise > 0)) noise = windowNoise(w);
+    const double tau = kResidualNoiseRatio + kResidualNoiseSpread / std::sqrt((double)std::max(fit.pixels, 1));
+    const double level = std::max(std::max(noise, s.quantNoise), kNoiseFloorShare * 2 * std::abs(fit.gain));
+    return fit.rmse <= tau * level;
 }
 
 //! the gray levels where the fitted model is flat (farther than kFlatMargin sigmas, at least 1.5 px,

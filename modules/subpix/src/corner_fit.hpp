@@ -315,8 +315,6 @@ bool cornerCell(const CornerFit& fit, Point center, Size win, Point2d c, const s
 
 //! the window's noise level (gray levels) from the high-pass residual of its pixels
 double windowNoise(const WindowData& w);
-//! the fit's RMSE is within tau(N) of the window's noise level (estimated when noise is 0)
-bool residualWithinNoise(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise);
 //! fit.status, or CORNER_MODEL_MISMATCH when the fit does not explain the window; noise is
 //! estimated (windowNoise) when 0 and needed
 int modelCheck(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise);

@@ -10,15 +10,19 @@
 
 namespace cv { namespace subpix {
 
-namespace {
-
-//! the fit of one type from its initial values, checked
-void fitType(const WindowData& w, Point2d offset, const FitSettings& s, int type, InitialValues& init, CornerFit& out,
-             StageData& scratch)
+void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int type, CornerFit& out, StageData& scratch)
 {
+    out = CornerFit();
+    InitialValues init;
+    if (!initialiseCorner(w, offset, s.params.initialSigma, init))
+    {
+        out.status = CORNER_DEGENERATE;
+        return;
+    }
+    // the type the gray levels far from the edges suggest, unless one is asked for
+    if (type == CORNER_TYPE_AUTO) type = init.preferL ? CORNER_TYPE_L : CORNER_TYPE_X;
     if (type == CORNER_TYPE_L && !init.wedgeDone) wedgeInit(w, init);
-    double p0[NPARAMS];
-    std::copy(type == CORNER_TYPE_L ? init.pL : init.p, (type == CORNER_TYPE_L ? init.pL : init.p) + NPARAMS, p0);
+    double* p0 = type == CORNER_TYPE_L ? init.pL : init.p;
     if (w.straight)
     {
         // initial values come from the pixel grid: the corner moves to the straightened frame
@@ -32,44 +36,6 @@ void fitType(const WindowData& w, Point2d offset, const FitSettings& s, int type
     double noise = 0;
     out.status = modelCheck(out, w, s, noise);
     out.noise = noise;
-}
-
-//! some quadrant of the fitted corner has no pixel of the window farther than a blur from both
-//! edges: the corner may have been pushed to where the window does not show that quadrant (an
-//! X-corner faking the wedge of an L-corner in a small window, 3 px off)
-bool thinQuadrant(const CornerFit& fit, const WindowData& w)
-{
-    double n[4], sum[4];
-    quadrantLevels(w, fit.x, fit.y, fit.alpha, fit.beta, fit.sigma, n, sum, true);
-    return std::min(std::min(n[0], n[1]), std::min(n[2], n[3])) < 1;
-}
-
-} // namespace
-
-void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int type, CornerFit& out, StageData& scratch)
-{
-    out = CornerFit();
-    InitialValues init;
-    if (!initialiseCorner(w, offset, s.params.initialSigma, init))
-    {
-        out.status = CORNER_DEGENERATE;
-        return;
-    }
-    // the type the gray levels far from the edges suggest, unless one is asked for
-    const bool autoType = type == CORNER_TYPE_AUTO;
-    if (autoType) type = init.preferL ? CORNER_TYPE_L : CORNER_TYPE_X;
-    fitType(w, offset, s, type, init, out, scratch);
-    // a fit the residual floor alone explains, with a quadrant the window does not show, may be
-    // the other type in disguise: that one too, and the one that explains the window better
-    double noise = out.noise;
-    if (autoType && out.status < CORNER_FAILED && thinQuadrant(out, w) && !residualWithinNoise(out, w, s, noise))
-    {
-        CornerFit other;
-        fitType(w, offset, s, type == CORNER_TYPE_L ? CORNER_TYPE_X : CORNER_TYPE_L, init, other, scratch);
-        other.iterations += out.iterations;
-        if (other.status < CORNER_FAILED && other.rmse < out.rmse) out = other;
-        else out.iterations = other.iterations;
-    }
 }
 
 //! the window of the corner c0 (and its straightened frame when the lens is known)

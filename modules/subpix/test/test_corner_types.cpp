@@ -141,11 +141,12 @@ double blurredStep(double d, double sigma) { return 0.5 * (1 + std::erf(d / (std
 // what cornerSubPix is also called on: no corner model explains these windows, so each is either
 // refined by the gradient method (exactly cv::cornerSubPix's point; required for the T-junction and
 // the blob) or kept with a failure status (required for the flat patch)
-TEST(Subpix_CornerTypes, blurred_L_corner_in_a_small_window_is_not_fitted_as_x_far_away)
+TEST(Subpix_CornerTypes, blurred_L_corner_in_a_small_window_is_fitted_near_the_truth)
 {
-    // an X-corner can fake the wedge of a blurred L-corner in a small window by moving ~3 px, so
-    // that its fourth quadrant leaves the window; the residual floor explained it (rmse 3-4x the
-    // noise). The L-model explains such a window better and is taken.
+    // a blurred wedge (sigma 2 px) in an 11 x 11 window: the pixels far from both edges can show
+    // one sign of the X-corner's levels only, where the initialisation failed; the half-window
+    // retry or an X-corner 3 px away then passed (rmse 3-4x the noise, explained by the residual
+    // floor). With the levels from all pixels in that case the L-model is fitted on the window.
     const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
     int far = 0, fitted = 0;
     for (int k = 0; k < 60; k++)
