@@ -116,6 +116,7 @@ struct WindowData
     }
     //! gray value at (i, j), |i| <= halfW + 1, |j| <= halfH + 1
     const float* row(int j) const { return buf.data() + (size_t)(j + halfH + 1) * stride + (halfW + 1); }
+    float* row(int j) { return buf.data() + (size_t)(j + halfH + 1) * stride + (halfW + 1); }
     float at(int i, int j) const { return row(j)[i]; }
 };
 

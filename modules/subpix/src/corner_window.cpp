@@ -51,7 +51,7 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone, c
     int outsideCell = 0;
     for (int j = -halfH - 1; cell && cell->n > 0 && j <= halfH + 1; j++)
     {
-        float* r = buf.data() + (size_t)(j + halfH + 1) * stride + (halfW + 1);
+        float* r = row(j);
         for (int i = -halfW - 1; i <= halfW + 1; i++)
         {
             if (cell->contains(i, j)) continue;
