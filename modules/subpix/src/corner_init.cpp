@@ -224,8 +224,9 @@ double blurFromProfile(const GradientStats& st, double lambda, const WindowData&
 
 bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, InitialValues& out)
 {
-    // on the coarse grid (every other pixel) when it is large enough: initial values need no more
-    const PixelSet px = w.pixels(w.cu.size() >= kCoarseGridPixels);
+    // on the coarse grid (every other pixel) when it is large enough (kInitGridPixels): initial
+    // values need no more
+    const PixelSet px = w.pixels(w.cu.size() >= kInitGridPixels);
     // 1. gradients; 2. the edge directions, the gradient corner and the blur sums from them
     static thread_local std::vector<Grad> grads;
     const float mag2Max = sobelGradients(w, px, grads);
@@ -274,7 +275,7 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
 void quadrantLevels(const WindowData& w, double x0, double y0, double alpha, double beta, double margin,
                     double n[4], double sum[4], bool fitFrame, double* su, double* sv)
 {
-    const bool coarse = w.cu.size() >= kCoarseGridPixels;
+    const bool coarse = w.cu.size() >= (fitFrame ? kCoarseGridPixels : kInitGridPixels);
     const PixelSet px = fitFrame ? w.fitPixels(coarse) : w.pixels(coarse);
     const float sa = (float)std::sin(alpha), ca = (float)std::cos(alpha), sb = (float)std::sin(beta), cb = (float)std::cos(beta);
     const float cx = (float)x0, cy = (float)y0, mg = (float)margin;

@@ -91,16 +91,22 @@ struct CornerProblem
 steps, stopping when the corner moves by less than eps, the parameters free. ne receives the
 normal equations at the final p (at the previous one after a step below eps). */
 Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shape, const PixelQuadrature& quad,
-              Point2d offset, int maxIters, double eps, double* p, Normal& ne, unsigned free)
+              Point2d offset, int maxIters, double eps, double* p, Normal& ne, unsigned free, bool rateTest = false)
 {
     const CornerProblem pb{s, sd, quad, shape, free, offset, (double)std::max(w.halfW, w.halfH)};
     CornerProblem::State x;
     std::copy(p, p + NPARAMS, x.p);
     LMSettings lm;
     lm.maxIters = maxIters; lm.eps = eps;
-    lm.mu = s.params.lmDamping; lm.maxRejects = s.params.lmMaxRejects;
+    lm.mu = s.params.lmDamping; lm.maxRejects = s.params.lmMaxRejects; lm.rateTest = rateTest;
     const LMResult r = levenbergMarquardt(pb, x, ne, lm);
     std::copy(x.p, x.p + NPARAMS, p);
+    if (r.linearStep)
+    {
+        // the cost after the last step, taken on the linearised model (as finalStep's)
+        ne.cost = std::max(ne.cost + r.linearChange, 0.0);
+        ne.rss = std::max(ne.rss + r.linearChange, 0.0);
+    }
     Stage st;
     st.iterations = r.evaluations;
     st.status = r.status == LM_CONVERGED ? (int)CORNER_CONVERGED : r.status == LM_MAX_ITER ? (int)CORNER_MAX_ITER
@@ -314,7 +320,7 @@ void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int sha
     if (s.maxIters > 1 || !sparse)
     {
         sd.select(w, sparse);
-        coarse = lmStage(w, sd, s, shape, quad, offset, sparse ? s.maxIters - 1 : s.maxIters, std::max(s.eps, kCoarseEps), fs.p, fs.ne, fs.free);
+        coarse = lmStage(w, sd, s, shape, quad, offset, sparse ? s.maxIters - 1 : s.maxIters, std::max(s.eps, kCoarseEps), fs.p, fs.ne, fs.free, !sparse);
         if (coarse.status == CORNER_DIVERGED || coarse.status == CORNER_DEGENERATE)
         {
             out.status = coarse.status; out.iterations = coarse.iterations;

@@ -71,6 +71,8 @@ struct ChunkMask
 #endif
     //! this ? a : b, per lane
     SUBPIX_CHUNK_INLINE FloatChunk select(const FloatChunk& a, const FloatChunk& b) const;
+    //! true in some lane
+    SUBPIX_CHUNK_INLINE bool any() const;
 };
 
 #ifdef SUBPIX_CHUNK_VECTOR
@@ -89,6 +91,27 @@ SUBPIX_CHUNK_INLINE FloatChunk ChunkMask::select(const FloatChunk& a, const Floa
     return r;
 }
 SUBPIX_CHUNK_INLINE FloatChunk FloatChunk::abs() const { FloatChunk r; SUBPIX_PARTS(r.v[p_] = (VecF)((VecI)v[p_] & 0x7fffffff)) return r; }
+SUBPIX_CHUNK_INLINE bool ChunkMask::any() const
+{
+    VecI a = m[0];
+    for (int p_ = 1; p_ < kParts; p_++) a |= m[p_];
+    int r = 0;
+    for (int j = 0; j < kLanes; j++) r |= a[j];
+    return r != 0;
+}
+SUBPIX_CHUNK_INLINE ChunkMask operator&(const ChunkMask& a, const ChunkMask& b) { ChunkMask r; SUBPIX_PARTS(r.m[p_] = a.m[p_] & b.m[p_]) return r; }
+SUBPIX_CHUNK_INLINE ChunkMask operator|(const ChunkMask& a, const ChunkMask& b) { ChunkMask r; SUBPIX_PARTS(r.m[p_] = a.m[p_] | b.m[p_]) return r; }
+SUBPIX_CHUNK_INLINE ChunkMask operator^(const ChunkMask& a, const ChunkMask& b) { ChunkMask r; SUBPIX_PARTS(r.m[p_] = a.m[p_] ^ b.m[p_]) return r; }
+SUBPIX_CHUNK_INLINE ChunkMask operator~(const ChunkMask& a) { ChunkMask r; SUBPIX_PARTS(r.m[p_] = ~a.m[p_]) return r; }
+//! the sum of the lanes (the parts first, then the lanes of one vector)
+SUBPIX_CHUNK_INLINE double laneSum(const FloatChunk& x)
+{
+    VecF s = x.v[0];
+    for (int p_ = 1; p_ < kParts; p_++) s += x.v[p_];
+    double r = 0;
+    for (int j = 0; j < kLanes; j++) r += s[j];
+    return r;
+}
 #else
 #  define SUBPIX_BINOP(op) \
     SUBPIX_CHUNK_INLINE FloatChunk operator op(const FloatChunk& a, const FloatChunk& b) { FloatChunk r; for (int i = 0; i < kChunk; i++) r.v[i] = a.v[i] op b.v[i]; return r; } \
@@ -103,6 +126,12 @@ SUBPIX_CHUNK_INLINE FloatChunk ChunkMask::select(const FloatChunk& a, const Floa
     FloatChunk r; for (int i = 0; i < kChunk; i++) r.v[i] = m[i] ? a.v[i] : b.v[i]; return r;
 }
 SUBPIX_CHUNK_INLINE FloatChunk FloatChunk::abs() const { FloatChunk r; for (int i = 0; i < kChunk; i++) r.v[i] = std::abs(v[i]); return r; }
+SUBPIX_CHUNK_INLINE bool ChunkMask::any() const { int r = 0; for (int i = 0; i < kChunk; i++) r |= m[i]; return r != 0; }
+SUBPIX_CHUNK_INLINE ChunkMask operator&(const ChunkMask& a, const ChunkMask& b) { ChunkMask r; for (int i = 0; i < kChunk; i++) r.m[i] = a.m[i] & b.m[i]; return r; }
+SUBPIX_CHUNK_INLINE ChunkMask operator|(const ChunkMask& a, const ChunkMask& b) { ChunkMask r; for (int i = 0; i < kChunk; i++) r.m[i] = a.m[i] | b.m[i]; return r; }
+SUBPIX_CHUNK_INLINE ChunkMask operator^(const ChunkMask& a, const ChunkMask& b) { ChunkMask r; for (int i = 0; i < kChunk; i++) r.m[i] = a.m[i] ^ b.m[i]; return r; }
+SUBPIX_CHUNK_INLINE ChunkMask operator~(const ChunkMask& a) { ChunkMask r; for (int i = 0; i < kChunk; i++) r.m[i] = ~a.m[i]; return r; }
+SUBPIX_CHUNK_INLINE double laneSum(const FloatChunk& x) { double s = 0; for (int i = 0; i < kChunk; i++) s += x.v[i]; return s; }
 #endif
 SUBPIX_BINOP(+)
 SUBPIX_BINOP(-)
@@ -111,6 +140,7 @@ SUBPIX_BINOP(/)
 SUBPIX_CMPOP(<)
 SUBPIX_CMPOP(>)
 SUBPIX_CMPOP(>=)
+SUBPIX_CMPOP(<=)
 #undef SUBPIX_BINOP
 #undef SUBPIX_CMPOP
 

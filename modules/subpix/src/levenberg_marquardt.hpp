@@ -117,6 +117,9 @@ struct LMSettings
     double mu = 1e-3;             // initial damping, relative to diag(A)
     int maxRejects = 10;          // consecutive rejected steps before the driver stops
     double costTolerance = 1e-6;  // a step is accepted when its cost is at most (1 + this) x the current one
+    //! also converged when the move the steps have left, were they to shrink on at the rate q of this
+    //! step to the previous (undamped) one, s q / (1 - q), is at most eps (q at most 1/2)
+    bool rateTest = false;
 };
 
 enum LMStatus { LM_CONVERGED, LM_MAX_ITER, LM_DIVERGED, LM_INVALID };
@@ -125,6 +128,10 @@ struct LMResult
 {
     LMStatus status = LM_MAX_ITER;
     int evaluations = 0;  // of the normal equations, the one at the start included
+    //! the last step was taken without evaluating the problem (below eps): the change of the cost
+    //! the linearised model predicts for it (ne holds the point before it)
+    bool linearStep = false;
+    double linearChange = 0;
 };
 
 /** Levenberg–Marquardt from x (updated in place); ne receives the normal equations at the last
@@ -153,6 +160,7 @@ LMResult levenbergMarquardt(Problem& pb, State& x, Normal& ne, const LMSettings&
     res.evaluations = 1;
     double mu = s.mu;
     int rejects = 0;
+    double prevSize2 = 0;  // the last accepted step's size^2, when the damping did not rise after it
     Normal trial;
     for (int it = 0; it < s.maxIters; it++)
     {
@@ -160,10 +168,14 @@ LMResult levenbergMarquardt(Problem& pb, State& x, Normal& ne, const LMSettings&
         const State xn = pb.update(x, delta);
         const double size2 = pb.stepSize2(x, delta);
         const bool inBound = pb.inBound(xn);
-        if (size2 <= s.eps * s.eps && inBound && pb.evaluable(xn))
+        const double q = prevSize2 > 0 ? std::sqrt(size2 / prevSize2) : 1.0;
+        const bool settled = size2 <= s.eps * s.eps || (s.rateTest && q <= 0.5 && size2 * q * q <= s.eps * s.eps * (1 - q) * (1 - q));
+        if (settled && inBound && pb.evaluable(xn))
         {
             x = xn;
             res.status = LM_CONVERGED;
+            res.linearStep = true;
+            res.linearChange = linearisedChange(ne.A, ne.g, delta);
             return res;
         }
         bool accepted = false;
@@ -181,6 +193,7 @@ LMResult levenbergMarquardt(Problem& pb, State& x, Normal& ne, const LMSettings&
                 return res;
             }
             mu *= 10;
+            prevSize2 = 0;
             if (++rejects > s.maxRejects)
             {
                 res.status = inBound ? LM_CONVERGED : LM_DIVERGED;
@@ -193,6 +206,7 @@ LMResult levenbergMarquardt(Problem& pb, State& x, Normal& ne, const LMSettings&
         const double predicted = -linearisedChange(ne.A, ne.g, delta);
         const double ratio = predicted > 0 ? (ne.cost - trial.cost) / predicted : 0.0;
         mu = std::max(mu * std::max(1.0 / 3, 1 - std::pow(2 * ratio - 1, 3)), 1e-10);
+        prevSize2 = ratio >= 0.5 ? size2 : 0.0;
         x = xn;
         ne = trial;
         if (size2 <= s.eps * s.eps)

@@ -48,6 +48,81 @@ SUBPIX_CHUNK_INLINE void evalChunk(const CornerModel& f, int tier, const FloatCh
 
 SUBPIX_CHUNK_INLINE int imin(int a, int b) { return a < b ? a : b; }
 
+//! a distance (sigmas) from an edge whose blur is below float precision: phi(10) = 8e-23
+constexpr float kStepDistance = 10.f;
+
+/** The model at one chunk of points taken as they come (the window's pixels in order): each lane by
+the formula of the chunk's nearest tier (the apex formula holds everywhere, the edge formula where
+no point is near the apex), the lanes far from both edges the step (C = +-1, dC = 0, as the tiers
+have it). false when the whole chunk is far from both edges (C set, d not). */
+SUBPIX_CHUNK_INLINE bool evalContiguous(const CornerModel& f, const FloatChunk& du, const FloatChunk& dv, FloatChunk& C,
+                                        FloatChunk* d)
+{
+    if (f.model == CORNER_MODEL_TANH)
+    {
+        C = tanhTerm(f, du, dv, d);
+        return true;
+    }
+    const float sa = (float)f.sa, ca = (float)f.ca, sb = (float)f.sb, cb = (float)f.cb, is = (float)f.invSigma;
+    const float qa = (float)f.p[P_CURV_A], qb = (float)f.p[P_CURV_B], T = (float)CornerModel::kTail;
+    const FloatChunk h = edgeDistance(du, dv, sa, ca, qa) * is, k = edgeDistance(du, dv, sb, cb, qb) * is;
+    const FloatChunk zero = FloatChunk::Zero(), one(1.f), minusOne(-1.f);
+    const ChunkMask nearH = h.abs() < T, nearK = k.abs() < T, posH = h > 0.f, posK = k > 0.f;
+    // the step far from both edges (a wedge: also far outside either edge, whatever the other)
+    ChunkMask far = ~(nearH | nearK);
+    FloatChunk step;
+    if (f.shape == CORNER_TYPE_L)
+    {
+        far = far | (h <= -T) | (k <= -T);
+        step = (posH & posK).select(one, minusOne);
+    }
+    else
+        step = (posH ^ posK).select(minusOne, one);
+    const ChunkMask apex = nearH & nearK & ~far;
+    FloatChunk Ch, Ck, Cr;
+    if (apex.any())
+    {
+        // a lane near one edge only takes the other edge as a step, as the tiers do: that distance
+        // moved to kStepDistance sigmas, where the apex formula is the one blurred edge's
+        const FloatChunk far1(kStepDistance);
+        apexTerm(f, nearH.select(h, posH.select(far1, -far1)), nearK.select(k, posK.select(far1, -far1)), C, Ch, Ck, Cr);
+    }
+    else if ((~far).any())
+    {
+        // one blurred edge: the one the point is near, signed by the side of the other
+        const FloatChunk x = nearH.select(h, k);
+        const FloatChunk sg = nearH.select(k, h).sign();
+        FloatChunk Ce, De;
+        edgeTerm(x, Ce, De);
+        C = sg * Ce;
+        Ch = nearH.select(sg * De, zero);
+        Ck = nearH.select(zero, sg * De);
+        Cr = zero;
+    }
+    else
+    {
+        C = step;
+        return false;
+    }
+    C = far.select(step, C);
+    Ch = far.select(zero, Ch); Ck = far.select(zero, Ck); Cr = far.select(zero, Cr);
+    chainRule(f, du, dv, h, k, Ch, Ck, Cr, d);
+    return true;
+}
+
+//! loads n - i0 (at most a chunk) of the contiguous values x relative to x0, zero-padded
+SUBPIX_CHUNK_INLINE FloatChunk loadContiguous(const float* x, int i0, int n, float x0)
+{
+    FloatChunk r;
+    if (n - i0 >= kChunk)
+    {
+        std::memcpy(static_cast<void*>(&r), x + i0, sizeof(float) * kChunk);
+        return r - x0;
+    }
+    for (int j = 0; j < kChunk; j++) r[j] = i0 + j < n ? x[i0 + j] - x0 : 0.f;
+    return r;
+}
+
 /** Splits the points by tier (exact model, X or L): far ones get C = +-1 through onFar(i, s), the others
 are listed in s.idx1 (n1 points near one edge) and s.idx2 (n2 near the apex). */
 template<typename OnFar>
@@ -178,7 +253,7 @@ struct ChunkSums
     double rr = 0;
 
     //! adds the pixels of one chunk; lanes beyond cnt must have C = d = r = 0
-    SUBPIX_CHUNK_INLINE void add(int ng, const FloatChunk& C, const FloatChunk* d, const FloatChunk& r, int cnt)
+    SUBPIX_CHUNK_INLINE void add(int ng, const FloatChunk& C, const FloatChunk* d, const FloatChunk& r)
     {
         for (int a = 0; a < ng; a++)
         {
@@ -188,18 +263,16 @@ struct ChunkSums
             dr[a] += d[a] * r;
         }
         CC += C * C; C1 += C; Cr += C * r; r1 += r;
-        // the cost in double: the fit compares costs to 1e-6
-        const FloatChunk r2 = r * r;
-        for (int j = 0; j < cnt; j++) rr += r2[j];
+        // the cost in double: the fit compares costs to 1e-6 (a chunk's 16 squares summed in float)
+        rr += laneSum(r * r);
+    }
+    //! the same for a chunk far from both edges (d = 0)
+    SUBPIX_CHUNK_INLINE void addStep(const FloatChunk& C, const FloatChunk& r)
+    {
+        CC += C * C; C1 += C; Cr += C * r; r1 += r;
+        rr += laneSum(r * r);
     }
 };
-
-SUBPIX_CHUNK_INLINE double laneSum(const FloatChunk& x)
-{
-    double s = 0;
-    for (int j = 0; j < kChunk; j++) s += x[j];
-    return s;
-}
 
 //! J = (lambda dC, C, 1): the sums of the step pixels (far: C = s, dC = 0) are in far*
 static void finish(const CornerModel& f, const ChunkSums& cs, int ng, int n, double farN, double farC, double farCr, double farR,
@@ -235,47 +308,26 @@ struct PlaneSums
     double rr = 0;
 
     //! adds one chunk's columns first..m; lanes beyond cnt must be 0 in J and r
-    SUBPIX_CHUNK_INLINE void add(const FloatChunk* J, int first, int m, const FloatChunk& r, int cnt)
+    SUBPIX_CHUNK_INLINE void add(const FloatChunk* J, int first, int m, const FloatChunk& r)
     {
         for (int a = first; a < m; a++)
         {
             for (int b = a; b < m; b++) JJ[a][b] += J[a] * J[b];
             Jr[a] += J[a] * r;
         }
-        const FloatChunk r2 = r * r;
-        for (int j = 0; j < cnt; j++) rr += r2[j];
+        rr += laneSum(r * r);
     }
 };
 
-/** One chunk of the illumination path: the points idx[i0 .. i0+cnt) (i0.. when idx is null), their
-C_f and (geometric: ng columns, else far from both edges, dC = 0) Jacobian columns d; du, dv (when
-given): the points relative to the corner, zero-padded, as forEachChunk loaded them. */
-SUBPIX_CHUNK_INLINE void planeChunk(const CornerModel& f, const float* u, const float* v, const float* val, const int* idx,
-                                    int i0, int cnt, const FloatChunk& C, const FloatChunk* d, int ng, bool geometric,
-                                    PlaneSums& ps, const FloatChunk* du = 0, const FloatChunk* dv = 0)
+/** The sums of one chunk of the illumination path: the pixels at (pu, pv) with gray values g (valid:
+1 in the lanes that hold a pixel, 0 in the padding, whose pu, pv, g are 0; full: no padding), their
+C_f and (geometric: ng columns, else far from both edges, dC = 0) Jacobian columns d. */
+SUBPIX_CHUNK_INLINE void planeSums(const CornerModel& f, const FloatChunk& pu, const FloatChunk& pv, const FloatChunk& g,
+                                   const FloatChunk& valid, bool full, const FloatChunk& C, const FloatChunk* d, int ng,
+                                   bool geometric, PlaneSums& ps)
 {
     const float lam = (float)f.p[P_GAIN], lu = (float)f.p[P_GAIN_U], lv = (float)f.p[P_GAIN_V];
     const float kap = (float)f.p[P_OFFSET], ku = (float)f.p[P_OFFSET_U], kv = (float)f.p[P_OFFSET_V];
-    FloatChunk pu, pv, g, valid;
-    const bool full = cnt == kChunk;  // (no padding lanes to clear)
-    if (du && dv)
-    {
-        for (int j = 0; j < kChunk; j++)
-        {
-            const int i = full || j < cnt ? (idx ? idx[i0 + j] : i0 + j) : -1;
-            g[j] = i >= 0 ? val[i] : 0.f;
-            valid[j] = i >= 0 ? 1.f : 0.f;
-        }
-        // the pixel coordinates back from the corner's (padding lanes: 0)
-        pu = (*du + (float)f.p[P_X]) * valid; pv = (*dv + (float)f.p[P_Y]) * valid;
-    }
-    else
-        for (int j = 0; j < kChunk; j++)
-        {
-            const int i = full || j < cnt ? (idx ? idx[i0 + j] : i0 + j) : -1;
-            pu[j] = i >= 0 ? u[i] : 0.f; pv[j] = i >= 0 ? v[i] : 0.f; g[j] = i >= 0 ? val[i] : 0.f;
-            valid[j] = i >= 0 ? 1.f : 0.f;
-        }
     const FloatChunk Cv = full ? C : C * valid;
     const FloatChunk Lambda = lam + lu * pu + lv * pv;
     FloatChunk r = kap + ku * pu + kv * pv + Lambda * C - g;
@@ -284,7 +336,23 @@ SUBPIX_CHUNK_INLINE void planeChunk(const CornerModel& f, const float* u, const 
     if (geometric)
         for (int a = 0; a < ng; a++) J[a] = full ? Lambda * d[a] : Lambda * d[a] * valid;
     J[ng] = Cv; J[ng + 1] = valid; J[ng + 2] = pu; J[ng + 3] = pv; J[ng + 4] = pu * Cv; J[ng + 5] = pv * Cv;
-    ps.add(J, geometric ? 0 : ng, ng + NLINEAR, r, cnt);
+    ps.add(J, geometric ? 0 : ng, ng + NLINEAR, r);
+}
+
+//! one chunk of the illumination path from the n points idx[i0 .. i0+cnt) (i0.. when idx is null)
+SUBPIX_CHUNK_INLINE void planeChunk(const CornerModel& f, const float* u, const float* v, const float* val, const int* idx,
+                                    int i0, int cnt, const FloatChunk& C, const FloatChunk* d, int ng, bool geometric,
+                                    PlaneSums& ps)
+{
+    FloatChunk pu, pv, g, valid;
+    const bool full = cnt == kChunk;
+    for (int j = 0; j < kChunk; j++)
+    {
+        const int i = full || j < cnt ? (idx ? idx[i0 + j] : i0 + j) : -1;
+        pu[j] = i >= 0 ? u[i] : 0.f; pv[j] = i >= 0 ? v[i] : 0.f; g[j] = i >= 0 ? val[i] : 0.f;
+        valid[j] = i >= 0 ? 1.f : 0.f;
+    }
+    planeSums(f, pu, pv, g, valid, full, C, d, ng, geometric, ps);
 }
 
 //! the illumination path's lane sums to the normal equations (geometric column a to parameter a,
@@ -310,24 +378,23 @@ static void finishPlanes(const PlaneSums& ps, int ng, NormalSums& out)
     out.cost = ps.rr;
 }
 
-//! normal equations with the illumination planes (normalEquations with planes)
+//! normal equations with the illumination planes (normalEquations with planes): the pixels in
+//! their order, a chunk at a time (evalContiguous)
 static void planeNormalEquations(const CornerModel& f, const float* u, const float* v, const float* val, int n, int ng,
-                          NormalSums& out, const KernelScratch& sc)
+                          NormalSums& out)
 {
     PlaneSums ps;
-    int n0 = 0;
-    forEachChunk(f, u, v, n, 0, sc,
-        [&](int i, float s) { sc.idx0[n0] = i; sc.far0[n0] = s; n0++; },
-        [&](const int* idx, int i0, int cnt, FloatChunk& C, FloatChunk* d, const FloatChunk& du, const FloatChunk& dv) {
-            planeChunk(f, u, v, val, idx, i0, cnt, C, d, ng, true, ps, &du, &dv);
-        });
-    // far from both edges: C = +-1, dC = 0
-    FloatChunk C;
-    for (int i0 = 0; i0 < n0; i0 += kChunk)
+    const float x0 = (float)f.p[P_X], y0 = (float)f.p[P_Y];
+    FloatChunk C, d[NGEOM], valid(1.f);
+    for (int i0 = 0; i0 < n; i0 += kChunk)
     {
-        const int cnt = imin(kChunk, n0 - i0);
-        for (int j = 0; j < kChunk; j++) C[j] = j < cnt ? sc.far0[i0 + j] : 0.f;
-        planeChunk(f, u, v, val, sc.idx0, i0, cnt, C, 0, ng, false, ps);
+        const int cnt = imin(kChunk, n - i0);
+        const FloatChunk pu = loadContiguous(u, i0, n, 0.f), pv = loadContiguous(v, i0, n, 0.f);
+        const FloatChunk g = loadContiguous(val, i0, n, 0.f);
+        const bool edges = evalContiguous(f, pu - x0, pv - y0, C, d);
+        if (cnt < kChunk)
+            for (int j = 0; j < kChunk; j++) valid[j] = j < cnt ? 1.f : 0.f;
+        planeSums(f, pu, pv, g, valid, cnt == kChunk, C, d, ng, edges, ps);
     }
     finishPlanes(ps, ng, out);
 }
@@ -337,34 +404,34 @@ static void normalEquations(const CornerModel& f, const float* u, const float* v
 {
     if (planes)
     {
-        planeNormalEquations(f, u, v, val, n, ng, out, sc);
+        planeNormalEquations(f, u, v, val, n, ng, out);
         return;
     }
+    (void)sc;
     const float lambda = (float)f.p[P_GAIN], kappa = (float)f.p[P_OFFSET];
+    const float x0 = (float)f.p[P_X], y0 = (float)f.p[P_Y];
     ChunkSums cs;
-    double farN = 0, farC = 0, farCr = 0, farR = 0, farRR = 0;
-    // far from both edges: C = s = +-1, J = (0.., s, 1); summed in double here
-    const double L = f.p[P_GAIN], K = f.p[P_OFFSET];
-    forEachChunk(f, u, v, n, 0, sc,
-        [&](int i, float s) {
-            const double r = K + L * s - val[i];
-            farN += 1; farC += s; farCr += s * r; farR += r; farRR += r * r;
-        },
-        [&](const int* idx, int i0, int cnt, FloatChunk& C, FloatChunk* d, const FloatChunk&, const FloatChunk&) {
-            FloatChunk g;
-            for (int j = 0; j < kChunk; j++) g[j] = j < cnt ? val[idx ? idx[i0 + j] : i0 + j] : 0.f;
-            FloatChunk r = kappa + lambda * C - g;
-            if (cnt < kChunk)
-            {
-                // padding lanes contribute nothing
-                FloatChunk valid;
-                for (int j = 0; j < kChunk; j++) valid[j] = j < cnt ? 1.f : 0.f;
-                C = C * valid; r = r * valid;
-                for (int q = 0; q < ng; q++) d[q] = d[q] * valid;
-            }
-            cs.add(ng, C, d, r, cnt);
-        });
-    finish(f, cs, ng, n, farN, farC, farCr, farR, farRR, out);
+    // the pixels in their order, a chunk at a time (evalContiguous: each chunk by its nearest tier)
+    FloatChunk C, d[NGEOM];
+    for (int i0 = 0; i0 < n; i0 += kChunk)
+    {
+        const int cnt = imin(kChunk, n - i0);
+        const FloatChunk du = loadContiguous(u, i0, n, x0), dv = loadContiguous(v, i0, n, y0);
+        const FloatChunk g = loadContiguous(val, i0, n, 0.f);
+        const bool edges = evalContiguous(f, du, dv, C, d);
+        FloatChunk r = kappa + lambda * C - g;
+        if (cnt < kChunk)
+        {
+            // padding lanes contribute nothing
+            FloatChunk valid;
+            for (int j = 0; j < kChunk; j++) valid[j] = j < cnt ? 1.f : 0.f;
+            C = C * valid; r = r * valid;
+            if (edges) for (int q = 0; q < ng; q++) d[q] = d[q] * valid;
+        }
+        if (edges) cs.add(ng, C, d, r);
+        else cs.addStep(C, r);
+    }
+    finish(f, cs, ng, n, 0, 0, 0, 0, 0, out);
 }
 
 static void normalFromColumns(const CornerModel& f, const float* u, const float* v, const float* C, const float* const* dC,
@@ -385,7 +452,7 @@ static void normalFromColumns(const CornerModel& f, const float* u, const float*
             r[j] = in ? kappa + lambda * C[i0 + j] - val[i0 + j] : 0.f;
         }
         if (planes) planeChunk(f, u, v, val, 0, i0, cnt, c, d, ng, true, ps);
-        else cs.add(ng, c, d, r, cnt);
+        else cs.add(ng, c, d, r);
     }
     if (planes) finishPlanes(ps, ng, out);
     else finish(f, cs, ng, n, 0, 0, 0, 0, 0, out);

@@ -223,9 +223,12 @@ TEST(Subpix_Model, batch_float_path_matches_reference)
     {
         SCOPED_TRACE(kernel->name);
         RNG rng(99);
-        for (int model : {CORNER_MODEL_EXACT, CORNER_MODEL_TANH})
+        // the saddle (exact and tanh) and the wedge (exact only)
+        for (int form = 0; form < 3; form++)
             for (int trial = 0; trial < 20; trial++)
             {
+                const int model = form == 1 ? (int)CORNER_MODEL_TANH : (int)CORNER_MODEL_EXACT;
+                const int shape = form == 2 ? (int)CORNER_TYPE_L : (int)CORNER_TYPE_X;
                 const double alpha = rng.uniform(0.0, CV_PI), shear = rng.uniform(CV_PI / 6, 5 * CV_PI / 6);
                 const double cA = model == CORNER_MODEL_EXACT ? rng.uniform(-0.02, 0.02) : 0.0;
                 // every other trial with the illumination planes (uneven light), the others with even light
@@ -235,7 +238,7 @@ TEST(Subpix_Model, batch_float_path_matches_reference)
                 const double p[NPARAMS] = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), alpha, alpha + shear,
                                            rng.uniform(0.6, 2.5), cA, -cA, 80, 120, pu, pv, gu, gv};
                 CornerModel f;
-                ASSERT_TRUE(f.set(model, p, 1.203));
+                ASSERT_TRUE(f.set(model, p, 1.203, shape));
                 const int n = 203;  // not a multiple of the chunk size
                 std::vector<float> u(n), v(n), C(n), val(n), d[NGEOM];
                 float* dp[NGEOM];

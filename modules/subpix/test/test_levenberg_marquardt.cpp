@@ -53,6 +53,31 @@ TEST(Subpix_LevenbergMarquardt, finds_the_rosenbrock_minimum)
     EXPECT_LT(r.evaluations, 60);
 }
 
+TEST(Subpix_LevenbergMarquardt, rate_test_stops_when_the_steps_left_are_below_eps)
+{
+    // the steps near the minimum shrink quadratically: the rate test stops a step or two earlier,
+    // its last step taken on the linearised model, and still within eps of the minimum
+    const double eps = 1e-6;
+    Rosenbrock plain, rate;
+    Rosenbrock::State xp = plain.start, xr = rate.start;
+    Rosenbrock::Normal np, nr;
+    LMSettings s;
+    s.eps = eps;
+    const LMResult rp = levenbergMarquardt(plain, xp, np, s);
+    s.rateTest = true;
+    const LMResult rr = levenbergMarquardt(rate, xr, nr, s);
+    EXPECT_EQ(LM_CONVERGED, rr.status);
+    EXPECT_LT(rr.evaluations, rp.evaluations);
+    EXPECT_LT(std::hypot(xr.x - 1, xr.y - 1), eps);
+    // the last step was not evaluated: the normal equations are the point's before it, and the
+    // change the linearised model predicts takes the cost to the one there
+    ASSERT_TRUE(rr.linearStep);
+    Rosenbrock::Normal at;
+    rate.accumulate(xr, at);
+    EXPECT_GT(nr.cost, at.cost);
+    EXPECT_NEAR(nr.cost + rr.linearChange, at.cost, 1e-3 * (nr.cost - at.cost));
+}
+
 TEST(Subpix_LevenbergMarquardt, holds_the_parameters_that_are_not_free)
 {
     // y held at 1: the minimum over x of 100 (1 - x^2)^2 + (1 - x)^2 from x = -1.2 is near x = -1

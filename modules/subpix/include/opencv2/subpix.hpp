@@ -53,7 +53,9 @@ The fit of one window (paper Sec. 3.2–3.3, with a schedule of its own):
 3. final step: one Gauss–Newton step on all pixels of the window from the coarse solution
    (Levenberg–Marquardt iterations instead when it would move the corner by more than 0.25 px);
    windows up to 15×15 (whose every other row and column hold fewer than 50 pixels) run the coarse
-   stage on all pixels instead, and its last step is the final one;
+   stage on all pixels instead, until the corner moves by less than max(criteria.epsilon, 0.005 px)
+   or the steps shrink fast enough that the move they leave is (a step s at the rate q of the
+   previous one leaves s q / (1 - q)), and its last step, taken on the linearised model, is the final one;
 4. model check (the fit must explain its window, else #CORNER_MODEL_MISMATCH): the blur is not
    below the pixel's own (0.2 px), the corner is not held at the maxShift boundary, and the RMSE
    is below 20 % of the contrast or within \f$1.4 + 3/\sqrt N\f$ of the noise level the window
@@ -284,7 +286,8 @@ N×1 / 1×N matrix of type CV_32FC2 or CV_64FC2.
 left out of the fit; (-1,-1) means there is no such region.
 @param criteria Iteration stop: at most criteria.maxCount Gauss–Newton iterations (100 when the
 COUNT flag is not set), stopping when the corner moves by less than criteria.epsilon in one step
-(the coarse stage stops at max(criteria.epsilon, 0.005 px), then one step on all pixels follows).
+(the coarse stage stops at max(criteria.epsilon, 0.005 px), then one step on all pixels follows;
+see @ref subpix for windows up to 15×15).
  */
 CV_EXPORTS_W void cornerSubPixModel(InputArray image, InputOutputArray corners, Size winSize,
                                     Size zeroZone, TermCriteria criteria);
