@@ -64,8 +64,8 @@ struct CornerModel
         sa = std::sin(alpha); ca = std::cos(alpha);
         sb = std::sin(beta);  cb = std::cos(beta);
         invSigma = 1 / p[P_SIGMA];
-        rho = std::cos(alpha - beta);
-        sab = std::sin(alpha - beta);
+        rho = ca * cb + sa * sb;  // cos(alpha - beta)
+        sab = sa * cb - ca * sb;  // sin(alpha - beta)
         if (!(std::abs(rho) <= BivariateNormal::kMaxRho) || !(p[P_SIGMA] > 0))
             return false;
         if (model == CORNER_MODEL_EXACT)

@@ -306,8 +306,7 @@ void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int sha
     out.type = shape;
     FitState fs;
     std::copy(p0, p0 + NPARAMS, fs.p);
-    PixelQuadrature quad;
-    quad.set(s.params.pixelQuadrature);
+    const PixelQuadrature& quad = sd.quadrature(s.params.pixelQuadrature);
     const bool sparse = (size_t)w.fitPixels(true).n >= kCoarseGridPixels;
     // the illumination planes: free throughout (CORNER_LIGHT_PLANES), or freed by the score test
     // at the final step of large windows (CORNER_LIGHT_AUTO; see lightPlanes)

@@ -40,6 +40,13 @@ struct StageData
     std::vector<float> C, dC[NGEOM];
     BatchWorkspace ws;
 
+    //! the pixel quadrature of n x n points (set once for the corners this scratch serves)
+    const PixelQuadrature& quadrature(int n)
+    {
+        if (n != quadN) { quad.set(n); quadN = n; }
+        return quad;
+    }
+
     //! all pixels of the window, or the coarse grid
     void select(const WindowData& w, bool coarse)
     {
@@ -47,6 +54,10 @@ struct StageData
         u = px.u; v = px.v; val = px.g; n = px.n;
         x = w.censoredPixels(coarse);
     }
+
+private:
+    PixelQuadrature quad;
+    int quadN = 0;
 };
 
 //! the parameters a stage of the fit frees (bit i: parameter i); the others are held

@@ -2,11 +2,13 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// FloatChunk: 16 floats processed together, the type the model's formulas are evaluated on in the
+// FloatChunk: 32 floats processed together, the type the model's formulas are evaluated on in the
 // fit's inner loop. It lives in the namespace SUBPIX_SIMD_NS, one per instruction set the kernel is
 // compiled for (model_kernel*.cpp), so that no function compiled for one instruction set is shared
 // with another through the linker. With GCC/Clang it is a generic vector that the compiler maps to
-// the target (4 SSE, 2 AVX or 1 AVX-512 register); elsewhere a plain array the compiler may vectorise.
+// the target (8 SSE, 4 AVX or 2 AVX-512 registers: the independent parts hide the latency of the
+// formulas' long chains, a pass over 11 x 11 pixels took 1.7 us against 2.1 us with 16 floats on
+// AVX2); elsewhere a plain array the compiler may vectorise.
 #ifndef OPENCV_SUBPIX_FLOAT_CHUNK_HPP
 #define OPENCV_SUBPIX_FLOAT_CHUNK_HPP
 #ifndef SUBPIX_SIMD_NS
@@ -20,7 +22,7 @@
 
 namespace cv { namespace subpix { namespace SUBPIX_SIMD_NS {
 
-static const int kChunk = 16;
+static const int kChunk = 32;  // (see above)
 
 #define SUBPIX_CHUNK_INLINE SUBPIX_INLINE
 #if defined(__GNUC__) || defined(__clang__)
@@ -87,7 +89,7 @@ SUBPIX_CHUNK_INLINE FloatChunk operator-(const FloatChunk& a) { FloatChunk r; SU
 SUBPIX_CHUNK_INLINE FloatChunk ChunkMask::select(const FloatChunk& a, const FloatChunk& b) const
 {
     FloatChunk r;
-    SUBPIX_PARTS(r.v[p_] = (VecF)(((VecI)a.v[p_] & m[p_]) | ((VecI)b.v[p_] & ~m[p_])))
+    SUBPIX_PARTS(r.v[p_] = m[p_] ? a.v[p_] : b.v[p_])  // (a blend)
     return r;
 }
 SUBPIX_CHUNK_INLINE FloatChunk FloatChunk::abs() const { FloatChunk r; SUBPIX_PARTS(r.v[p_] = (VecF)((VecI)v[p_] & 0x7fffffff)) return r; }
@@ -151,6 +153,41 @@ SUBPIX_CHUNK_INLINE FloatChunk FloatChunk::sign() const
     const FloatChunk z = FloatChunk::Zero();
     return (*this > z).select(FloatChunk(1.f), (*this < z).select(FloatChunk(-1.f), z));
 }
+
+/** An accumulator of chunks folded to one native vector: a chunk's parts are summed before they are
+added (one load and store per chunk, not one per part: the normal equations' sums do not fit in
+registers); sum() adds its lanes in double. */
+struct LaneAcc
+{
+#ifdef SUBPIX_CHUNK_VECTOR
+    VecF v;
+    SUBPIX_CHUNK_INLINE LaneAcc() : v(VecF{}) {}
+    SUBPIX_CHUNK_INLINE void add(const FloatChunk& a)
+    {
+        VecF s = a.v[0];
+        for (int p_ = 1; p_ < kParts; p_++) s += a.v[p_];
+        v += s;
+    }
+    SUBPIX_CHUNK_INLINE void addProduct(const FloatChunk& a, const FloatChunk& b)
+    {
+        VecF s = a.v[0] * b.v[0];
+        for (int p_ = 1; p_ < kParts; p_++) s += a.v[p_] * b.v[p_];
+        v += s;
+    }
+    SUBPIX_CHUNK_INLINE double sum() const
+    {
+        double r = 0;
+        for (int j = 0; j < kLanes; j++) r += v[j];
+        return r;
+    }
+#else
+    float v[kChunk];
+    SUBPIX_CHUNK_INLINE LaneAcc() { for (int i = 0; i < kChunk; i++) v[i] = 0.f; }
+    SUBPIX_CHUNK_INLINE void add(const FloatChunk& a) { for (int i = 0; i < kChunk; i++) v[i] += a.v[i]; }
+    SUBPIX_CHUNK_INLINE void addProduct(const FloatChunk& a, const FloatChunk& b) { for (int i = 0; i < kChunk; i++) v[i] += a.v[i] * b.v[i]; }
+    SUBPIX_CHUNK_INLINE double sum() const { double r = 0; for (int i = 0; i < kChunk; i++) r += v[i]; return r; }
+#endif
+};
 
 SUBPIX_CHUNK_INLINE FloatChunk mathAbs(const FloatChunk& x) { return x.abs(); }
 SUBPIX_CHUNK_INLINE FloatChunk mathMax(const FloatChunk& x, float s) { return (x > s).select(x, FloatChunk(s)); }

@@ -2,7 +2,7 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// The fit's inner loop: the model and its Jacobian at many pixels (float, 16 pixels at a time) and
+// The fit's inner loop: the model and its Jacobian at many pixels (float, 32 pixels at a time) and
 // the normal equations they give. Compiled once per instruction set (model_kernel*.cpp, the
 // implementation in model_kernel.simd.hpp) and chosen at run time: the best one the CPU supports.
 #ifndef OPENCV_SUBPIX_MODEL_KERNEL_HPP

@@ -249,7 +249,7 @@ static void pixelAverage(const CornerModel& f, const float* u, const float* v, i
 //! per-lane partial sums of the normal equations
 struct ChunkSums
 {
-    FloatChunk dd[NGEOM][NGEOM], dC[NGEOM], d1[NGEOM], dr[NGEOM], CC, C1, Cr, r1;
+    LaneAcc dd[NGEOM][NGEOM], dC[NGEOM], d1[NGEOM], dr[NGEOM], CC, C1, Cr, r1;
     double rr = 0;
 
     //! adds the pixels of one chunk; lanes beyond cnt must have C = d = r = 0
@@ -257,19 +257,18 @@ struct ChunkSums
     {
         for (int a = 0; a < ng; a++)
         {
-            for (int b = a; b < ng; b++) dd[a][b] += d[a] * d[b];
-            dC[a] += d[a] * C;
-            d1[a] += d[a];
-            dr[a] += d[a] * r;
+            for (int b = a; b < ng; b++) dd[a][b].addProduct(d[a], d[b]);
+            dC[a].addProduct(d[a], C);
+            d1[a].add(d[a]);
+            dr[a].addProduct(d[a], r);
         }
-        CC += C * C; C1 += C; Cr += C * r; r1 += r;
-        // the cost in double: the fit compares costs to 1e-6 (a chunk's 16 squares summed in float)
-        rr += laneSum(r * r);
+        addStep(C, r);
     }
     //! the same for a chunk far from both edges (d = 0)
     SUBPIX_CHUNK_INLINE void addStep(const FloatChunk& C, const FloatChunk& r)
     {
-        CC += C * C; C1 += C; Cr += C * r; r1 += r;
+        CC.addProduct(C, C); C1.add(C); Cr.addProduct(C, r); r1.add(r);
+        // the cost in double: the fit compares costs to 1e-6 (a chunk's squares summed in float)
         rr += laneSum(r * r);
     }
 };
@@ -286,16 +285,16 @@ static void finish(const CornerModel& f, const ChunkSums& cs, int ng, int n, dou
     const double l = f.p[P_GAIN];
     for (int a = 0; a < ng; a++)
     {
-        for (int b = a; b < ng; b++) out.A[a][b] = out.A[b][a] = l * l * laneSum(cs.dd[a][b]);
-        out.A[a][P_GAIN] = out.A[P_GAIN][a] = l * laneSum(cs.dC[a]);
-        out.A[a][P_OFFSET] = out.A[P_OFFSET][a] = l * laneSum(cs.d1[a]);
-        out.g[a] = l * laneSum(cs.dr[a]);
+        for (int b = a; b < ng; b++) out.A[a][b] = out.A[b][a] = l * l * cs.dd[a][b].sum();
+        out.A[a][P_GAIN] = out.A[P_GAIN][a] = l * cs.dC[a].sum();
+        out.A[a][P_OFFSET] = out.A[P_OFFSET][a] = l * cs.d1[a].sum();
+        out.g[a] = l * cs.dr[a].sum();
     }
-    out.A[P_GAIN][P_GAIN] = laneSum(cs.CC) + farN;  // C^2 = 1 for a far pixel
-    out.A[P_GAIN][P_OFFSET] = out.A[P_OFFSET][P_GAIN] = laneSum(cs.C1) + farC;
+    out.A[P_GAIN][P_GAIN] = cs.CC.sum() + farN;  // C^2 = 1 for a far pixel
+    out.A[P_GAIN][P_OFFSET] = out.A[P_OFFSET][P_GAIN] = cs.C1.sum() + farC;
     out.A[P_OFFSET][P_OFFSET] = n;
-    out.g[P_GAIN] = laneSum(cs.Cr) + farCr;
-    out.g[P_OFFSET] = laneSum(cs.r1) + farR;
+    out.g[P_GAIN] = cs.Cr.sum() + farCr;
+    out.g[P_OFFSET] = cs.r1.sum() + farR;
     out.cost = cs.rr + farRR;
 }
 
@@ -304,7 +303,7 @@ static void finish(const CornerModel& f, const ChunkSums& cs, int ng, int n, dou
 struct PlaneSums
 {
     enum { M = NGEOM + NLINEAR };
-    FloatChunk JJ[M][M], Jr[M];
+    LaneAcc JJ[M][M], Jr[M];
     double rr = 0;
 
     //! adds one chunk's columns first..m; lanes beyond cnt must be 0 in J and r
@@ -312,8 +311,8 @@ struct PlaneSums
     {
         for (int a = first; a < m; a++)
         {
-            for (int b = a; b < m; b++) JJ[a][b] += J[a] * J[b];
-            Jr[a] += J[a] * r;
+            for (int b = a; b < m; b++) JJ[a][b].addProduct(J[a], J[b]);
+            Jr[a].addProduct(J[a], r);
         }
         rr += laneSum(r * r);
     }
@@ -371,9 +370,9 @@ static void finishPlanes(const PlaneSums& ps, int ng, NormalSums& out)
         for (int b = a; b < m; b++)
         {
             const int pb = b < ng ? b : P_GAIN + (b - ng);
-            out.A[pa][pb] = out.A[pb][pa] = laneSum(ps.JJ[a][b]);
+            out.A[pa][pb] = out.A[pb][pa] = ps.JJ[a][b].sum();
         }
-        out.g[pa] = laneSum(ps.Jr[a]);
+        out.g[pa] = ps.Jr[a].sum();
     }
     out.cost = ps.rr;
 }
