@@ -213,13 +213,12 @@ constexpr double kLightPlaneChi2 = 9.21;
 //! bright and dark levels do not swap: vignetting and oblique light change it by 5-20 %)
 constexpr double kMaxGainVariation = 0.5;
 
-//! the coarse stage and the model check use the coarse grid (every other row and column) when it
-//! has at least this many pixels, else all of them (a square window's grid has 49 pixels at
-//! 15 x 15, 81 at 17 x 17: it is used from 17 x 17)
+//! the initial values, the coarse stage and the model check use the coarse grid (every other row
+//! and column) when it has at least this many pixels, else all of them (a square window's grid has
+//! 49 pixels at 15 x 15, 81 at 17 x 17: it is used from 17 x 17). (Initial values from the grid of
+//! 11 x 11 windows, 25 pixels, missed the edges of sharp corners: an L-corner of sigma_f 0.5 px
+//! ended 0.36 px off, lcorner.md 1.02x -> 1.21x its bound)
 constexpr size_t kCoarseGridPixels = 50;
-//! the initial values use the coarse grid from this many of its pixels on (windows from 9 x 9: on
-//! the board of subpix_bench speed, winSize 5 and 7 refine to the same RMS within 1e-4 px from it)
-constexpr size_t kInitGridPixels = 25;
 //! the initial X-corner levels explain the far pixels when their RMS about them is within this
 //! share of the gain (the L-corner is then not looked at first)
 constexpr double kSaddleLevelsFit = 0.3;

@@ -44,7 +44,11 @@ constexpr float kLevelMargin = 2.f;
 constexpr double kMinLevelPixels = 10;
 //! the blur estimate: at least this (px) and at most kMaxSigmaShare of the window's half-size
 constexpr double kMinInitialSigma = 0.5;
-constexpr double kMaxSigmaShare = 0.25;
+constexpr double kMaxSigmaShare = 0.4;
+//! the gain and the blur from each other (gainAndBlur): this many fixed-point steps, while the
+//! levels show at least kMinLevelShare of each edge's step
+constexpr int kGainBlurSteps = 3;
+constexpr double kMinLevelShare = 0.3;
 //! the Sobel kernel's own smoothing adds about this to the squared blur (px^2)
 constexpr double kSobelBlur2 = 0.4;
 //! edges that start closer than the model allows are opened to this |cos(beta - alpha)|
@@ -220,13 +224,43 @@ double blurFromProfile(const GradientStats& st, double lambda, const WindowData&
     return std::min(std::max(std::sqrt(std::max(se * se - kSobelBlur2, 0.0)), kMinInitialSigma), maxSigma);
 }
 
+/** The share of the gain that the levels of the pixels beyond margin m (px) of a blurred edge show:
+the mean of erf(d / (sigma sqrt2)) over the distances d in [m, H] (H the half-window; the pixels of
+a window are spread about evenly over them), by its antiderivative
+F(d) = d erf(d / (sigma sqrt2)) + sigma sqrt(2/pi) exp(-d^2 / (2 sigma^2)). */
+double levelShare(double m, double H, double sigma)
+{
+    if (!(H > m) || !(sigma > 0)) return 1.0;
+    auto F = [sigma](double d) {
+        const double z = d / (sigma * 1.41421356237309505);
+        return d * std::erf(z) + sigma * 0.79788456080286536 * std::exp(-z * z);
+    };
+    return (F(H) - F(m)) / (H - m);
+}
+
+/** The gain and the blur together: the levels' regression shrinks the gain by the share its pixels
+show of each edge (levelShare, both edges), and the gradient profile gives the blur in units of
+the gain (blurFromProfile); a few fixed-point steps from the regression's gain. */
+void gainAndBlur(const GradientStats& st, const Levels& lv, const WindowData& w, double& lambda, double& sigma)
+{
+    const double H = std::min(w.halfW, w.halfH);
+    lambda = lv.lambda;
+    sigma = blurFromProfile(st, lambda, w);
+    for (int it = 0; it < kGainBlurSteps; it++)
+    {
+        const double share = levelShare(lv.margin, H, sigma);
+        if (!(share > kMinLevelShare)) break;
+        lambda = lv.lambda / (share * share);
+        sigma = blurFromProfile(st, lambda, w);
+    }
+}
+
 } // namespace
 
 bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, InitialValues& out)
 {
-    // on the coarse grid (every other pixel) when it is large enough (kInitGridPixels): initial
-    // values need no more
-    const PixelSet px = w.pixels(w.cu.size() >= kInitGridPixels);
+    // on the coarse grid (every other pixel) when it is large enough: initial values need no more
+    const PixelSet px = w.pixels(w.cu.size() >= kCoarseGridPixels);
     // 1. gradients; 2. the edge directions, the gradient corner and the blur sums from them
     static thread_local std::vector<Grad> grads;
     const float mag2Max = sobelGradients(w, px, grads);
@@ -244,9 +278,11 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     double* p = out.p;
     p[P_X] = offset.x; p[P_Y] = offset.y;
     p[P_ALPHA] = alpha; p[P_BETA] = beta;
-    // 4. the blur: the caller's, or from the gradient profile
-    p[P_SIGMA] = initialSigma > 0 ? initialSigma : blurFromProfile(st, lv.lambda, w);
-    p[P_GAIN] = lv.lambda; p[P_OFFSET] = lv.kappa;
+    // 4. the blur: the caller's, or from the gradient profile (with the gain the levels show, gainAndBlur)
+    double lambda, sigma;
+    gainAndBlur(st, lv, w, lambda, sigma);
+    p[P_SIGMA] = initialSigma > 0 ? initialSigma : sigma;
+    p[P_GAIN] = lambda; p[P_OFFSET] = lv.kappa;
     p[P_CURV_A] = p[P_CURV_B] = 0;
     {
         // noisy orientations can start the edges closer than the model allows (|cos| > 0.925):
@@ -275,7 +311,7 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
 void quadrantLevels(const WindowData& w, double x0, double y0, double alpha, double beta, double margin,
                     double n[4], double sum[4], bool fitFrame, double* su, double* sv)
 {
-    const bool coarse = w.cu.size() >= (fitFrame ? kCoarseGridPixels : kInitGridPixels);
+    const bool coarse = w.cu.size() >= kCoarseGridPixels;
     const PixelSet px = fitFrame ? w.fitPixels(coarse) : w.pixels(coarse);
     const float sa = (float)std::sin(alpha), ca = (float)std::cos(alpha), sb = (float)std::sin(beta), cb = (float)std::cos(beta);
     const float cx = (float)x0, cy = (float)y0, mg = (float)margin;

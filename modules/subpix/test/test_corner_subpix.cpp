@@ -58,6 +58,27 @@ TEST(Subpix_CornerSubPixModel, same_optimum_from_any_starting_blur)
     }
 }
 
+// in a 7x7 window the gray levels far from the edges still show the blur: the initial gain and blur
+// come from each other, and one Gauss-Newton step from them lands near both (on the board of
+// subpix_bench speed at winSize 3, 0.98x the blur and 0.92x the gain on average; from the levels'
+// regression alone 0.57x and 0.49x)
+TEST(Subpix_CornerSubPixModel, small_window_starts_at_the_gain_and_blur)
+{
+    CornerScene sc;
+    sc.psf = 1.5; sc.noise = 2; sc.size = Size(80, 80); sc.corner = Point2d(40.2, 39.7); sc.squarePx = 50;
+    const Mat img = sc.render();
+    const double sigma = std::sqrt(sc.psf * sc.psf + 1.0 / 12), gain = 0.5 * (sc.gMax - sc.gMin);
+    for (Point2f d : {Point2f(0.4f, -0.3f), Point2f(-0.6f, 0.5f), Point2f(0.f, 0.7f)})
+    {
+        std::vector<Point2f> c(1, Point2f(sc.truth()) + d);
+        Mat res;
+        cornerSubPixModelEx(img, c, Size(3, 3), Size(-1, -1), TermCriteria(TermCriteria::COUNT, 1, 0), res);
+        ASSERT_LT(statusOf(res), (int)CORNER_FAILED);
+        EXPECT_NEAR(sigma, res.at<double>(0, CORNER_COL_SIGMA), 0.12 * sigma);
+        EXPECT_NEAR(gain, std::abs(res.at<double>(0, CORNER_COL_GAIN)), 0.2 * gain);
+    }
+}
+
 // from up to 2 px off, for image shears 30..150 degrees and any rotation
 TEST(Subpix_CornerSubPixModel, converges_for_shear_30_to_150_from_2px)
 {

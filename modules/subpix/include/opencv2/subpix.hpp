@@ -47,7 +47,9 @@ The fit of one window (paper Sec. 3.2–3.3, with a schedule of its own):
 1. initial values: the corner from one step of the gradient normal equations of cv::cornerSubPix,
    \f$\alpha, \beta\f$ from the two peaks of the histogram of gradient orientations,
    \f$\lambda, \kappa\f$ by regression of the gray levels far from both edges, \f$\sigma\f$ from the
-   gradient profile (\f$\sum|g| / \sum|g|^2 = \sqrt\pi\,\sigma/\lambda\f$ across a blurred step);
+   gradient profile (\f$\sum|g| / \sum|g|^2 = \sqrt\pi\,\sigma/\lambda\f$ across a blurred step), the
+   two together where the regression's pixels still show the blur (small windows: the mean of
+   \f$\mathrm{erf}(d/\sqrt2\sigma)\f$ over their distances \f$d\f$ to each edge scales \f$\lambda\f$);
 2. coarse stage: Levenberg–Marquardt (damping by the gain ratio, @cite Nielsen1999) on every other
    row and column of the window until the corner moves by less than max(criteria.epsilon, 0.005 px);
 3. final step: one Gauss–Newton step on all pixels of the window from the coarse solution
