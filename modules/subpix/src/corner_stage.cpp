@@ -297,8 +297,9 @@ static void fitResult(const WindowData& w, Point2d offset, const FitSettings& s,
 corner moves by less than kCoarseEps, then the final step on all pixels (those beyond
 CornerModel::kTail sigmas of both edges enter the normal equations as the ideal step), or the
 Levenberg–Marquardt iterations on them when that step is too large. Small windows (a coarse grid
-below kCoarseGridPixels) run one stage on all pixels: its last step, below eps, is the final step
-(taken without evaluating the model again). Then the optional curvature test and the result. */
+below kCoarseGridPixels) run one stage on all pixels, which stops on the rate test too (LMSettings::
+rateTest): its last step, whose move with those it leaves is below eps, is the final step (taken
+without evaluating the model again). Then the optional curvature test and the result. */
 void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int shape, const double* p0, CornerFit& out,
               StageData& sd)
 {

@@ -13,6 +13,22 @@
 
 namespace cv { namespace subpix { namespace SUBPIX_SIMD_NS {
 
+//! one blurred edge (the exact model near one edge only): the one each point is near (nearH: the
+//! edge alpha, else beta), signed by the side of the other
+SUBPIX_CHUNK_INLINE void edgeChunk(const FloatChunk& h, const FloatChunk& k, const ChunkMask& nearH, FloatChunk& C,
+                                   FloatChunk& Ch, FloatChunk& Ck, FloatChunk& Cr)
+{
+    const FloatChunk zero = FloatChunk::Zero();
+    const FloatChunk x = nearH.select(h, k);
+    const FloatChunk s = nearH.select(k, h).sign();
+    FloatChunk Ce, De;
+    edgeTerm(x, Ce, De);
+    C = s * Ce;
+    Ch = nearH.select(s * De, zero);
+    Ck = nearH.select(zero, s * De);
+    Cr = zero;
+}
+
 //! the model at one chunk of points (du, dv relative to the corner) of one tier (exact model:
 //! 1 = near one edge, 2 = near the apex; the tanh model has no tiers)
 SUBPIX_CHUNK_INLINE void evalChunk(const CornerModel& f, int tier, const FloatChunk& du, const FloatChunk& dv,
@@ -26,21 +42,9 @@ SUBPIX_CHUNK_INLINE void evalChunk(const CornerModel& f, int tier, const FloatCh
     const float sa = (float)f.sa, ca = (float)f.ca, sb = (float)f.sb, cb = (float)f.cb, is = (float)f.invSigma;
     const float qa = (float)f.p[P_CURV_A], qb = (float)f.p[P_CURV_B];
     const FloatChunk h = edgeDistance(du, dv, sa, ca, qa) * is, k = edgeDistance(du, dv, sb, cb, qb) * is;
-    const FloatChunk zero = FloatChunk::Zero();
     FloatChunk Ch, Ck, Cr;
     if (tier == 1)
-    {
-        // one blurred edge: the one the point is near, signed by the side of the other
-        const ChunkMask nearH = h.abs() < (float)CornerModel::kTail;
-        const FloatChunk x = nearH.select(h, k);
-        const FloatChunk s = nearH.select(k, h).sign();
-        FloatChunk Ce, De;
-        edgeTerm(x, Ce, De);
-        C = s * Ce;
-        Ch = nearH.select(s * De, zero);
-        Ck = nearH.select(zero, s * De);
-        Cr = zero;
-    }
+        edgeChunk(h, k, h.abs() < (float)CornerModel::kTail, C, Ch, Ck, Cr);
     else
         apexTerm(f, h, k, C, Ch, Ck, Cr);
     chainRule(f, du, dv, h, k, Ch, Ck, Cr, d);
@@ -88,17 +92,7 @@ SUBPIX_CHUNK_INLINE bool evalContiguous(const CornerModel& f, const FloatChunk& 
         apexTerm(f, nearH.select(h, posH.select(far1, -far1)), nearK.select(k, posK.select(far1, -far1)), C, Ch, Ck, Cr);
     }
     else if ((~far).any())
-    {
-        // one blurred edge: the one the point is near, signed by the side of the other
-        const FloatChunk x = nearH.select(h, k);
-        const FloatChunk sg = nearH.select(k, h).sign();
-        FloatChunk Ce, De;
-        edgeTerm(x, Ce, De);
-        C = sg * Ce;
-        Ch = nearH.select(sg * De, zero);
-        Ck = nearH.select(zero, sg * De);
-        Cr = zero;
-    }
+        edgeChunk(h, k, nearH, C, Ch, Ck, Cr);
     else
     {
         C = step;
@@ -108,6 +102,14 @@ SUBPIX_CHUNK_INLINE bool evalContiguous(const CornerModel& f, const FloatChunk& 
     Ch = far.select(zero, Ch); Ck = far.select(zero, Ck); Cr = far.select(zero, Cr);
     chainRule(f, du, dv, h, k, Ch, Ck, Cr, d);
     return true;
+}
+
+//! 1 in the first cnt lanes, 0 in the padding
+SUBPIX_CHUNK_INLINE FloatChunk validLanes(int cnt)
+{
+    FloatChunk v;
+    for (int j = 0; j < kChunk; j++) v[j] = j < cnt ? 1.f : 0.f;
+    return v;
 }
 
 //! loads n - i0 (at most a chunk) of the contiguous values x relative to x0, zero-padded
@@ -338,22 +340,6 @@ SUBPIX_CHUNK_INLINE void planeSums(const CornerModel& f, const FloatChunk& pu, c
     ps.add(J, geometric ? 0 : ng, ng + NLINEAR, r);
 }
 
-//! one chunk of the illumination path from the n points idx[i0 .. i0+cnt) (i0.. when idx is null)
-SUBPIX_CHUNK_INLINE void planeChunk(const CornerModel& f, const float* u, const float* v, const float* val, const int* idx,
-                                    int i0, int cnt, const FloatChunk& C, const FloatChunk* d, int ng, bool geometric,
-                                    PlaneSums& ps)
-{
-    FloatChunk pu, pv, g, valid;
-    const bool full = cnt == kChunk;
-    for (int j = 0; j < kChunk; j++)
-    {
-        const int i = full || j < cnt ? (idx ? idx[i0 + j] : i0 + j) : -1;
-        pu[j] = i >= 0 ? u[i] : 0.f; pv[j] = i >= 0 ? v[i] : 0.f; g[j] = i >= 0 ? val[i] : 0.f;
-        valid[j] = i >= 0 ? 1.f : 0.f;
-    }
-    planeSums(f, pu, pv, g, valid, full, C, d, ng, geometric, ps);
-}
-
 //! the illumination path's lane sums to the normal equations (geometric column a to parameter a,
 //! linear column ng + l to P_GAIN + l)
 static void finishPlanes(const PlaneSums& ps, int ng, NormalSums& out)
@@ -384,16 +370,14 @@ static void planeNormalEquations(const CornerModel& f, const float* u, const flo
 {
     PlaneSums ps;
     const float x0 = (float)f.p[P_X], y0 = (float)f.p[P_Y];
-    FloatChunk C, d[NGEOM], valid(1.f);
+    FloatChunk C, d[NGEOM];
     for (int i0 = 0; i0 < n; i0 += kChunk)
     {
         const int cnt = imin(kChunk, n - i0);
         const FloatChunk pu = loadContiguous(u, i0, n, 0.f), pv = loadContiguous(v, i0, n, 0.f);
         const FloatChunk g = loadContiguous(val, i0, n, 0.f);
         const bool edges = evalContiguous(f, pu - x0, pv - y0, C, d);
-        if (cnt < kChunk)
-            for (int j = 0; j < kChunk; j++) valid[j] = j < cnt ? 1.f : 0.f;
-        planeSums(f, pu, pv, g, valid, cnt == kChunk, C, d, ng, edges, ps);
+        planeSums(f, pu, pv, g, validLanes(cnt), cnt == kChunk, C, d, ng, edges, ps);
     }
     finishPlanes(ps, ng, out);
 }
@@ -422,8 +406,7 @@ static void normalEquations(const CornerModel& f, const float* u, const float* v
         if (cnt < kChunk)
         {
             // padding lanes contribute nothing
-            FloatChunk valid;
-            for (int j = 0; j < kChunk; j++) valid[j] = j < cnt ? 1.f : 0.f;
+            const FloatChunk valid = validLanes(cnt);
             C = C * valid; r = r * valid;
             if (edges) for (int q = 0; q < ng; q++) d[q] = d[q] * valid;
         }
@@ -450,7 +433,9 @@ static void normalFromColumns(const CornerModel& f, const float* u, const float*
             for (int q = 0; q < ng; q++) d[q][j] = in ? dC[q][i0 + j] : 0.f;
             r[j] = in ? kappa + lambda * C[i0 + j] - val[i0 + j] : 0.f;
         }
-        if (planes) planeChunk(f, u, v, val, 0, i0, cnt, c, d, ng, true, ps);
+        if (planes)
+            planeSums(f, loadContiguous(u, i0, n, 0.f), loadContiguous(v, i0, n, 0.f), loadContiguous(val, i0, n, 0.f),
+                      validLanes(cnt), cnt == kChunk, c, d, ng, true, ps);
         else cs.add(ng, c, d, r);
     }
     if (planes) finishPlanes(ps, ng, out);
