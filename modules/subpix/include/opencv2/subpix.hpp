@@ -72,7 +72,7 @@ The fit of one window (paper Sec. 3.2–3.3, with a schedule of its own):
    single edge is refined by cv::cornerSubPix itself (#CORNER_GRADIENT, the same point as
    cv::cornerSubPix, its own shift limit), so the drop-in is never worse than cv::cornerSubPix.
 Pixels farther than 4\f$\sigma\f$ from both edges enter as the ideal step (\f$C_f = \pm1\f$,
-\f$\Phi(-4) = 3\cdot10^{-5}\f$). The per-pixel work runs on 16 pixels at a time, compiled for the
+\f$\Phi(-4) = 3\cdot10^{-5}\f$). The per-pixel work runs on 32 pixels at a time, compiled for the
 baseline instruction set and, on x86-64, for AVX2+FMA, chosen at run time (cv::checkHardwareSupport;
 results are bit-identical for any number of threads, and may differ in the last float digits
 between instruction sets).
