@@ -22,7 +22,12 @@
 
 namespace cv { namespace subpix { namespace SUBPIX_SIMD_NS {
 
-static const int kChunk = 32;  // (see above)
+// (a build may ask for another width: the fuzz targets' sanitizer build takes 16, whose compile time
+// with clang's ASan/UBSan is minutes against tens of minutes for 32)
+#ifndef SUBPIX_CHUNK_FLOATS
+#  define SUBPIX_CHUNK_FLOATS 32
+#endif
+static const int kChunk = SUBPIX_CHUNK_FLOATS;  // (see above)
 
 #define SUBPIX_CHUNK_INLINE SUBPIX_INLINE
 #if defined(__GNUC__) || defined(__clang__)
