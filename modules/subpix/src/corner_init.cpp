@@ -6,24 +6,12 @@
 // offset from the window's gradients and gray levels, for the X-corner and the L-corner.
 #include "precomp.hpp"
 #include "corner_fit.hpp"
+#include "model_kernel.hpp"
 
 namespace cv { namespace subpix {
 
 namespace {
 
-//! atan2 to about 1.5e-3 rad (a degree-7 odd polynomial on [0, 1] and octant folding)
-inline float atan2Approx(float y, float x)
-{
-    const float ax = std::abs(x), ay = std::abs(y);
-    const float a = std::min(ax, ay) / std::max(std::max(ax, ay), 1e-30f), s2 = a * a;
-    float r = ((-0.0464964749f * s2 + 0.15931422f) * s2 - 0.327622764f) * s2 * a + a;
-    if (ay > ax) r = 0.5f * (float)kPi - r;
-    if (x < 0) r = (float)kPi - r;
-    return y < 0 ? -r : r;
-}
-
-//! the histogram of gradient orientations has bins of 5 degrees (mod pi)
-constexpr int kOrientationBins = 36;
 //! gradients below this share of the largest squared one carry no weight worth an orientation
 constexpr float kMinGradientShare = 0.01f;
 //! the blur estimate uses the gradients above this share of the largest squared one
@@ -54,75 +42,26 @@ constexpr double kSobelBlur2 = 0.4;
 //! edges that start closer than the model allows are opened to this |cos(beta - alpha)|
 constexpr double kMaxInitialCos = 0.9;
 
-//! a Sobel gradient of the window (Sobel = 8 x the derivative)
-struct Grad { float i, j, gx, gy, mag2; };
-
-//! the Sobel gradients at the pixels px (those that are flat, NaN or Inf left out); the largest mag2
-float sobelGradients(const WindowData& w, const PixelSet& px, std::vector<Grad>& grads)
-{
-    grads.resize(px.n);
-    int ng = 0;
-    float mag2Max = 0;
-    for (int m = 0; m < px.n; m++)
-    {
-        const int i = (int)px.u[m], j = (int)px.v[m];
-        const float* r0 = w.row(j - 1) + i; const float* r1 = w.row(j) + i; const float* r2 = w.row(j + 1) + i;
-        const float gx = (r0[1] + 2 * r1[1] + r2[1]) - (r0[-1] + 2 * r1[-1] + r2[-1]);
-        const float gy = (r2[-1] + 2 * r2[0] + r2[1]) - (r0[-1] + 2 * r0[0] + r0[1]);
-        const float mag2 = gx * gx + gy * gy;
-        if (!(mag2 > 0) || !(mag2 < std::numeric_limits<float>::infinity())) continue;
-        Grad& g = grads[ng++];
-        g.i = (float)i; g.j = (float)j; g.gx = gx; g.gy = gy; g.mag2 = mag2;
-        mag2Max = std::max(mag2Max, mag2);
-    }
-    grads.resize(ng);
-    return mag2Max;
-}
-
-//! what the gradients tell: the orientation histogram, the gradient corner's normal equations and
-//! the sums of the blur estimate
-struct GradientStats
-{
-    double hist[kOrientationBins] = {0}, binC[kOrientationBins] = {0}, binS[kOrientationBins] = {0};
-    double gxx = 0, gxy = 0, gyy = 0, bx = 0, by = 0;  // Foerstner / cornerSubPix normal equations
-    double s1g = 0, s2g = 0;                           // sum |g|, sum |g|^2 (blur)
-};
-
 /** The histogram of gradient orientations (mod pi), weighted by the squared gradient magnitude
 (edges stand out of the noise floor by their SNR squared) and tapered by the distance to the
 initial corner; per bin also the weighted doubled-angle vector (to refine the peaks). Besides, the
 normal equations of the point closest to all the lines through each pixel orthogonal to its
-gradient (cornerSubPix's), and the sums of the blur estimate. */
-void gradientStats(const std::vector<Grad>& grads, float mag2Max, const WindowData& w, Point2d offset, GradientStats& st)
+gradient (cornerSubPix's), and the sums of the blur estimate (the kernel's gradientSums). */
+typedef GradientSums GradientStats;
+void gradientStats(const WindowData& w, const PixelSet& px, Point2d offset, GradientStats& st)
 {
-    const int NB = kOrientationBins;
-    const float invR2 = 1.f / (float)(w.halfW * w.halfW + w.halfH * w.halfH);
-    const float thr = kMinGradientShare * mag2Max, thrSigma = kBlurGradientShare * mag2Max;
-    const float ox = (float)offset.x, oy = (float)offset.y;
-    double gxx = 0, gxy = 0, gyy = 0, bx = 0, by = 0, s1g = 0, s2g = 0;
-    for (const Grad& g : grads)
-    {
-        if (g.mag2 < thr) continue;
-        const float dx = g.i - ox, dy = g.j - oy;
-        const float taper = 1.f - (dx * dx + dy * dy) * invR2;
-        if (!(taper > 0)) continue;
-        const float t2 = taper * taper, gx = g.gx, gy = g.gy, wgt = g.mag2 * t2, inv = 1.f / g.mag2;
-        float a = atan2Approx(gy, gx);  // 0.1 degree accuracy: enough for 5-degree bins
-        if (a < 0) a += (float)kPi;
-        const int bin = std::min(NB - 1, std::max(0, (int)(a * (float)(NB / kPi))));
-        st.hist[bin] += wgt;
-        st.binC[bin] += wgt * ((gx * gx - gy * gy) * inv);
-        st.binS[bin] += wgt * (2 * gx * gy * inv);
-        const float txx = t2 * gx * gx, txy = t2 * gx * gy, tyy = t2 * gy * gy;
-        gxx += txx; gxy += txy; gyy += tyy;
-        bx += txx * g.i + txy * g.j; by += txy * g.i + tyy * g.j;
-        if (g.mag2 >= thrSigma)
-        {
-            const float d = std::sqrt(g.mag2) * 0.125f;  // Sobel = 8 x the derivative
-            s1g += t2 * d; s2g += t2 * d * d;
-        }
-    }
-    st.gxx = gxx; st.gxy = gxy; st.gyy = gyy; st.bx = bx; st.by = by; st.s1g = s1g; st.s2g = s2g;
+    static thread_local std::vector<float> scratch;
+    const int rows = 2 * w.halfH + 3;
+    scratch.resize(gradientScratch(px.n, w.stride * rows));
+    GradientInput in;
+    in.buf = w.buf.data(); in.stride = w.stride; in.rows = rows;
+    in.center = (w.halfH + 1) * w.stride + w.halfW + 1;
+    in.u = px.u; in.v = px.v; in.n = px.n;
+    in.ox = (float)offset.x; in.oy = (float)offset.y;
+    in.invR2 = 1.f / (float)(w.halfW * w.halfW + w.halfH * w.halfH);
+    in.minShare = kMinGradientShare; in.blurShare = kBlurGradientShare;
+    in.scratch = scratch.data();
+    modelKernel().gradientSums(in, st);
 }
 
 //! the gradient corner, when it is well posed and within kMaxGradientStart of offset; else offset
@@ -173,10 +112,9 @@ bool edgeAngles(const GradientStats& st, double& alpha, double& beta)
 //! (margin kLevelMargin, or 0 when too few are or they all have one sign) on sgn(chi_a) sgn(chi_b)
 struct Levels { double kappa = 0, lambda = 0, n = 0, sse = 0; float margin = 0; };
 
-bool levelRegression(const PixelSet& px, float cx, float cy, double alpha, double beta, Levels& out)
+bool levelRegression(const PixelSet& px, float cx, float cy, double alpha, double beta, float ref, Levels& out)
 {
     const float sa = (float)std::sin(alpha), ca = (float)std::cos(alpha), sb = (float)std::sin(beta), cb = (float)std::cos(beta);
-    const float* U = px.u; const float* V = px.v; const float* G = px.g;
     double s1 = 0, ss = 0, sv = 0, ssv = 0, svv = 0;
     float margin = kLevelMargin;
     // (all pixels when too few are far from the edges, or those that are see one sign only: the
@@ -184,30 +122,24 @@ bool levelRegression(const PixelSet& px, float cx, float cy, double alpha, doubl
     for (int pass = 0; pass < 2 && (s1 < kMinLevelPixels || !(std::abs(s1 * s1 - ss * ss) > 1e-9 * s1 * s1)); pass++)
     {
         margin = pass == 0 ? kLevelMargin : 0.f;
-        // per-block partial sums in float (at most 64 gray levels), the total in double
-        s1 = ss = sv = ssv = svv = 0;
-        for (int m0 = 0; m0 < px.n; m0 += 64)
-        {
-            float f1 = 0, fs = 0, fv = 0, fsv = 0, fvv = 0;
-            const int m1 = std::min(px.n, m0 + 64);
-            for (int m = m0; m < m1; m++)
-            {
-                const float du = U[m] - cx, dv = V[m] - cy;
-                const float a = du * sa - dv * ca, b = du * sb - dv * cb;
-                const float in = (std::abs(a) >= margin && std::abs(b) >= margin) ? 1.f : 0.f;
-                const float sg = (a > 0) == (b > 0) ? in : -in;
-                f1 += in; fs += sg; fv += in * G[m]; fsv += sg * G[m]; fvv += in * G[m] * G[m];
-            }
-            s1 += f1; ss += fs; sv += fv; ssv += fsv; svv += fvv;
-        }
+        // the sums of the regression on s = sgn(chi_a) sgn(chi_b) (+1 in quadrants 0 and 3) from the
+        // quadrants' sums of the gray levels less ref (the window's mid level: no cancellation)
+        QuadrantSums q;
+        modelKernel().quadrantSums(px.u, px.v, px.g, px.n, cx, cy, sa, ca, sb, cb, margin, ref, q);
+        s1 = q.n[0] + q.n[1] + q.n[2] + q.n[3];
+        ss = q.n[0] + q.n[3] - q.n[1] - q.n[2];
+        sv = q.g[0] + q.g[1] + q.g[2] + q.g[3];
+        ssv = q.g[0] + q.g[3] - q.g[1] - q.g[2];
+        svv = q.gg[0] + q.gg[1] + q.gg[2] + q.gg[3];
     }
     const double det = s1 * s1 - ss * ss;  // sum(s^2) = s1
     if (s1 < kMinLevelPixels || !(std::abs(det) > 1e-9 * s1 * s1))
         return false;
     out.lambda = (s1 * ssv - ss * sv) / det;
-    out.kappa = (sv - out.lambda * ss) / s1;
+    const double kappa = (sv - out.lambda * ss) / s1;
+    out.kappa = kappa + ref;
     out.n = s1;
-    out.sse = svv - out.kappa * sv - out.lambda * ssv;  // least squares: sum g^2 - beta^T X^T g
+    out.sse = svv - kappa * sv - out.lambda * ssv;  // least squares: sum g^2 - beta^T X^T g
     out.margin = margin;
     return true;
 }
@@ -262,10 +194,8 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     // on the coarse grid (every other pixel) when it is large enough: initial values need no more
     const PixelSet px = w.pixels(w.cu.size() >= kCoarseGridPixels);
     // 1. gradients; 2. the edge directions, the gradient corner and the blur sums from them
-    static thread_local std::vector<Grad> grads;
-    const float mag2Max = sobelGradients(w, px, grads);
     GradientStats st;
-    gradientStats(grads, mag2Max, w, offset, st);
+    gradientStats(w, px, offset, st);
     offset = gradientStart(st, offset);
     double alpha, beta;
     if (!edgeAngles(st, alpha, beta))
@@ -273,7 +203,7 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     // 3. gain and offset from the gray levels far from both edges through the starting corner
     const float cx = (float)offset.x, cy = (float)offset.y;
     Levels lv;
-    if (!levelRegression(px, cx, cy, alpha, beta, lv))
+    if (!levelRegression(px, cx, cy, alpha, beta, 0.5f * (w.minValue + w.maxValue), lv))
         return false;
     double* p = out.p;
     p[P_X] = offset.x; p[P_Y] = offset.y;
@@ -313,30 +243,13 @@ void quadrantLevels(const WindowData& w, double x0, double y0, double alpha, dou
 {
     const bool coarse = w.cu.size() >= kCoarseGridPixels;
     const PixelSet px = fitFrame ? w.fitPixels(coarse) : w.pixels(coarse);
-    const float sa = (float)std::sin(alpha), ca = (float)std::cos(alpha), sb = (float)std::sin(beta), cb = (float)std::cos(beta);
-    const float cx = (float)x0, cy = (float)y0, mg = (float)margin;
-    // counts and sums of the far pixels, on the positive side of a, of b and of both (masks: the
-    // loop vectorises); the quadrants follow
-    float nf = 0, na = 0, nb = 0, nab = 0, gf = 0, ga = 0, gb = 0, gab = 0;
-    for (int m = 0; m < px.n; m++)
+    QuadrantSums q;
+    modelKernel().quadrantSums(px.u, px.v, px.g, px.n, (float)x0, (float)y0, (float)std::sin(alpha), (float)std::cos(alpha),
+                               (float)std::sin(beta), (float)std::cos(beta), (float)margin, 0.f, q);
+    for (int k = 0; k < 4; k++)
     {
-        const float du = px.u[m] - cx, dv = px.v[m] - cy;
-        const float a = du * sa - dv * ca, b = du * sb - dv * cb;
-        const float far = (std::abs(a) >= mg && std::abs(b) >= mg) ? 1.f : 0.f;
-        const float ia = a > 0 ? far : 0.f, ib = b > 0 ? far : 0.f, iab = b > 0 ? ia : 0.f, g = px.g[m];
-        nf += far; na += ia; nb += ib; nab += iab; gf += far * g; ga += ia * g; gb += ib * g; gab += iab * g;
-    }
-    n[0] = nf - na - nb + nab; n[1] = nb - nab; n[2] = na - nab; n[3] = nab;
-    sum[0] = gf - ga - gb + gab; sum[1] = gb - gab; sum[2] = ga - gab; sum[3] = gab;
-    if (!su || !sv) return;
-    for (int q = 0; q < 4; q++) su[q] = sv[q] = 0;
-    for (int m = 0; m < px.n; m++)
-    {
-        const float du = px.u[m] - cx, dv = px.v[m] - cy;
-        const float a = du * sa - dv * ca, b = du * sb - dv * cb;
-        if (!(std::abs(a) >= mg && std::abs(b) >= mg)) continue;
-        const int q = 2 * (a > 0) + (b > 0);
-        su[q] += px.u[m]; sv[q] += px.v[m];
+        n[k] = q.n[k]; sum[k] = q.g[k];
+        if (su && sv) { su[k] = q.u[k]; sv[k] = q.v[k]; }
     }
 }
 

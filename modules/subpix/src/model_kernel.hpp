@@ -3,7 +3,8 @@
 // of this distribution and at http://opencv.org/license.html.
 
 // The fit's inner loop: the model and its Jacobian at many pixels (float, 32 pixels at a time) and
-// the normal equations they give. Compiled once per instruction set (model_kernel*.cpp, the
+// the normal equations they give; and the sums of the initial values over the window's pixels (its
+// gradients, its gray levels per quadrant). Compiled once per instruction set (model_kernel*.cpp, the
 // implementation in model_kernel.simd.hpp) and chosen at run time: the best one the CPU supports.
 #ifndef OPENCV_SUBPIX_MODEL_KERNEL_HPP
 #define OPENCV_SUBPIX_MODEL_KERNEL_HPP
@@ -67,6 +68,38 @@ struct NormalSums
     double cost;
 };
 
+//! the orientation histogram of the initial values has bins of 5 degrees (mod pi)
+static const int kOrientationBins = 36;
+
+/** What a window's Sobel gradients tell the initial values (gradientSums): the orientation
+histogram (weights and the doubled-angle vectors per bin), the gradient corner's normal equations
+and the sums of the blur estimate. */
+struct GradientSums
+{
+    double hist[kOrientationBins], binC[kOrientationBins], binS[kOrientationBins];
+    double gxx, gxy, gyy, bx, by;  // Foerstner / cornerSubPix normal equations
+    double s1g, s2g;               // sum |g|, sum |g|^2 (blur)
+};
+
+//! the gradients' input: the pixels (u, v) of a window whose gray value at (i, j) is
+//! buf[center + j * stride + i] (rows x stride values, a rim of one pixel around the pixels)
+struct GradientInput
+{
+    const float* buf;
+    int stride, rows, center;
+    const float* u;
+    const float* v;
+    int n;
+    float ox, oy, invR2;       // taper 1 - |(u, v) - (ox, oy)|^2 invR2
+    float minShare, blurShare; // of the largest squared gradient: the histogram's and the blur's
+    float* scratch;            // at least gradientScratch(n, stride * rows) floats
+};
+inline size_t gradientScratch(int n, int bufSize) { return (size_t)2 * bufSize + (size_t)8 * n + 64; }
+
+//! per quadrant q = 2 [a > 0] + [b > 0] of the pixels beyond the margin of both lines (quadrantSums):
+//! count, sum of g - ref, of (g - ref)^2, of u, of v
+struct QuadrantSums { double n[4], g[4], gg[4], u[4], v[4]; };
+
 struct ModelKernel
 {
     const char* name;
@@ -87,6 +120,17 @@ struct ModelKernel
     /** the same from values and Jacobian columns already computed (the quadrature path) */
     void (*normalFromColumns)(const CornerModel& f, const float* u, const float* v, const float* C,
                               const float* const* dC, const float* val, int n, int ng, bool planes, NormalSums& out);
+    /** the initial values' gradient statistics: the Sobel gradients at the pixels (those with a NaN
+    or Inf in their 3 x 3 neighbourhood, or none, left out); those at least minShare of the largest
+    squared one, weighted by their squared magnitude and the squared taper (where it is positive),
+    give the histogram (of the orientation mod pi) and the normal equations; those at least
+    blurShare of it also the blur sums */
+    void (*gradientSums)(const GradientInput& in, GradientSums& out);
+    /** the quadrant sums of the pixels (u, v, g) relative to the lines through (cx, cy) with
+    directions (ca, sa) and (cb, sb): a = (u - cx) sa - (v - cy) ca, b likewise; pixels with
+    |a| >= margin and |b| >= margin */
+    void (*quadrantSums)(const float* u, const float* v, const float* g, int n, float cx, float cy, float sa, float ca,
+                         float sb, float cb, float margin, float ref, QuadrantSums& out);
 };
 
 //! the kernels compiled into the library that this CPU can run, the baseline first

@@ -442,9 +442,148 @@ static void normalFromColumns(const CornerModel& f, const float* u, const float*
     else finish(f, cs, ng, n, 0, 0, 0, 0, 0, out);
 }
 
+//! lane-wise minimum and maximum
+SUBPIX_CHUNK_INLINE FloatChunk chunkMin(const FloatChunk& a, const FloatChunk& b) { return (a < b).select(a, b); }
+SUBPIX_CHUNK_INLINE FloatChunk chunkMax(const FloatChunk& a, const FloatChunk& b) { return (a > b).select(a, b); }
+
+//! stores the first cnt lanes of x at out
+SUBPIX_CHUNK_INLINE void storeContiguous(const FloatChunk& x, float* out, int cnt)
+{
+    if (cnt == kChunk) std::memcpy(out, static_cast<const void*>(&x), sizeof(float) * kChunk);
+    else for (int j = 0; j < cnt; j++) out[j] = x[j];
+}
+
+//! the orientation of the vector (x, y) mod pi, in [0, pi], to about 1.5e-3 rad: atan2 by a
+//! degree-7 odd polynomial on [0, 1] and octant folding
+SUBPIX_CHUNK_INLINE FloatChunk orientationChunk(const FloatChunk& x, const FloatChunk& y)
+{
+    const float pi = (float)kPi;
+    const FloatChunk ax = x.abs(), ay = y.abs();
+    const FloatChunk a = chunkMin(ax, ay) / chunkMax(chunkMax(ax, ay), FloatChunk(1e-30f)), s2 = a * a;
+    FloatChunk r = ((-0.0464964749f * s2 + 0.15931422f) * s2 - 0.327622764f) * s2 * a + a;
+    r = (ay > ax).select(0.5f * pi - r, r);
+    r = (x < 0.f).select(pi - r, r);   // the angle of (x, |y|)
+    return (y < 0.f).select(pi - r, r); // (x, y) with y < 0: its angle + pi
+}
+
+static void gradientSums(const GradientInput& in, GradientSums& out)
+{
+    const int S = in.stride, N = in.stride * in.rows, n = in.n;
+    const int NB = kOrientationBins;
+    float* gxb = in.scratch;  // the Sobel gradients of the whole buffer (flat: the rim's are not read)
+    float* gyb = gxb + N;
+    float* pgx = gyb + N;     // and at the pixels, in their order
+    float* pgy = pgx + n;
+    float* pm2 = pgy + n;
+    float* pw = pm2 + n;      // the histogram's weight, doubled-angle vector and bin per pixel
+    float* pc = pw + n;
+    float* ps = pc + n;
+    float* pb = ps + n;
+    // 1. Sobel (8 x the derivative) at every buffer position with its 3 x 3 neighbourhood in the buffer
+    const float* b = in.buf;
+    for (int k0 = S + 1; k0 < N - S - 1; k0 += kChunk)
+    {
+        const int cnt = imin(kChunk, N - S - 1 - k0);
+        auto at = [&](int o) { return loadContiguous(b, k0 + o, N, 0.f); };
+        const FloatChunk gx = (at(1 - S) + 2.f * at(1) + at(1 + S)) - (at(-1 - S) + 2.f * at(-1) + at(S - 1));
+        const FloatChunk gy = (at(S - 1) + 2.f * at(S) + at(S + 1)) - (at(-1 - S) + 2.f * at(-S) + at(1 - S));
+        storeContiguous(gx, gxb + k0, cnt);
+        storeContiguous(gy, gyb + k0, cnt);
+    }
+    // 2. at the pixels: the squared magnitude (-1 where it is not finite and positive), the largest
+    const float fmax = 3.402823466e+38f;  // FLT_MAX
+    FloatChunk top = FloatChunk::Zero();
+    for (int i0 = 0; i0 < n; i0 += kChunk)
+    {
+        const int cnt = imin(kChunk, n - i0);
+        FloatChunk gx, gy;
+        for (int j = 0; j < kChunk; j++)
+        {
+            const int k = j < cnt ? in.center + (int)in.v[i0 + j] * S + (int)in.u[i0 + j] : -1;
+            gx[j] = k >= 0 ? gxb[k] : 0.f;
+            gy[j] = k >= 0 ? gyb[k] : 0.f;
+        }
+        const FloatChunk m2 = gx * gx + gy * gy;
+        const FloatChunk mag2 = ((m2 > 0.f) & (m2 <= fmax)).select(m2, FloatChunk(-1.f));
+        top = chunkMax(top, mag2);
+        storeContiguous(gx, pgx + i0, cnt); storeContiguous(gy, pgy + i0, cnt); storeContiguous(mag2, pm2 + i0, cnt);
+    }
+    float mag2Max = 0;
+    for (int j = 0; j < kChunk; j++) mag2Max = top[j] > mag2Max ? top[j] : mag2Max;
+    // 3. the gradients above minShare of the largest, weighted by their squared magnitude (their SNR
+    // squared) and the squared taper: the histogram's terms, the normal equations of the point closest
+    // to all lines through the pixels orthogonal to their gradients, and the blur's sums
+    const float thr = in.minShare * mag2Max, thrBlur = in.blurShare * mag2Max;
+    const FloatChunk zero = FloatChunk::Zero();
+    LaneAcc axx, axy, ayy, abx, aby, as1, as2;
+    for (int i0 = 0; i0 < n; i0 += kChunk)
+    {
+        const int cnt = imin(kChunk, n - i0);
+        const FloatChunk pu = loadContiguous(in.u, i0, n, 0.f), pv = loadContiguous(in.v, i0, n, 0.f);
+        const FloatChunk mag2 = loadContiguous(pm2, i0, n, 0.f);  // (0 in the padding)
+        const FloatChunk dx = pu - in.ox, dy = pv - in.oy;
+        const FloatChunk taper = 1.f - (dx * dx + dy * dy) * in.invR2;
+        const ChunkMask use = (mag2 >= thr) & (taper > 0.f) & (mag2 > 0.f);
+        // (the gradients left out are 0: they may be NaN)
+        const FloatChunk gx = use.select(loadContiguous(pgx, i0, n, 0.f), zero), gy = use.select(loadContiguous(pgy, i0, n, 0.f), zero);
+        const FloatChunk t2 = use.select(taper * taper, zero), wgt = mag2 * t2;
+        const FloatChunk inv = 1.f / use.select(mag2, FloatChunk(1.f));
+        storeContiguous(wgt, pw + i0, cnt);
+        storeContiguous(wgt * ((gx * gx - gy * gy) * inv), pc + i0, cnt);
+        storeContiguous(wgt * (2.f * gx * gy * inv), ps + i0, cnt);
+        storeContiguous(orientationChunk(gx, gy) * (float)(NB / kPi), pb + i0, cnt);
+        const FloatChunk txx = t2 * gx * gx, txy = t2 * gx * gy, tyy = t2 * gy * gy;
+        axx.add(txx); axy.add(txy); ayy.add(tyy);
+        abx.add(txx * pu + txy * pv); aby.add(txy * pu + tyy * pv);
+        const FloatChunk d = mathSqrt(use.select(mag2, zero)) * 0.125f;  // Sobel = 8 x the derivative
+        const FloatChunk tb = (mag2 >= thrBlur).select(t2, zero);
+        as1.addProduct(tb, d); as2.addProduct(tb * d, d);
+    }
+    out.gxx = axx.sum(); out.gxy = axy.sum(); out.gyy = ayy.sum(); out.bx = abx.sum(); out.by = aby.sum();
+    out.s1g = as1.sum(); out.s2g = as2.sum();
+    // 4. the histogram (a scatter: one pixel at a time)
+    for (int q = 0; q < NB; q++) out.hist[q] = out.binC[q] = out.binS[q] = 0;
+    for (int m = 0; m < n; m++)
+    {
+        if (!(pw[m] > 0)) continue;
+        const int bin = imin(NB - 1, (int)pb[m]);  // (pb >= 0)
+        out.hist[bin] += pw[m]; out.binC[bin] += pc[m]; out.binS[bin] += ps[m];
+    }
+}
+
+static void quadrantSums(const float* u, const float* v, const float* g, int n, float cx, float cy, float sa, float ca,
+                         float sb, float cb, float margin, float ref, QuadrantSums& out)
+{
+    LaneAcc an[4], ag[4], agg[4], au[4], av[4];
+    const FloatChunk zero = FloatChunk::Zero(), one(1.f);
+    for (int i0 = 0; i0 < n; i0 += kChunk)
+    {
+        const int cnt = imin(kChunk, n - i0);
+        const FloatChunk pu = loadContiguous(u, i0, n, 0.f), pv = loadContiguous(v, i0, n, 0.f);
+        const FloatChunk gr = loadContiguous(g, i0, n, ref);
+        const FloatChunk du = pu - cx, dv = pv - cy;
+        const FloatChunk a = du * sa - dv * ca, b = du * sb - dv * cb;
+        ChunkMask far = (a.abs() >= margin) & (b.abs() >= margin);
+        if (cnt < kChunk) far = far & (validLanes(cnt) > 0.f);
+        const ChunkMask pa = a > 0.f, pb = b > 0.f;
+        const ChunkMask q[4] = {far & ~pa & ~pb, far & ~pa & pb, far & pa & ~pb, far & pa & pb};
+        for (int k = 0; k < 4; k++)
+        {
+            const FloatChunk ind = q[k].select(one, zero), gi = ind * gr;
+            an[k].add(ind); ag[k].add(gi); agg[k].addProduct(gi, gr); au[k].addProduct(ind, pu); av[k].addProduct(ind, pv);
+        }
+    }
+    for (int k = 0; k < 4; k++)
+    {
+        out.n[k] = an[k].sum(); out.g[k] = ag[k].sum(); out.gg[k] = agg[k].sum();
+        out.u[k] = au[k].sum(); out.v[k] = av[k].sum();
+    }
+}
+
 }}} // namespace cv::subpix::SUBPIX_SIMD_NS
 
 namespace cv { namespace subpix { namespace SUBPIX_SIMD_NS {
 extern const ModelKernel kKernel;
-const ModelKernel kKernel = {SUBPIX_SIMD_NAME, &evalBatch, &pixelAverage, &normalEquations, &normalFromColumns};
+const ModelKernel kKernel = {SUBPIX_SIMD_NAME, &evalBatch, &pixelAverage, &normalEquations, &normalFromColumns,
+                             &gradientSums, &quadrantSums};
 }}} // namespace cv::subpix::SUBPIX_SIMD_NS

@@ -311,6 +311,107 @@ TEST(Subpix_Model, batch_float_path_matches_reference)
     }
 }
 
+// the initial values' sums (every kernel this CPU runs) against a double reference: the Sobel
+// gradients of a window with pixels outside the image and a zero zone, their orientation histogram
+// and normal equations; the gray levels per quadrant
+TEST(Subpix_Model, initial_value_sums_match_reference)
+{
+    const int NB = kOrientationBins;
+    RNG rng(7);
+    Mat img(40, 40, CV_8U);
+    for (int y = 0; y < img.rows; y++)
+        for (int x = 0; x < img.cols; x++)
+            img.at<uchar>(y, x) = saturate_cast<uchar>(((x > 12 + 0.3 * y) == (y > 9 + 0.2 * x) ? 60 : 190) + rng.gaussian(6.0));
+    for (const ModelKernel* kernel : availableModelKernels())
+        for (int variant = 0; variant < 3; variant++)
+        {
+            SCOPED_TRACE(cv::format("%s, variant %d", kernel->name, variant));
+            // a full window; one across the image's corner (NaN rim and pixels); one with a zero zone
+            WindowData w;
+            const Point2d c0 = variant == 1 ? Point2d(3.4, 2.6) : Point2d(17.3, 14.8);
+            ASSERT_TRUE(w.load(img, c0, Size(8, 8), variant == 2 ? Size(2, 1) : Size(-1, -1)));
+            const PixelSet px = w.pixels(false);
+            const Point2d off(0.4, -0.7);
+            GradientSums st;
+            std::vector<float> scratch(gradientScratch(px.n, w.stride * (2 * w.halfH + 3)));
+            GradientInput in;
+            in.buf = w.buf.data(); in.stride = w.stride; in.rows = 2 * w.halfH + 3;
+            in.center = (w.halfH + 1) * w.stride + w.halfW + 1;
+            in.u = px.u; in.v = px.v; in.n = px.n;
+            in.ox = (float)off.x; in.oy = (float)off.y; in.invR2 = 1.f / (float)(2 * 8 * 8);
+            in.minShare = 0.01f; in.blurShare = 0.02f; in.scratch = scratch.data();
+            kernel->gradientSums(in, st);
+            // reference
+            std::vector<double> gx(px.n), gy(px.n), m2(px.n, -1);
+            double top = 0;
+            for (int m = 0; m < px.n; m++)
+            {
+                const int i = (int)px.u[m], j = (int)px.v[m];
+                auto at = [&](int di, int dj) { return (double)w.at(i + di, j + dj); };
+                gx[m] = (at(1, -1) + 2 * at(1, 0) + at(1, 1)) - (at(-1, -1) + 2 * at(-1, 0) + at(-1, 1));
+                gy[m] = (at(-1, 1) + 2 * at(0, 1) + at(1, 1)) - (at(-1, -1) + 2 * at(0, -1) + at(1, -1));
+                const double q = gx[m] * gx[m] + gy[m] * gy[m];
+                if (q > 0 && std::isfinite(q)) { m2[m] = q; top = std::max(top, q); }
+            }
+            double hist[NB] = {0}, slack[NB] = {0}, total = 0, gxx = 0, gxy = 0, gyy = 0, bx = 0, by = 0, s1 = 0, s2 = 0;
+            int used = 0;
+            for (int m = 0; m < px.n; m++)
+            {
+                const double dx = px.u[m] - off.x, dy = px.v[m] - off.y, taper = 1 - (dx * dx + dy * dy) / 128.0;
+                if (!(m2[m] >= 0.01 * top) || !(taper > 0)) continue;
+                used++;
+                const double t2 = taper * taper, wgt = m2[m] * t2;
+                double a = std::atan2(gy[m], gx[m]);
+                if (a < 0) a += CV_PI;
+                const double b = a * NB / CV_PI;
+                const int bin = std::min(NB - 1, (int)b);
+                hist[bin] += wgt; total += wgt;
+                // (the kernel's atan2 is good to 1.5e-3 rad: a pixel that close to a bin's border may be in the next)
+                if (std::abs(b - std::floor(b + 0.5)) < 2e-3 * NB / CV_PI)
+                    for (int d = -1; d <= 1; d++) slack[(bin + d + NB) % NB] += wgt;
+                gxx += t2 * gx[m] * gx[m]; gxy += t2 * gx[m] * gy[m]; gyy += t2 * gy[m] * gy[m];
+                bx += t2 * (gx[m] * gx[m] * px.u[m] + gx[m] * gy[m] * px.v[m]);
+                by += t2 * (gx[m] * gy[m] * px.u[m] + gy[m] * gy[m] * px.v[m]);
+                if (m2[m] >= 0.02 * top) { const double d = std::sqrt(m2[m]) / 8; s1 += t2 * d; s2 += t2 * d * d; }
+            }
+            ASSERT_GT(used, 20);
+            double ktotal = 0;
+            for (int b = 0; b < NB; b++)
+            {
+                EXPECT_NEAR(st.hist[b], hist[b], slack[b] + 1e-5 * total) << "bin " << b;
+                ktotal += st.hist[b];
+            }
+            EXPECT_NEAR(ktotal, total, 1e-5 * total);
+            const double scale = gxx + gyy;
+            EXPECT_NEAR(st.gxx, gxx, 1e-5 * scale); EXPECT_NEAR(st.gxy, gxy, 1e-5 * scale); EXPECT_NEAR(st.gyy, gyy, 1e-5 * scale);
+            EXPECT_NEAR(st.bx, bx, 1e-5 * scale * 8); EXPECT_NEAR(st.by, by, 1e-5 * scale * 8);
+            EXPECT_NEAR(st.s1g, s1, 1e-5 * s1); EXPECT_NEAR(st.s2g, s2, 1e-5 * s2);
+            // the quadrants of two lines through (0.3, -0.2), beyond a margin of 1.5 px, less a reference level
+            const double al = 0.35, be = 1.9, cx = 0.3, cy = -0.2, mg = 1.5, ref = 125;
+            QuadrantSums qs;
+            kernel->quadrantSums(px.u, px.v, px.g, px.n, (float)cx, (float)cy, (float)std::sin(al), (float)std::cos(al),
+                                 (float)std::sin(be), (float)std::cos(be), (float)mg, (float)ref, qs);
+            double n[4] = {0}, g[4] = {0}, gg[4] = {0}, su[4] = {0}, sv[4] = {0};
+            for (int m = 0; m < px.n; m++)
+            {
+                const double du = px.u[m] - cx, dv = px.v[m] - cy;
+                const double a = du * std::sin(al) - dv * std::cos(al), b = du * std::sin(be) - dv * std::cos(be);
+                if (!(std::abs(a) >= mg && std::abs(b) >= mg)) continue;
+                const int q = 2 * (a > 0) + (b > 0);
+                const double r = px.g[m] - ref;
+                n[q] += 1; g[q] += r; gg[q] += r * r; su[q] += px.u[m]; sv[q] += px.v[m];
+            }
+            for (int q = 0; q < 4; q++)
+            {
+                EXPECT_EQ(qs.n[q], n[q]) << q;
+                EXPECT_NEAR(qs.g[q], g[q], 1e-3 * (1 + n[q])) << q;
+                EXPECT_NEAR(qs.gg[q], gg[q], 1e-5 * gg[q] + 1e-3) << q;
+                EXPECT_NEAR(qs.u[q], su[q], 1e-4 * (1 + n[q])) << q;
+                EXPECT_NEAR(qs.v[q], sv[q], 1e-4 * (1 + n[q])) << q;
+            }
+        }
+}
+
 }} // namespace
 
 namespace opencv_test { namespace {
