@@ -88,6 +88,16 @@ struct Stats
     }
 };
 
+//! e^T C^-1 e for the error e of the first corner of a cornerSubPixModelEx result with its reported
+//! position covariance C (CORNER_COL_COV_*); infinity when C is not positive definite
+inline double mahalanobis2(const Mat& res, Point2d e)
+{
+    const double a = res.at<double>(0, CORNER_COL_COV_XX), b = res.at<double>(0, CORNER_COL_COV_XY), d = res.at<double>(0, CORNER_COL_COV_YY);
+    const double det = a * d - b * b;
+    if (!(a > 0 && det > 0)) return std::numeric_limits<double>::infinity();
+    return (d * e.x * e.x - 2 * b * e.x * e.y + a * e.y * e.y) / det;
+}
+
 extern const char* const kMethodName[M_WITH_LENS];
 
 Mat cameraMatrix();

@@ -20,9 +20,12 @@ std::string lcorners(int trials)
          "(CORNER_TYPE_AUTO); \"as L\" counts the trials it fitted with the L-model, \"grad\" those it handed to the "
          "gradient fallback. Failures: error > 0.5 px or a reported failure, left out of the RMS.\n\n";
     o << "\"fail at CRLB\" is the number of failures an unbiased estimator at the bound would have: "
-         "trials × exp(−0.5² / CRLB²) for an isotropic Gaussian error of RMS CRLB.\n\n";
-    o << "| win | σ_f | σ_n | CRLB | fail at CRLB | cv::cornerSubPix RMS | ×CRLB | fail | cornerSubPixModel RMS | p95 | ×CRLB | fail | as L | grad |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "trials × exp(−0.5² / CRLB²) for an isotropic Gaussian error of RMS CRLB. \"d² > 13.8\": converged model fits "
+         "whose error lies outside the 99.9 % ellipse of their own reported covariance (CORNER_COL_COV_*; χ² with 2 degrees "
+         "of freedom), the fits that claim more than they have: a covariance that tells the error has 0.1 % of the trials "
+         "there.\n\n";
+    o << "| win | σ_f | σ_n | CRLB | fail at CRLB | cv::cornerSubPix RMS | ×CRLB | fail | cornerSubPixModel RMS | p95 | ×CRLB | fail | d² > 13.8 | as L | grad |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     RNG rng(20260102);
     for (int win : {5, 15})
         for (double psf : {0.5, 1.0, 1.5, 2.0, 3.0})
@@ -30,7 +33,7 @@ std::string lcorners(int trials)
             {
                 Stats sg, sm;
                 double c2 = 0;
-                int asL = 0, grad = 0;
+                int asL = 0, grad = 0, overconfident = 0;
                 for (int k = 0; k < trials; k++)
                 {
                     const Trial tr = makeTrial(rng, psf, noise, Mat(), 0, true);
@@ -46,12 +49,14 @@ std::string lcorners(int trials)
                     const double em = std::hypot(c[0].x - tr.truth.x, c[0].y - tr.truth.y);
                     if (eg > 0.5) sg.failures++; else sg.err.push_back(eg);
                     if (st >= CORNER_FAILED || em > 0.5) sm.failures++; else sm.err.push_back(em);
+                    if (st < CORNER_FAILED && st != CORNER_GRADIENT)
+                        overconfident += mahalanobis2(res, Point2d(c[0].x - tr.truth.x, c[0].y - tr.truth.y)) > 13.8;
                 }
                 const double cr = std::sqrt(c2 / trials);
-                char buf[256];
-                snprintf(buf, sizeof(buf), "| %d | %.1f | %.0f | %.4f | %.1f | %.4f | %.2f | %d | %.4f | %.4f | %.2f | %d | %d | %d |\n",
+                char buf[320];
+                snprintf(buf, sizeof(buf), "| %d | %.1f | %.0f | %.4f | %.1f | %.4f | %.2f | %d | %.4f | %.4f | %.2f | %d | %d | %d | %d |\n",
                          win, psf, noise, cr, trials * std::exp(-0.25 / (cr * cr)), sg.rms(), sg.rms() / cr, sg.failures,
-                         sm.rms(), sm.p95(), sm.rms() / cr, sm.failures, asL, grad);
+                         sm.rms(), sm.p95(), sm.rms() / cr, sm.failures, overconfident, asL, grad);
                 o << buf;
                 std::cerr << "." << std::flush;
             }

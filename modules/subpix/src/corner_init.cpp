@@ -39,6 +39,9 @@ constexpr int kGainBlurSteps = 3;
 constexpr double kMinLevelShare = 0.3;
 //! the Sobel kernel's own smoothing adds about this to the squared blur (px^2)
 constexpr double kSobelBlur2 = 0.4;
+//! the L-corner's start takes the quadrants' levels at a margin where each quadrant has at least
+//! this many pixels (wedgeInit)
+constexpr double kMinWedgePixels = 3;
 //! edges that start closer than the model allows are opened to this |cos(beta - alpha)|
 constexpr double kMaxInitialCos = 0.9;
 
@@ -255,8 +258,14 @@ void quadrantLevels(const WindowData& w, double x0, double y0, double alpha, dou
 
 void wedgeInit(const WindowData& w, InitialValues& out)
 {
+    // the quadrants beyond the levels' margin of both edges; where one of them has (nearly) no pixels
+    // there, as the wedge of a narrow L-corner near the window's border, at half the margin, then none
     double qn[4], qs[4];
-    quadrantLevels(w, out.x0, out.y0, out.alpha0, out.beta0, out.margin, qn, qs);
+    for (const double m : {(double)out.margin, 0.5 * out.margin, 0.0})
+    {
+        quadrantLevels(w, out.x0, out.y0, out.alpha0, out.beta0, m, qn, qs);
+        if (*std::min_element(qn, qn + 4) >= kMinWedgePixels) break;
+    }
     wedgeFromQuadrants(qn, qs, out);
     out.wedgeDone = true;
 }

@@ -163,6 +163,24 @@ CornerFit finishCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, cons
         gradientCorner(img, c0, win, zeroZone, s.criteria, g) && g != c0 &&
         (s.params.maxShift <= 0 || std::hypot(g.x - c0.x, g.y - c0.y) <= s.params.maxShift))
     {
+        // where the caller's window gave no initial values (a strongly blurred L-corner whose apex
+        // is off the window's centre: one broad peak of orientations), the gradient corner as the
+        // start of one more fit, on the window centred there; within maxShift of the caller's corner
+        if (start.fit.type < 0 && loadWindow(img, g, win, zeroZone, s, w, cell))
+        {
+            CornerFit next;
+            fitCorner(w, Point2d(g.x - w.center.x, g.y - w.center.y), s, s.params.cornerType, next, scratch);
+            iterations += next.iterations;
+            Point2d cg = c0;
+            if (next.status < CORNER_FAILED) fitToImage(w, c0, s.maxShift, next, cg);
+            if (next.status < CORNER_FAILED)
+            {
+                fit = next;
+                fit.iterations = iterations;
+                c1 = cg;
+                return fit;
+            }
+        }
         const double noise = fit.noise;
         fit = CornerFit();
         fit.status = CORNER_GRADIENT;

@@ -173,6 +173,40 @@ TEST(Subpix_CornerTypes, blurred_L_corner_in_a_small_window_is_fitted_near_the_t
     EXPECT_EQ(0, far);
 }
 
+TEST(Subpix_CornerTypes, strongly_blurred_L_corner_is_fitted_from_the_gradient_corner)
+{
+    // a wedge blurred by 3 px in an 11 x 11 window, the caller's corner up to 1 px off: around an
+    // apex off the window's centre the orientations make one broad peak and the initial values fail
+    // on the caller's window; the window centred at the gradient corner gives them, and the model
+    // is fitted there (the gradient point itself was 0.6-0.8 px off in such trials)
+    const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+    int gradient = 0;
+    double sm = 0, sg = 0;
+    const int n = 60;
+    for (int k = 0; k < n; k++)
+    {
+        CornerScene sc = CornerScene::lCorner();
+        sc.rotation = 0.3 + 0.71 * k;
+        sc.shearDeg = 55 + 9 * (k % 8);
+        sc.psf = 3.0;
+        sc.noise = 2;
+        sc.corner = Point2d(31.2 + 0.13 * (k % 5), 32.4 + 0.1 * (k % 4));
+        const Mat img = sc.render(300 + k);
+        const Point2d t = sc.truth();
+        std::vector<Point2f> c(1, Point2f((float)(t.x + std::cos(2.1 * k)), (float)(t.y + std::sin(2.9 * k)))), g = c;
+        Mat res;
+        cornerSubPixModelEx(img, c, Size(5, 5), Size(-1, -1), crit, res);
+        cornerSubPix(img, g, Size(5, 5), Size(-1, -1), crit);
+        const int st = (int)res.at<double>(0, CORNER_COL_STATUS);
+        ASSERT_LT(st, (int)CORNER_FAILED) << "trial " << k;
+        gradient += st == CORNER_GRADIENT;
+        sm += std::pow(cv::norm(Point2d(c[0]) - t), 2);
+        sg += std::pow(cv::norm(Point2d(g[0]) - t), 2);
+    }
+    EXPECT_EQ(0, gradient);  // (3 of 60 without the fit from the gradient corner)
+    EXPECT_LT(std::sqrt(sm / n), 0.7 * std::sqrt(sg / n));
+}
+
 TEST(Subpix_CornerTypes, other_structures_are_never_reported_as_model_fits)
 {
     const Point2f p0(31.6f, 32.3f);
