@@ -70,7 +70,10 @@ The fit of one window (paper Sec. 3.2–3.3, with a schedule of its own):
    the whole window and on its half;
 6. gradient fallback: a window that no model explains but whose gradients are not those of a
    single edge is refined by cv::cornerSubPix itself (#CORNER_GRADIENT, the same point as
-   cv::cornerSubPix, its own shift limit), so the drop-in is never worse than cv::cornerSubPix.
+   cv::cornerSubPix, its own shift limit), so the drop-in is never worse than cv::cornerSubPix;
+   where the caller's window gave no initial values at all (a strongly blurred L-corner whose
+   apex is off the window's centre shows one broad peak of orientations), the model is fitted
+   once more on the window centred at that point first.
 Pixels farther than 4\f$\sigma\f$ from both edges enter as the ideal step (\f$C_f = \pm1\f$,
 \f$\Phi(-4) = 3\cdot10^{-5}\f$). The per-pixel work runs on 32 pixels at a time, compiled for the
 baseline instruction set and, on x86-64, for AVX2+FMA, chosen at run time (cv::checkHardwareSupport;
