@@ -51,7 +51,7 @@ initial corner; per bin also the weighted doubled-angle vector (to refine the pe
 normal equations of the point closest to all the lines through each pixel orthogonal to its
 gradient (cornerSubPix's), and the sums of the blur estimate (the kernel's gradientSums). */
 typedef GradientSums GradientStats;
-void gradientStats(const WindowData& w, const PixelSet& px, Point2d offset, GradientStats& st)
+void gradientStats(const WindowData& w, const PixelSet& px, bool coarse, Point2d offset, GradientStats& st)
 {
     static thread_local std::vector<float> scratch;
     const int rows = 2 * w.halfH + 3;
@@ -59,6 +59,7 @@ void gradientStats(const WindowData& w, const PixelSet& px, Point2d offset, Grad
     GradientInput in;
     in.buf = w.buf.data(); in.stride = w.stride; in.rows = rows;
     in.center = (w.halfH + 1) * w.stride + w.halfW + 1;
+    in.rowStep = coarse ? 2 : 1;
     in.u = px.u; in.v = px.v; in.n = px.n;
     in.ox = (float)offset.x; in.oy = (float)offset.y;
     in.invR2 = 1.f / (float)(w.halfW * w.halfW + w.halfH * w.halfH);
@@ -195,10 +196,11 @@ void gainAndBlur(const GradientStats& st, const Levels& lv, const WindowData& w,
 bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, InitialValues& out)
 {
     // on the coarse grid (every other pixel) when it is large enough: initial values need no more
-    const PixelSet px = w.pixels(w.cu.size() >= kCoarseGridPixels);
+    const bool coarse = w.cu.size() >= kCoarseGridPixels;
+    const PixelSet px = w.pixels(coarse);
     // 1. gradients; 2. the edge directions, the gradient corner and the blur sums from them
     GradientStats st;
-    gradientStats(w, px, offset, st);
+    gradientStats(w, px, coarse, offset, st);
     offset = gradientStart(st, offset);
     double alpha, beta;
     if (!edgeAngles(st, alpha, beta))

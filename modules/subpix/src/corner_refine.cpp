@@ -173,7 +173,8 @@ CornerFit finishCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, cons
             iterations += next.iterations;
             Point2d cg = c0;
             if (next.status < CORNER_FAILED) fitToImage(w, c0, s.maxShift, next, cg);
-            if (next.status < CORNER_FAILED)
+            // (the fit's own bound is about the gradient corner)
+            if (next.status < CORNER_FAILED && std::hypot(cg.x - c0.x, cg.y - c0.y) <= s.maxShift)
             {
                 fit = next;
                 fit.iterations = iterations;

@@ -87,6 +87,7 @@ struct GradientInput
 {
     const float* buf;
     int stride, rows, center;
+    int rowStep;               // the pixels are on every rowStep-th row (2: the coarse grid)
     const float* u;
     const float* v;
     int n;

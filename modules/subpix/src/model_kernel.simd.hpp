@@ -479,11 +479,15 @@ static void gradientSums(const GradientInput& in, GradientSums& out)
     float* pc = pw + n;
     float* ps = pc + n;
     float* pb = ps + n;
-    // 1. Sobel (8 x the derivative) at every buffer position with its 3 x 3 neighbourhood in the buffer
+    // 1. Sobel (8 x the derivative) at the buffer positions with their 3 x 3 neighbourhood in the
+    // buffer: all of them as one flat range, or the rows of the pixels when they are every other one
     const float* b = in.buf;
-    for (int k0 = S + 1; k0 < N - S - 1; k0 += kChunk)
+    const bool rowWise = in.rowStep > 1 && n > 0;
+    const int first = rowWise ? (int)in.v[0] + in.center / S : 1;  // (the centre's row is center / S)
+    for (int r = first; r < in.rows - 1; r += rowWise ? in.rowStep : in.rows)
+    for (int k0 = r * S + 1, k1 = rowWise ? r * S + S - 1 : N - S - 1; k0 < k1; k0 += kChunk)
     {
-        const int cnt = imin(kChunk, N - S - 1 - k0);
+        const int cnt = imin(kChunk, k1 - k0);
         auto at = [&](int o) { return loadContiguous(b, k0 + o, N, 0.f); };
         const FloatChunk gx = (at(1 - S) + 2.f * at(1) + at(1 + S)) - (at(-1 - S) + 2.f * at(-1) + at(S - 1));
         const FloatChunk gy = (at(S - 1) + 2.f * at(S) + at(S + 1)) - (at(-1 - S) + 2.f * at(-S) + at(1 - S));

@@ -323,20 +323,22 @@ TEST(Subpix_Model, initial_value_sums_match_reference)
         for (int x = 0; x < img.cols; x++)
             img.at<uchar>(y, x) = saturate_cast<uchar>(((x > 12 + 0.3 * y) == (y > 9 + 0.2 * x) ? 60 : 190) + rng.gaussian(6.0));
     for (const ModelKernel* kernel : availableModelKernels())
-        for (int variant = 0; variant < 3; variant++)
+        for (int variant = 0; variant < 4; variant++)
         {
             SCOPED_TRACE(cv::format("%s, variant %d", kernel->name, variant));
-            // a full window; one across the image's corner (NaN rim and pixels); one with a zero zone
+            // a full window; one across the image's corner (NaN rim and pixels); one with a zero zone;
+            // the coarse grid of a full window (the gradients on every other row)
             WindowData w;
             const Point2d c0 = variant == 1 ? Point2d(3.4, 2.6) : Point2d(17.3, 14.8);
             ASSERT_TRUE(w.load(img, c0, Size(8, 8), variant == 2 ? Size(2, 1) : Size(-1, -1)));
-            const PixelSet px = w.pixels(false);
+            const PixelSet px = w.pixels(variant == 3);
             const Point2d off(0.4, -0.7);
             GradientSums st;
             std::vector<float> scratch(gradientScratch(px.n, w.stride * (2 * w.halfH + 3)));
             GradientInput in;
             in.buf = w.buf.data(); in.stride = w.stride; in.rows = 2 * w.halfH + 3;
             in.center = (w.halfH + 1) * w.stride + w.halfW + 1;
+            in.rowStep = variant == 3 ? 2 : 1;
             in.u = px.u; in.v = px.v; in.n = px.n;
             in.ox = (float)off.x; in.oy = (float)off.y; in.invR2 = 1.f / (float)(2 * 8 * 8);
             in.minShare = 0.01f; in.blurShare = 0.02f; in.scratch = scratch.data();
@@ -374,7 +376,7 @@ TEST(Subpix_Model, initial_value_sums_match_reference)
                 by += t2 * (gx[m] * gy[m] * px.u[m] + gy[m] * gy[m] * px.v[m]);
                 if (m2[m] >= 0.02 * top) { const double d = std::sqrt(m2[m]) / 8; s1 += t2 * d; s2 += t2 * d * d; }
             }
-            ASSERT_GT(used, 20);
+            ASSERT_GT(used, 12);
             double ktotal = 0;
             for (int b = 0; b < NB; b++)
             {

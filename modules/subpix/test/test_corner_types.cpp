@@ -193,13 +193,16 @@ TEST(Subpix_CornerTypes, strongly_blurred_L_corner_is_fitted_from_the_gradient_c
         sc.corner = Point2d(31.2 + 0.13 * (k % 5), 32.4 + 0.1 * (k % 4));
         const Mat img = sc.render(300 + k);
         const Point2d t = sc.truth();
-        std::vector<Point2f> c(1, Point2f((float)(t.x + std::cos(2.1 * k)), (float)(t.y + std::sin(2.9 * k)))), g = c;
+        const Point2f c0((float)(t.x + std::cos(2.1 * k)), (float)(t.y + std::sin(2.9 * k)));
+        std::vector<Point2f> c(1, c0), g = c;
         Mat res;
         cornerSubPixModelEx(img, c, Size(5, 5), Size(-1, -1), crit, res);
         cornerSubPix(img, g, Size(5, 5), Size(-1, -1), crit);
         const int st = (int)res.at<double>(0, CORNER_COL_STATUS);
         ASSERT_LT(st, (int)CORNER_FAILED) << "trial " << k;
         gradient += st == CORNER_GRADIENT;
+        // a model fit stays within maxShift (half the window, 2.5 px) of the caller's corner
+        if (st != CORNER_GRADIENT) EXPECT_LE(cv::norm(c[0] - c0), 2.5 + 1e-4) << "trial " << k;
         sm += std::pow(cv::norm(Point2d(c[0]) - t), 2);
         sg += std::pow(cv::norm(Point2d(g[0]) - t), 2);
     }
