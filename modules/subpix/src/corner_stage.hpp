@@ -40,10 +40,10 @@ struct StageData
     std::vector<float> C, dC[NGEOM];
     BatchWorkspace ws;
 
-    //! the pixel quadrature of n x n points (set once for the corners this scratch serves)
-    const PixelQuadrature& quadrature(int n)
+    //! the pixel quadrature of q x q points (set once for the corners this scratch serves)
+    const PixelQuadrature& quadrature(int q)
     {
-        if (n != quadN) { quad.set(n); quadN = n; }
+        if (q != quadN) { quad.set(q); quadN = q; }
         return quad;
     }
 

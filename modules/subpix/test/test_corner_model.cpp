@@ -328,16 +328,31 @@ TEST(Subpix_Model, initial_value_sums_match_reference)
             SCOPED_TRACE(cv::format("%s, variant %d", kernel->name, variant));
             // a full window; one across the image's corner (NaN rim and pixels); one with a zero zone;
             // the coarse grid of a full window (the gradients on every other row)
-            WindowData w;
-            const Point2d c0 = variant == 1 ? Point2d(3.4, 2.6) : Point2d(17.3, 14.8);
-            ASSERT_TRUE(w.load(img, c0, Size(8, 8), variant == 2 ? Size(2, 1) : Size(-1, -1)));
-            const PixelSet px = w.pixels(variant == 3);
+            // (laid out as WindowData does: a one-pixel rim, NaN outside the image, the coarse grid
+            // on even offsets; the pixels in row order)
+            const int H = 8, S = 2 * H + 3;
+            const Point c(variant == 1 ? 3 : 17, variant == 1 ? 3 : 15);
+            std::vector<float> buf((size_t)S * S, std::numeric_limits<float>::quiet_NaN()), pu, pv, pg;
+            auto at = [&](int i, int j) { return buf[(size_t)(j + H + 1) * S + i + H + 1]; };
+            for (int j = -H - 1; j <= H + 1; j++)
+                for (int i = -H - 1; i <= H + 1; i++)
+                    if (Rect(0, 0, img.cols, img.rows).contains(c + Point(i, j)))
+                        buf[(size_t)(j + H + 1) * S + i + H + 1] = img.at<uchar>(c + Point(i, j));
+            for (int j = -H; j <= H; j++)
+                for (int i = -H; i <= H; i++)
+                {
+                    const bool zero = variant == 2 && std::abs(i) <= 2 && std::abs(j) <= 1;
+                    const bool coarse = variant == 3 && ((i & 1) || (j & 1));
+                    if (zero || coarse || !std::isfinite(at(i, j))) continue;
+                    pu.push_back((float)i); pv.push_back((float)j); pg.push_back(at(i, j));
+                }
+            const PixelSet px = {pu.data(), pv.data(), pg.data(), (int)pu.size()};
             const Point2d off(0.4, -0.7);
             GradientSums st;
-            std::vector<float> scratch(gradientScratch(px.n, w.stride * (2 * w.halfH + 3)));
+            std::vector<float> scratch(gradientScratch(px.n, S * S));
             GradientInput in;
-            in.buf = w.buf.data(); in.stride = w.stride; in.rows = 2 * w.halfH + 3;
-            in.center = (w.halfH + 1) * w.stride + w.halfW + 1;
+            in.buf = buf.data(); in.stride = S; in.rows = S;
+            in.center = (H + 1) * S + H + 1;
             in.rowStep = variant == 3 ? 2 : 1;
             in.u = px.u; in.v = px.v; in.n = px.n;
             in.ox = (float)off.x; in.oy = (float)off.y; in.invR2 = 1.f / (float)(2 * 8 * 8);
@@ -349,9 +364,9 @@ TEST(Subpix_Model, initial_value_sums_match_reference)
             for (int m = 0; m < px.n; m++)
             {
                 const int i = (int)px.u[m], j = (int)px.v[m];
-                auto at = [&](int di, int dj) { return (double)w.at(i + di, j + dj); };
-                gx[m] = (at(1, -1) + 2 * at(1, 0) + at(1, 1)) - (at(-1, -1) + 2 * at(-1, 0) + at(-1, 1));
-                gy[m] = (at(-1, 1) + 2 * at(0, 1) + at(1, 1)) - (at(-1, -1) + 2 * at(0, -1) + at(1, -1));
+                auto a = [&](int di, int dj) { return (double)at(i + di, j + dj); };
+                gx[m] = (a(1, -1) + 2 * a(1, 0) + a(1, 1)) - (a(-1, -1) + 2 * a(-1, 0) + a(-1, 1));
+                gy[m] = (a(-1, 1) + 2 * a(0, 1) + a(1, 1)) - (a(-1, -1) + 2 * a(0, -1) + a(1, -1));
                 const double q = gx[m] * gx[m] + gy[m] * gy[m];
                 if (q > 0 && std::isfinite(q)) { m2[m] = q; top = std::max(top, q); }
             }

@@ -202,7 +202,10 @@ TEST(Subpix_CornerTypes, strongly_blurred_L_corner_is_fitted_from_the_gradient_c
         ASSERT_LT(st, (int)CORNER_FAILED) << "trial " << k;
         gradient += st == CORNER_GRADIENT;
         // a model fit stays within maxShift (half the window, 2.5 px) of the caller's corner
-        if (st != CORNER_GRADIENT) EXPECT_LE(cv::norm(c[0] - c0), 2.5 + 1e-4) << "trial " << k;
+        if (st != CORNER_GRADIENT)
+        {
+            EXPECT_LE(cv::norm(c[0] - c0), 2.5 + 1e-4) << "trial " << k;
+        }
         sm += std::pow(cv::norm(Point2d(c[0]) - t), 2);
         sg += std::pow(cv::norm(Point2d(g[0]) - t), 2);
     }
