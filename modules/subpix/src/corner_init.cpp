@@ -50,8 +50,7 @@ constexpr double kMaxInitialCos = 0.9;
 initial corner; per bin also the weighted doubled-angle vector (to refine the peaks). Besides, the
 normal equations of the point closest to all the lines through each pixel orthogonal to its
 gradient (cornerSubPix's), and the sums of the blur estimate (the kernel's gradientSums). */
-typedef GradientSums GradientStats;
-void gradientStats(const WindowData& w, const PixelSet& px, bool coarse, Point2d offset, GradientStats& st)
+void gradientStats(const WindowData& w, const PixelSet& px, bool coarse, Point2d offset, GradientSums& st)
 {
     static thread_local std::vector<float> scratch;
     const int rows = 2 * w.halfH + 3;
@@ -69,7 +68,7 @@ void gradientStats(const WindowData& w, const PixelSet& px, bool coarse, Point2d
 }
 
 //! the gradient corner, when it is well posed and within kMaxGradientStart of offset; else offset
-Point2d gradientStart(const GradientStats& st, Point2d offset)
+Point2d gradientStart(const GradientSums& st, Point2d offset)
 {
     const double det = st.gxx * st.gyy - st.gxy * st.gxy;
     if (!(det > 1e-9 * (st.gxx + st.gyy) * (st.gxx + st.gyy))) return offset;
@@ -79,7 +78,7 @@ Point2d gradientStart(const GradientStats& st, Point2d offset)
 
 //! the two edge inclinations alpha < beta < alpha + pi from the two peaks of the orientation
 //! histogram; false for a single edge or no structure
-bool edgeAngles(const GradientStats& st, double& alpha, double& beta)
+bool edgeAngles(const GradientSums& st, double& alpha, double& beta)
 {
     const int NB = kOrientationBins;
     double smooth[NB];
@@ -152,7 +151,7 @@ bool levelRegression(const PixelSet& px, float cx, float cy, double alpha, doubl
 2 lambda phi(x/sigma)/sigma, so sum|g| / sum|g|^2 = sqrt(pi) sigma / lambda (sums over the
 gradients above the noise, taper-weighted; less the Sobel kernel's own smoothing), within
 [kMinInitialSigma, kMaxSigmaShare x the half-window]; 1 when the gradients tell nothing. */
-double blurFromProfile(const GradientStats& st, double lambda, const WindowData& w)
+double blurFromProfile(const GradientSums& st, double lambda, const WindowData& w)
 {
     if (!(st.s2g > 0)) return 1.0;
     const double se = std::abs(lambda) * st.s1g / (std::sqrt(kPi) * st.s2g);
@@ -177,7 +176,7 @@ double levelShare(double m, double H, double sigma)
 /** The gain and the blur together: the levels' regression shrinks the gain by the share its pixels
 show of each edge (levelShare, both edges), and the gradient profile gives the blur in units of
 the gain (blurFromProfile); a few fixed-point steps from the regression's gain. */
-void gainAndBlur(const GradientStats& st, const Levels& lv, const WindowData& w, double& lambda, double& sigma)
+void gainAndBlur(const GradientSums& st, const Levels& lv, const WindowData& w, double& lambda, double& sigma)
 {
     const double H = std::min(w.halfW, w.halfH);
     lambda = lv.lambda;
@@ -199,7 +198,7 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     const bool coarse = w.cu.size() >= kCoarseGridPixels;
     const PixelSet px = w.pixels(coarse);
     // 1. gradients; 2. the edge directions, the gradient corner and the blur sums from them
-    GradientStats st;
+    GradientSums st;
     gradientStats(w, px, coarse, offset, st);
     offset = gradientStart(st, offset);
     double alpha, beta;
