@@ -38,6 +38,13 @@ unsigned lightPlanes(const Normal& ne, unsigned free)
     return free | FREE_OFFSET_PLANE | (dec[2] - dec[1] > t ? (unsigned)FREE_GAIN_PLANE : 0u);
 }
 
+//! a step of the corner below eps ends a stage only when the cost decrease it predicts is at most
+//! this many residual variances (the variance at the current point: an upper bound far from the
+//! optimum): such a step of an L-corner (15 x 15, sigma_f 1.5, sigma_n 2) whose blur moved from 0.5
+//! to 1 px predicted 149 and had ended 0.24 px off, its RMSE 5x the noise; the last steps of the
+//! speed board's corners at winSize 2-7 predict at most 25
+constexpr double kSettledChi2 = 50.0;
+
 struct Stage
 {
     int status = CORNER_MAX_ITER;
@@ -99,6 +106,8 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shap
     LMSettings lm;
     lm.maxIters = maxIters; lm.eps = eps;
     lm.mu = s.params.lmDamping; lm.maxRejects = s.params.lmMaxRejects; lm.rateTest = rateTest;
+    // (a residual variance is the cost over the degrees of freedom)
+    lm.maxSettledDecrease = kSettledChi2 / std::max(1, sd.n - freeCount(free));
     const LMResult r = levenbergMarquardt(pb, x, ne, lm);
     std::copy(x.p, x.p + NPARAMS, p);
     if (r.linearStep)

@@ -120,6 +120,11 @@ struct LMSettings
     //! also converged when the move the steps have left, were they to shrink on at the rate q of this
     //! step to the previous (undamped) one, s q / (1 - q), is at most eps (q at most 1/2)
     bool rateTest = false;
+    //! a step of size at most eps ends the iterations only when the cost decrease the linearised
+    //! model predicts for it is at most this share of the cost (< 0: whatever it is): a corner
+    //! that stays put while the other parameters still move (a blur far from its value) has not
+    //! converged
+    double maxSettledDecrease = -1;
 };
 
 enum LMStatus { LM_CONVERGED, LM_MAX_ITER, LM_DIVERGED, LM_INVALID };
@@ -149,9 +154,10 @@ evaluating the problem again, as cv::cornerSubPix takes its last step). The prob
 
 The damping follows the gain ratio of each accepted step (Nielsen 1999: the actual over the
 predicted decrease); each rejected step multiplies it by 10. Stops: a step of size at most eps
-(LM_CONVERGED); a rejected step within 10 eps (at the minimum: LM_CONVERGED); more than maxRejects
-rejected steps in a row (LM_CONVERGED at a minimum, LM_DIVERGED when the steps kept leaving the
-bound); maxIters steps (LM_MAX_ITER); a start that cannot be evaluated (LM_INVALID). */
+whose predicted decrease is within maxSettledDecrease (LM_CONVERGED); a rejected step within 10 eps
+(at the minimum: LM_CONVERGED); more than maxRejects rejected steps in a row (LM_CONVERGED at a
+minimum, LM_DIVERGED when the steps kept leaving the bound); maxIters steps (LM_MAX_ITER); a start
+that cannot be evaluated (LM_INVALID). */
 template<class Problem, class State, class Normal>
 LMResult levenbergMarquardt(Problem& pb, State& x, Normal& ne, const LMSettings& s)
 {
@@ -169,13 +175,18 @@ LMResult levenbergMarquardt(Problem& pb, State& x, Normal& ne, const LMSettings&
         const double size2 = pb.stepSize2(x, delta);
         const bool inBound = pb.inBound(xn);
         const double q = prevSize2 > 0 ? std::sqrt(size2 / prevSize2) : 1.0;
-        const bool settled = size2 <= s.eps * s.eps || (s.rateTest && q <= 0.5 && size2 * q * q <= s.eps * s.eps * (1 - q) * (1 - q));
+        const double change = linearisedChange(ne.A, ne.g, delta);
+        // (a step below eps: the other parameters must be still too; the rate test has seen the
+        // steps shrink)
+        const bool small = size2 <= s.eps * s.eps &&
+                           (s.maxSettledDecrease < 0 || -change <= s.maxSettledDecrease * ne.cost);
+        const bool settled = small || (s.rateTest && q <= 0.5 && size2 * q * q <= s.eps * s.eps * (1 - q) * (1 - q));
         if (settled && inBound && pb.evaluable(xn))
         {
             x = xn;
             res.status = LM_CONVERGED;
             res.linearStep = true;
-            res.linearChange = linearisedChange(ne.A, ne.g, delta);
+            res.linearChange = change;
             return res;
         }
         bool accepted = false;
@@ -203,13 +214,13 @@ LMResult levenbergMarquardt(Problem& pb, State& x, Normal& ne, const LMSettings&
         }
         rejects = 0;
         // a poor gain ratio (a step that overshoots along a curved valley) raises the damping
-        const double predicted = -linearisedChange(ne.A, ne.g, delta);
+        const double predicted = -change;
         const double ratio = predicted > 0 ? (ne.cost - trial.cost) / predicted : 0.0;
         mu = std::max(mu * std::max(1.0 / 3, 1 - std::pow(2 * ratio - 1, 3)), 1e-10);
         prevSize2 = ratio >= 0.5 ? size2 : 0.0;
         x = xn;
         ne = trial;
-        if (size2 <= s.eps * s.eps)
+        if (small)
         {
             res.status = LM_CONVERGED;
             return res;

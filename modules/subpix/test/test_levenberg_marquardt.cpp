@@ -117,6 +117,55 @@ TEST(Subpix_LevenbergMarquardt, stops_at_max_iterations_and_at_the_bound)
     EXPECT_EQ(none.start.x, x.x);
 }
 
+//! r = (a - b^2, 10 (b - 2)), minimum 0 at (4, 2); the step size that eps bounds is a's alone (as the
+//! corner fit's is the corner's): from (0, 0) the first step moves b by 2 and a not at all
+struct StillFirstStep
+{
+    typedef Eigen::Vector2d Vec;
+    struct State { double a, b; };
+    struct Normal { Eigen::Matrix2d A; Eigen::Vector2d g; double cost = 0; };
+
+    bool accumulate(const State& s, Normal& ne) const
+    {
+        const Eigen::Vector2d r(s.a - s.b * s.b, 10 * (s.b - 2));
+        Eigen::Matrix2d J;
+        J << 1, -2 * s.b, 0, 10;
+        ne.A = J.transpose() * J;
+        ne.g = J.transpose() * r;
+        ne.cost = r.squaredNorm();
+        return true;
+    }
+    Vec step(const Normal& ne, double mu) const { return dampedStep<2>(ne.A, ne.g, mu, 3); }
+    State update(const State& s, const Vec& d) const { return State{s.a + d[0], s.b + d[1]}; }
+    bool evaluable(const State&) const { return true; }
+    bool inBound(const State&) const { return true; }
+    bool admissible(const State&, const Vec& d) const { return d.allFinite(); }
+    double stepSize2(const State&, const Vec& d) const { return d[0] * d[0]; }
+};
+
+TEST(Subpix_LevenbergMarquardt, a_still_parameter_is_not_convergence_while_the_others_move)
+{
+    StillFirstStep pb;
+    StillFirstStep::Normal ne;
+    LMSettings s;
+    s.eps = 1e-6;
+    s.mu = 1e-12;
+    // without the test of the predicted decrease: stopped at the first step, a = 0 (4 at the minimum)
+    StillFirstStep::State x{0, 0};
+    LMResult r = levenbergMarquardt(pb, x, ne, s);
+    EXPECT_EQ(1, r.evaluations);
+    EXPECT_NEAR(0.0, x.a, 1e-6);
+    EXPECT_NEAR(2.0, x.b, 1e-6);
+    // with it (the step's predicted decrease is the whole cost): on to the minimum
+    s.maxSettledDecrease = 0.01;
+    x = StillFirstStep::State{0, 0};
+    r = levenbergMarquardt(pb, x, ne, s);
+    EXPECT_EQ(LM_CONVERGED, r.status);
+    EXPECT_GT(r.evaluations, 1);
+    EXPECT_NEAR(4.0, x.a, 1e-5);
+    EXPECT_NEAR(2.0, x.b, 1e-5);
+}
+
 TEST(Subpix_LevenbergMarquardt, free_cholesky_solves_the_free_block)
 {
     Eigen::Matrix3d M;
