@@ -51,7 +51,9 @@ The fit of one window (paper Sec. 3.2–3.3, with a schedule of its own):
    two together where the regression's pixels still show the blur (small windows: the mean of
    \f$\mathrm{erf}(d/\sqrt2\sigma)\f$ over their distances \f$d\f$ to each edge scales \f$\lambda\f$);
 2. coarse stage: Levenberg–Marquardt (damping by the gain ratio, @cite Nielsen1999) on every other
-   row and column of the window until the corner moves by less than max(criteria.epsilon, 0.005 px);
+   row and column of the window until the corner moves by less than max(criteria.epsilon, 0.005 px)
+   (and the step's predicted decrease of the cost is within 50 residual variances: a corner that
+   stays put while the blur or the edges still move far has not converged);
 3. final step: one Gauss–Newton step on all pixels of the window from the coarse solution
    (Levenberg–Marquardt iterations instead when it would move the corner by more than 0.25 px);
    windows up to 15×15 (whose every other row and column hold fewer than 50 pixels) run the coarse
