@@ -18,10 +18,11 @@ std::string windowSpeed()
     o << "\nWindow sizes callers pass (OpenCV's calibrate.py 5, stereo_calib 11, lkdemo 10): one call on all corners of a "
          "20×15-corner board (64 px squares, mild perspective, σ_f = 1.5, σ_n = 5, 8 bit, initial corners truth + U(−1, 1) px), "
          "single thread, eps 1e-4 and 100 iterations, time per corner = median of 9 runs alternating between the methods (3 for find4QuadCornerSubpix); "
+         "\"min ratio\": the ratio of the two methods' fastest runs (the one least disturbed by the rest of the machine); "
          "RMS error against the exact corners (find4QuadCornerSubpix shifted by −0.5 px to OpenCV's pixel-centre convention; "
          "its region is winSize).\n\n"
-         "| winSize | window | cv::cornerSubPix µs | cornerSubPixModel µs | ratio | find4QuadCornerSubpix µs | "
-         "cornerSubPix RMS px | model RMS px | find4Quad RMS px | model failures |\n|---|---|---|---|---|---|---|---|---|---|\n";
+         "| winSize | window | cv::cornerSubPix µs | cornerSubPixModel µs | ratio | min ratio | find4QuadCornerSubpix µs | "
+         "cornerSubPix RMS px | model RMS px | find4Quad RMS px | model failures |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
     const int prevThreads = getNumThreads();
     setNumThreads(1);
     RNG rng(300);
@@ -54,9 +55,12 @@ std::string windowSpeed()
             iters += res.at<double>(i, CORNER_COL_ITERATIONS);
         }
         const double t[3] = {medianOf(reps[0]), medianOf(reps[1]), medianOf(reps[2])};
+        const double fastest[2] = {*std::min_element(reps[0].begin(), reps[0].end()),
+                                   *std::min_element(reps[1].begin(), reps[1].end())};
         char buf[256];
-        snprintf(buf, sizeof(buf), "| %d | %d×%d | %.1f | %.1f | %.2f× | %.1f | %.4f | %.4f | %.4f | %d |\n", win, 2 * win + 1,
-                 2 * win + 1, t[0], t[1], t[1] / t[0], t[2], rmsError(out[0], b.truth), rmsError(out[1], b.truth),
+        snprintf(buf, sizeof(buf), "| %d | %d×%d | %.1f | %.1f | %.2f× | %.2f× | %.1f | %.4f | %.4f | %.4f | %d |\n", win,
+                 2 * win + 1, 2 * win + 1, t[0], t[1], t[1] / t[0], fastest[1] / fastest[0], t[2], rmsError(out[0], b.truth),
+                 rmsError(out[1], b.truth),
                  rmsError(out[2], b.truth, Point2f(-0.5f, -0.5f)), fails);
         o << buf;
         passes.push_back({win, iters / n, t[0]});
