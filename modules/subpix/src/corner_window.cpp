@@ -6,6 +6,7 @@
 // (straighten), the censored pixels at the clipping levels (censor) and its noise level (windowNoise).
 #include "precomp.hpp"
 #include "corner_fit.hpp"
+#include "model_kernel.hpp"
 
 namespace cv { namespace subpix {
 
@@ -37,8 +38,9 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone, c
     center = Point(cvRound(corner.x), cvRound(corner.y));
     halfW = win.width; halfH = win.height;
     stride = 2 * halfW + 3;
-    // gray values of the window plus a one-pixel rim for the gradients; NaN outside the image
-    buf.assign((size_t)stride * (2 * halfH + 3), std::numeric_limits<float>::quiet_NaN());
+    // gray values of the window plus a one-pixel rim for the gradients; NaN outside the image (and
+    // in the slack the gradients' whole chunks read past them)
+    buf.assign((size_t)stride * (2 * halfH + 3) + kGradientSlack, std::numeric_limits<float>::quiet_NaN());
     int expected = 0;
     switch (img.depth())
     {

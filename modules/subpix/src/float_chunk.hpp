@@ -19,6 +19,9 @@
 #include <cstring>
 #include <cstdint>
 #include "model_math.hpp"
+#if defined(__GNUC__) && defined(__SSE2__)
+#  include <immintrin.h>
+#endif
 
 namespace cv { namespace subpix { namespace SUBPIX_SIMD_NS {
 
@@ -194,6 +197,30 @@ struct LaneAcc
 #endif
 };
 
+//! the kChunk floats at x (any alignment), and their store at out: whole native vectors (a copy
+//! through memory, as std::memcpy into the chunk compiles to, costs a store and a load per part)
+#ifdef SUBPIX_CHUNK_VECTOR
+typedef float VecFUnaligned __attribute__((vector_size(kVecBytes), aligned(4), may_alias));
+SUBPIX_CHUNK_INLINE FloatChunk loadChunk(const float* x)
+{
+    FloatChunk r;
+    SUBPIX_PARTS(r.v[p_] = *reinterpret_cast<const VecFUnaligned*>(x + p_ * kLanes))
+    return r;
+}
+SUBPIX_CHUNK_INLINE void storeChunk(const FloatChunk& x, float* out)
+{
+    SUBPIX_PARTS(*reinterpret_cast<VecFUnaligned*>(out + p_ * kLanes) = x.v[p_])
+}
+#else
+SUBPIX_CHUNK_INLINE FloatChunk loadChunk(const float* x)
+{
+    FloatChunk r;
+    std::memcpy(r.v, x, sizeof(float) * kChunk);
+    return r;
+}
+SUBPIX_CHUNK_INLINE void storeChunk(const FloatChunk& x, float* out) { std::memcpy(out, x.v, sizeof(float) * kChunk); }
+#endif
+
 SUBPIX_CHUNK_INLINE FloatChunk mathAbs(const FloatChunk& x) { return x.abs(); }
 SUBPIX_CHUNK_INLINE FloatChunk mathMax(const FloatChunk& x, float s) { return (x > s).select(x, FloatChunk(s)); }
 SUBPIX_CHUNK_INLINE FloatChunk mathSelectNonNeg(const FloatChunk& x, const FloatChunk& a, const FloatChunk& b) { return (x >= 0.f).select(a, b); }
@@ -235,12 +262,26 @@ SUBPIX_CHUNK_INLINE FloatChunk mathTanh(const FloatChunk& x)
     return 1.f - 2.f / (mathExp(x * 2.f) + 1.f);
 }
 
-//! square root per lane (the operands are >= 0)
+//! square root per lane of max(x, 0) (NaN stays NaN): the native vector instruction on x86 (one
+//! per part; lane by lane, the libm call costs a lane's extraction and insertion each), else libm's
 SUBPIX_CHUNK_INLINE FloatChunk mathSqrt(const FloatChunk& x)
 {
+    const FloatChunk y = (x < 0.f).select(FloatChunk::Zero(), x);
+#if defined(SUBPIX_CHUNK_VECTOR) && defined(__SSE2__)
     FloatChunk r;
-    for (int i = 0; i < kChunk; i++) r[i] = std::sqrt(std::max(x[i], 0.f));
+#  if defined(__AVX512F__)
+    SUBPIX_PARTS(r.v[p_] = (VecF)_mm512_sqrt_ps((__m512)y.v[p_]))
+#  elif defined(__AVX__)
+    SUBPIX_PARTS(r.v[p_] = (VecF)_mm256_sqrt_ps((__m256)y.v[p_]))
+#  else
+    SUBPIX_PARTS(r.v[p_] = (VecF)_mm_sqrt_ps((__m128)y.v[p_]))
+#  endif
     return r;
+#else
+    FloatChunk r;
+    for (int i = 0; i < kChunk; i++) r[i] = std::sqrt(y[i]);
+    return r;
+#endif
 }
 
 } // namespace SUBPIX_SIMD_NS

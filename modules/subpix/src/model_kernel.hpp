@@ -81,21 +81,26 @@ struct GradientSums
     double s1g, s2g;               // sum |g|, sum |g|^2 (blur)
 };
 
+//! the gradients are computed a whole chunk of floats at a time: the buffer and each plane of the
+//! scratch have this many readable (and, in the scratch, writable) floats after their values
+static const int kGradientSlack = 64;
+
 //! the gradients' input: the pixels (u, v) of a window whose gray value at (i, j) is
-//! buf[center + j * stride + i] (rows x stride values, a rim of one pixel around the pixels)
+//! buf[center + j * stride + i] (rows x stride values, a rim of one pixel around the pixels, and
+//! kGradientSlack more)
 struct GradientInput
 {
     const float* buf;
     int stride, rows, center;
     int rowStep;               // the pixels are on every rowStep-th row (2: the coarse grid)
-    const float* u;
+    const float* u;            // (in row order)
     const float* v;
     int n;
     float ox, oy, invR2;       // taper 1 - |(u, v) - (ox, oy)|^2 invR2
     float minShare, blurShare; // of the largest squared gradient: the histogram's and the blur's
     float* scratch;            // at least gradientScratch(n, stride * rows) floats
 };
-inline size_t gradientScratch(int n, int bufSize) { return (size_t)2 * bufSize + (size_t)8 * n + 64; }
+inline size_t gradientScratch(int n, int bufSize) { return (size_t)2 * bufSize + (size_t)8 * n + 4 * kGradientSlack + 64; }
 
 //! per quadrant q = 2 [a > 0] + [b > 0] of the pixels beyond the margin of both lines (quadrantSums):
 //! count, sum of g - ref, of (g - ref)^2, of u, of v

@@ -116,11 +116,7 @@ SUBPIX_CHUNK_INLINE FloatChunk validLanes(int cnt)
 SUBPIX_CHUNK_INLINE FloatChunk loadContiguous(const float* x, int i0, int n, float x0)
 {
     FloatChunk r;
-    if (n - i0 >= kChunk)
-    {
-        std::memcpy(static_cast<void*>(&r), x + i0, sizeof(float) * kChunk);
-        return r - x0;
-    }
+    if (n - i0 >= kChunk) return loadChunk(x + i0) - x0;
     for (int j = 0; j < kChunk; j++) r[j] = i0 + j < n ? x[i0 + j] - x0 : 0.f;
     return r;
 }
@@ -449,7 +445,7 @@ SUBPIX_CHUNK_INLINE FloatChunk chunkMax(const FloatChunk& a, const FloatChunk& b
 //! stores the first cnt lanes of x at out
 SUBPIX_CHUNK_INLINE void storeContiguous(const FloatChunk& x, float* out, int cnt)
 {
-    if (cnt == kChunk) std::memcpy(out, static_cast<const void*>(&x), sizeof(float) * kChunk);
+    if (cnt == kChunk) storeChunk(x, out);
     else for (int j = 0; j < cnt; j++) out[j] = x[j];
 }
 
@@ -466,59 +462,88 @@ SUBPIX_CHUNK_INLINE FloatChunk orientationChunk(const FloatChunk& x, const Float
     return (y < 0.f).select(pi - r, r); // (x, y) with y < 0: its angle + pi
 }
 
+static_assert(kChunk <= kGradientSlack, "the gradients load and store whole chunks past the buffers' values");
+
 static void gradientSums(const GradientInput& in, GradientSums& out)
 {
     const int S = in.stride, N = in.stride * in.rows, n = in.n;
     const int NB = kOrientationBins;
     float* gxb = in.scratch;  // the Sobel gradients of the whole buffer (flat: the rim's are not read)
-    float* gyb = gxb + N;
-    float* pgx = gyb + N;     // and at the pixels, in their order
-    float* pgy = pgx + n;
-    float* pm2 = pgy + n;
+    float* gyb = gxb + N + kGradientSlack;
+    float* pgx = gyb + N + kGradientSlack;  // and at the pixels, in their order
+    float* pgy = pgx + n + kGradientSlack;
+    float* pm2 = pgy + n + kGradientSlack;
     float* pw = pm2 + n;      // the histogram's weight, doubled-angle vector and bin per pixel
     float* pc = pw + n;
     float* ps = pc + n;
     float* pb = ps + n;
     // 1. Sobel (8 x the derivative) at the buffer positions with their 3 x 3 neighbourhood in the
     // buffer: all of them as one flat range, or the rows of the pixels when they are every other one
+    // (whole chunks: the lanes past the range read and write the buffers' slack)
     const float* b = in.buf;
     const bool rowWise = in.rowStep > 1 && n > 0;
     const int first = rowWise ? (int)in.v[0] + in.center / S : 1;  // (the centre's row is center / S)
     for (int r = first; r < in.rows - 1; r += rowWise ? in.rowStep : in.rows)
     for (int k0 = r * S + 1, k1 = rowWise ? r * S + S - 1 : N - S - 1; k0 < k1; k0 += kChunk)
     {
-        const int cnt = imin(kChunk, k1 - k0);
-        auto at = [&](int o) { return loadContiguous(b, k0 + o, N, 0.f); };
+        auto at = [&](int o) { return loadChunk(b + k0 + o); };
         const FloatChunk gx = (at(1 - S) + 2.f * at(1) + at(1 + S)) - (at(-1 - S) + 2.f * at(-1) + at(S - 1));
         const FloatChunk gy = (at(S - 1) + 2.f * at(S) + at(S + 1)) - (at(-1 - S) + 2.f * at(-S) + at(1 - S));
-        storeContiguous(gx, gxb + k0, cnt);
-        storeContiguous(gy, gyb + k0, cnt);
+        storeChunk(gx, gxb + k0);
+        storeChunk(gy, gyb + k0);
     }
-    // 2. at the pixels: the squared magnitude (-1 where it is not finite and positive), the largest
+    // 2. at the pixels: the gradients in the pixels' order, the squared magnitude (-1 where it is
+    // not finite and positive), the largest
     const float fmax = 3.402823466e+38f;  // FLT_MAX
-    FloatChunk top = FloatChunk::Zero();
-    for (int i0 = 0; i0 < n; i0 += kChunk)
-    {
-        const int cnt = imin(kChunk, n - i0);
-        FloatChunk gx, gy;
-        for (int j = 0; j < kChunk; j++)
-        {
-            const int k = j < cnt ? in.center + (int)in.v[i0 + j] * S + (int)in.u[i0 + j] : -1;
-            gx[j] = k >= 0 ? gxb[k] : 0.f;
-            gy[j] = k >= 0 ? gyb[k] : 0.f;
-        }
+    const FloatChunk zero = FloatChunk::Zero();
+    FloatChunk top = zero;
+    auto magnitudes = [&](int i0, int cnt, const FloatChunk& gx, const FloatChunk& gy) {
         const FloatChunk m2 = gx * gx + gy * gy;
         const FloatChunk mag2 = ((m2 > 0.f) & (m2 <= fmax)).select(m2, FloatChunk(-1.f));
         top = chunkMax(top, mag2);
-        storeContiguous(gx, pgx + i0, cnt); storeContiguous(gy, pgy + i0, cnt); storeContiguous(mag2, pm2 + i0, cnt);
+        storeContiguous(mag2, pm2 + i0, cnt);
+    };
+    const int W = S - 2, H = in.rows - 2;
+    if (!rowWise && n == W * H)
+    {
+        // all pixels of the window, in row order: its rows copied (whole chunks, past a row into
+        // the next one's place, which that row's copy overwrites, or into the slack)
+        for (int j = 0; j < H; j++)
+            for (int i = 0; i < W; i += kChunk)
+            {
+                storeChunk(loadChunk(gxb + (j + 1) * S + 1 + i), pgx + j * W + i);
+                storeChunk(loadChunk(gyb + (j + 1) * S + 1 + i), pgy + j * W + i);
+            }
+        for (int i0 = 0; i0 < n; i0 += kChunk)
+            magnitudes(i0, imin(kChunk, n - i0), loadContiguous(pgx, i0, n, 0.f), loadContiguous(pgy, i0, n, 0.f));
     }
+    else
+        for (int i0 = 0; i0 < n; i0 += kChunk)
+        {
+            const int cnt = imin(kChunk, n - i0);
+            // the pixels' buffer positions (exact in float; the padding's, u = v = 0, the centre's)
+            const FloatChunk pos = loadContiguous(in.v, i0, n, 0.f) * (float)S + loadContiguous(in.u, i0, n, 0.f) + (float)in.center;
+            FloatChunk gx, gy;
+            for (int j = 0; j < kChunk; j++)
+            {
+                const int k = (int)pos[j];
+                gx[j] = gxb[k];
+                gy[j] = gyb[k];
+            }
+            if (cnt < kChunk)
+            {
+                const ChunkMask valid = validLanes(cnt) > 0.f;
+                gx = valid.select(gx, zero); gy = valid.select(gy, zero);
+            }
+            storeContiguous(gx, pgx + i0, cnt); storeContiguous(gy, pgy + i0, cnt);
+            magnitudes(i0, cnt, gx, gy);
+        }
     float mag2Max = 0;
     for (int j = 0; j < kChunk; j++) mag2Max = top[j] > mag2Max ? top[j] : mag2Max;
     // 3. the gradients above minShare of the largest, weighted by their squared magnitude (their SNR
     // squared) and the squared taper: the histogram's terms, the normal equations of the point closest
     // to all lines through the pixels orthogonal to their gradients, and the blur's sums
     const float thr = in.minShare * mag2Max, thrBlur = in.blurShare * mag2Max;
-    const FloatChunk zero = FloatChunk::Zero();
     LaneAcc axx, axy, ayy, abx, aby, as1, as2;
     for (int i0 = 0; i0 < n; i0 += kChunk)
     {

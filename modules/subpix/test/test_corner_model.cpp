@@ -332,7 +332,7 @@ TEST(Subpix_Model, initial_value_sums_match_reference)
             // on even offsets; the pixels in row order)
             const int H = 8, S = 2 * H + 3;
             const Point c(variant == 1 ? 3 : 17, variant == 1 ? 3 : 15);
-            std::vector<float> buf((size_t)S * S, std::numeric_limits<float>::quiet_NaN()), pu, pv, pg;
+            std::vector<float> buf((size_t)S * S + kGradientSlack, std::numeric_limits<float>::quiet_NaN()), pu, pv, pg;
             auto at = [&](int i, int j) { return buf[(size_t)(j + H + 1) * S + i + H + 1]; };
             for (int j = -H - 1; j <= H + 1; j++)
                 for (int i = -H - 1; i <= H + 1; i++)
