@@ -128,7 +128,7 @@ bool levelRegression(const PixelSet& px, float cx, float cy, double alpha, doubl
         // the sums of the regression on s = sgn(chi_a) sgn(chi_b) (+1 in quadrants 0 and 3) from the
         // quadrants' sums of the gray levels less ref (the window's mid level: no cancellation)
         QuadrantSums q;
-        modelKernel().quadrantSums(px.u, px.v, px.g, px.n, cx, cy, sa, ca, sb, cb, margin, ref, q);
+        modelKernel().quadrantSums(px.u, px.v, px.g, px.n, cx, cy, sa, ca, sb, cb, margin, ref, false, q);
         s1 = q.n[0] + q.n[1] + q.n[2] + q.n[3];
         ss = q.n[0] + q.n[3] - q.n[1] - q.n[2];
         sv = q.g[0] + q.g[1] + q.g[2] + q.g[3];
@@ -249,7 +249,7 @@ void quadrantLevels(const WindowData& w, double x0, double y0, double alpha, dou
     const PixelSet px = fitFrame ? w.fitPixels(coarse) : w.pixels(coarse);
     QuadrantSums q;
     modelKernel().quadrantSums(px.u, px.v, px.g, px.n, (float)x0, (float)y0, (float)std::sin(alpha), (float)std::cos(alpha),
-                               (float)std::sin(beta), (float)std::cos(beta), (float)margin, 0.f, q);
+                               (float)std::sin(beta), (float)std::cos(beta), (float)margin, 0.f, su && sv, q);
     for (int k = 0; k < 4; k++)
     {
         n[k] = q.n[k]; sum[k] = q.g[k];

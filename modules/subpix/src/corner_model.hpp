@@ -143,31 +143,42 @@ so C_f = 2 Phi_2(h, k; rho) - 1 is the same expression with half the weight on P
 template<typename T> SUBPIX_INLINE void apexTerm(const CornerModel& f, const T& h, const T& k, T& C, T& Ch, T& Ck, T& Cr)
 {
     typedef typename MathScalar<T>::type S;
-    T fh, fk, fzh, fzk;
-    const S W = (S)f.bvnWeight, W2 = (S)(0.5 * f.bvnWeight);
+    T fh, fk, Lh, Lk;
+    const S W = (S)f.bvnWeight;
     const T Ph = S(1) - mathCdfPdf(h, fh), Pk = S(1) - mathCdfPdf(k, fk);  // Phi(-h), Phi(-k)
-    const T L = f.bvn.upperT(h, k, T(Ph * Pk));
+    const T L = f.bvn.upperT(h, k, T(Ph * Pk), Lh, Lk);
     C = S(1) - S(2) * (Ph + Pk) + W * L;
-    // dL/dh = -phi(h) Phi((rho h - k)/s), dL/drho = phi_2(h, k; rho) = phi(h) phi((k - rho h)/s)/s
+    // dL/dh = -phi(h) Phi(-k) + the quadrature's terms' derivative (the exact derivative of the L
+    // evaluated, from its exponentials: no normal CDF of (rho h - k)/s), likewise dL/dk;
+    // dL/drho = phi_2(h, k; rho) = exp(-(h^2 - 2 rho hk + k^2) / (2 s^2)) / (2 pi s), s^2 = 1 - rho^2
+    Ch = S(2) * fh + W * (Lh - fh * Pk);
+    Ck = S(2) * fk + W * (Lk - fk * Ph);
     const S rho = (S)f.rho, is = (S)f.invSrho;
-    const T zh = (rho * h - k) * is, zk = (rho * k - h) * is;
-    Ch = S(2) * fh * (S(1) - W2 * mathCdfPdf(zh, fzh));
-    Ck = S(2) * fk * (S(1) - W2 * mathCdfPdf(zk, fzk));
-    Cr = (W * is) * fh * fzh;
+    Cr = (W * is * S(0.15915494309189533577)) * mathExp(T((rho * (h * k) - S(0.5) * (h * h + k * k)) * (is * is)));
 }
 
 //! chain rule from (h, k, rho) to (x0, y0, alpha, beta, sigma, c_alpha, c_beta):
-//! h = chi_c(alpha)/sigma, k = chi_c(beta)/sigma, rho = cos(alpha - beta)
-template<typename T, typename Out>
+//! h = chi_c(alpha)/sigma, k = chi_c(beta)/sigma, rho = cos(alpha - beta); Curved = false: the
+//! straight edges' first five columns only (their curvatures 0)
+template<bool Curved = true, typename T, typename Out>
 SUBPIX_INLINE void chainRule(const CornerModel& f, const T& du, const T& dv, const T& h, const T& k,
                       const T& Ch, const T& Ck, const T& Cr, Out* dC)
 {
     typedef typename MathScalar<T>::type S;
     const S sa = (S)f.sa, ca = (S)f.ca, sb = (S)f.sb, cb = (S)f.cb, is = (S)f.invSigma, sab = (S)f.sab;
-    const S qa = (S)f.p[P_CURV_A], qb = (S)f.p[P_CURV_B];
-    const T a = du * sa - dv * ca, ta = du * ca + dv * sa;  // across and along edge alpha
-    const T b = du * sb - dv * cb, tb = du * cb + dv * sb;
+    const T ta = du * ca + dv * sa, tb = du * cb + dv * sb;  // along the edges
     const T Chs = Ch * is, Cks = Ck * is;
+    if (!Curved)
+    {
+        dC[P_X] = -(Chs * sa + Cks * sb);
+        dC[P_Y] = Chs * ca + Cks * cb;
+        dC[P_ALPHA] = Chs * ta - Cr * sab;
+        dC[P_BETA] = Cks * tb + Cr * sab;
+        dC[P_SIGMA] = -(Chs * h + Cks * k);
+        return;
+    }
+    const S qa = (S)f.p[P_CURV_A], qb = (S)f.p[P_CURV_B];
+    const T a = du * sa - dv * ca, b = du * sb - dv * cb;  // across the edges
     // d chi_c / d(x0, y0) = (-sin w, cos w) - 2 c t (cos w, sin w); d chi_c / dw = t (1 - 2 c chi)
     dC[P_X] = -(Chs * (sa + S(2) * qa * ta * ca) + Cks * (sb + S(2) * qb * tb * cb));
     dC[P_Y] = Chs * (ca - S(2) * qa * ta * sa) + Cks * (cb - S(2) * qb * tb * sb);

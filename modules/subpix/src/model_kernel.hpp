@@ -134,9 +134,9 @@ struct ModelKernel
     void (*gradientSums)(const GradientInput& in, GradientSums& out);
     /** the quadrant sums of the pixels (u, v, g) relative to the lines through (cx, cy) with
     directions (ca, sa) and (cb, sb): a = (u - cx) sa - (v - cy) ca, b likewise; pixels with
-    |a| >= margin and |b| >= margin */
+    |a| >= margin and |b| >= margin; the sums of u and v only when positions is set (else 0) */
     void (*quadrantSums)(const float* u, const float* v, const float* g, int n, float cx, float cy, float sa, float ca,
-                         float sb, float cb, float margin, float ref, QuadrantSums& out);
+                         float sb, float cb, float margin, float ref, bool positions, QuadrantSums& out);
 };
 
 //! the kernels compiled into the library that this CPU can run, the baseline first

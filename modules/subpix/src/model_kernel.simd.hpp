@@ -58,7 +58,9 @@ constexpr float kStepDistance = 10.f;
 /** The model at one chunk of points taken as they come (the window's pixels in order): each lane by
 the formula of the chunk's nearest tier (the apex formula holds everywhere, the edge formula where
 no point is near the apex), the lanes far from both edges the step (C = +-1, dC = 0, as the tiers
-have it). false when the whole chunk is far from both edges (C set, d not). */
+have it). false when the whole chunk is far from both edges (C set, d not). Curved = false: straight
+edges (the curvatures 0), the first five columns of d. */
+template<bool Curved = true>
 SUBPIX_CHUNK_INLINE bool evalContiguous(const CornerModel& f, const FloatChunk& du, const FloatChunk& dv, FloatChunk& C,
                                         FloatChunk* d)
 {
@@ -69,7 +71,8 @@ SUBPIX_CHUNK_INLINE bool evalContiguous(const CornerModel& f, const FloatChunk& 
     }
     const float sa = (float)f.sa, ca = (float)f.ca, sb = (float)f.sb, cb = (float)f.cb, is = (float)f.invSigma;
     const float qa = (float)f.p[P_CURV_A], qb = (float)f.p[P_CURV_B], T = (float)CornerModel::kTail;
-    const FloatChunk h = edgeDistance(du, dv, sa, ca, qa) * is, k = edgeDistance(du, dv, sb, cb, qb) * is;
+    const FloatChunk h = (Curved ? edgeDistance(du, dv, sa, ca, qa) : du * sa - dv * ca) * is;
+    const FloatChunk k = (Curved ? edgeDistance(du, dv, sb, cb, qb) : du * sb - dv * cb) * is;
     const FloatChunk zero = FloatChunk::Zero(), one(1.f), minusOne(-1.f);
     const ChunkMask nearH = h.abs() < T, nearK = k.abs() < T, posH = h > 0.f, posK = k > 0.f;
     // the step far from both edges (a wedge: also far outside either edge, whatever the other)
@@ -100,7 +103,7 @@ SUBPIX_CHUNK_INLINE bool evalContiguous(const CornerModel& f, const FloatChunk& 
     }
     C = far.select(step, C);
     Ch = far.select(zero, Ch); Ck = far.select(zero, Ck); Cr = far.select(zero, Cr);
-    chainRule(f, du, dv, h, k, Ch, Ck, Cr, d);
+    chainRule<Curved>(f, du, dv, h, k, Ch, Ck, Cr, d);
     return true;
 }
 
@@ -378,26 +381,21 @@ static void planeNormalEquations(const CornerModel& f, const float* u, const flo
     finishPlanes(ps, ng, out);
 }
 
-static void normalEquations(const CornerModel& f, const float* u, const float* v, const float* val, int n, int ng,
-                     bool planes, NormalSums& out, const KernelScratch& sc)
+//! the per-lane sums of the normal equations over the n pixels (u, v, val) in their order, a chunk
+//! at a time (evalContiguous: each chunk by its nearest tier); curved edges or straight ones (5 columns)
+template<bool Curved>
+static void normalSums(const CornerModel& f, const float* u, const float* v, const float* val, int n, ChunkSums& cs)
 {
-    if (planes)
-    {
-        planeNormalEquations(f, u, v, val, n, ng, out);
-        return;
-    }
-    (void)sc;
+    const int ng = Curved ? NGEOM : 5;
     const float lambda = (float)f.p[P_GAIN], kappa = (float)f.p[P_OFFSET];
     const float x0 = (float)f.p[P_X], y0 = (float)f.p[P_Y];
-    ChunkSums cs;
-    // the pixels in their order, a chunk at a time (evalContiguous: each chunk by its nearest tier)
     FloatChunk C, d[NGEOM];
     for (int i0 = 0; i0 < n; i0 += kChunk)
     {
         const int cnt = imin(kChunk, n - i0);
         const FloatChunk du = loadContiguous(u, i0, n, x0), dv = loadContiguous(v, i0, n, y0);
         const FloatChunk g = loadContiguous(val, i0, n, 0.f);
-        const bool edges = evalContiguous(f, du, dv, C, d);
+        const bool edges = evalContiguous<Curved>(f, du, dv, C, d);
         FloatChunk r = kappa + lambda * C - g;
         if (cnt < kChunk)
         {
@@ -409,6 +407,20 @@ static void normalEquations(const CornerModel& f, const float* u, const float* v
         if (edges) cs.add(ng, C, d, r);
         else cs.addStep(C, r);
     }
+}
+
+static void normalEquations(const CornerModel& f, const float* u, const float* v, const float* val, int n, int ng,
+                     bool planes, NormalSums& out, const KernelScratch& sc)
+{
+    if (planes)
+    {
+        planeNormalEquations(f, u, v, val, n, ng, out);
+        return;
+    }
+    (void)sc;
+    ChunkSums cs;
+    if (ng == NGEOM) normalSums<true>(f, u, v, val, n, cs);
+    else normalSums<false>(f, u, v, val, n, cs);
     finish(f, cs, ng, n, 0, 0, 0, 0, 0, out);
 }
 
@@ -580,8 +592,9 @@ static void gradientSums(const GradientInput& in, GradientSums& out)
     }
 }
 
-static void quadrantSums(const float* u, const float* v, const float* g, int n, float cx, float cy, float sa, float ca,
-                         float sb, float cb, float margin, float ref, QuadrantSums& out)
+template<bool Positions>
+static void quadrantSumsT(const float* u, const float* v, const float* g, int n, float cx, float cy, float sa, float ca,
+                          float sb, float cb, float margin, float ref, QuadrantSums& out)
 {
     LaneAcc an[4], ag[4], agg[4], au[4], av[4];
     const FloatChunk zero = FloatChunk::Zero(), one(1.f);
@@ -599,7 +612,8 @@ static void quadrantSums(const float* u, const float* v, const float* g, int n, 
         for (int k = 0; k < 4; k++)
         {
             const FloatChunk ind = q[k].select(one, zero), gi = ind * gr;
-            an[k].add(ind); ag[k].add(gi); agg[k].addProduct(gi, gr); au[k].addProduct(ind, pu); av[k].addProduct(ind, pv);
+            an[k].add(ind); ag[k].add(gi); agg[k].addProduct(gi, gr);
+            if (Positions) { au[k].addProduct(ind, pu); av[k].addProduct(ind, pv); }
         }
     }
     for (int k = 0; k < 4; k++)
@@ -607,6 +621,13 @@ static void quadrantSums(const float* u, const float* v, const float* g, int n, 
         out.n[k] = an[k].sum(); out.g[k] = ag[k].sum(); out.gg[k] = agg[k].sum();
         out.u[k] = au[k].sum(); out.v[k] = av[k].sum();
     }
+}
+
+static void quadrantSums(const float* u, const float* v, const float* g, int n, float cx, float cy, float sa, float ca,
+                         float sb, float cb, float margin, float ref, bool positions, QuadrantSums& out)
+{
+    if (positions) quadrantSumsT<true>(u, v, g, n, cx, cy, sa, ca, sb, cb, margin, ref, out);
+    else quadrantSumsT<false>(u, v, g, n, cx, cy, sa, ca, sb, cb, margin, ref, out);
 }
 
 }}} // namespace cv::subpix::SUBPIX_SIMD_NS

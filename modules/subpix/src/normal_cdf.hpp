@@ -47,6 +47,26 @@ public:
         return s;
     }
     inline double upper(double h, double k, double phPk) const { return upperT<double>(h, k, phPk); }
+    /** The same with the derivatives of the quadrature's terms (the integral) by h and by k in dh,
+    dk: with the nodes fixed by rho, the exact derivatives of the L evaluated (dL/dh = -phi(h)
+    Phi(-k) + dh), from the same exponentials. */
+    template<typename T> SUBPIX_INLINE T upperT(const T& h, const T& k, const T& phPk, T& dh, T& dk) const
+    {
+        typedef typename MathScalar<T>::type S;
+        const T hk = h * k, hs = S(0.5) * (h * h + k * k);
+        T s = phPk;
+        dh = h * S(0); dk = h * S(0);
+        for (int i = 0; i < n_; i++)
+        {
+            // d/dh of (sn hk - hs) inv is (sn k - h) inv
+            const T e = S(a_[i]) * mathExp(T((S(sn_[i]) * hk - hs) * S(inv_[i])));
+            s += e;
+            const T ei = e * S(inv_[i]);
+            dh += ei * (S(sn_[i]) * k - h);
+            dk += ei * (S(sn_[i]) * h - k);
+        }
+        return s;
+    }
 
 private:
     int n_ = 0;

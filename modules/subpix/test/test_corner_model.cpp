@@ -405,9 +405,11 @@ TEST(Subpix_Model, initial_value_sums_match_reference)
             EXPECT_NEAR(st.s1g, s1, 1e-5 * s1); EXPECT_NEAR(st.s2g, s2, 1e-5 * s2);
             // the quadrants of two lines through (0.3, -0.2), beyond a margin of 1.5 px, less a reference level
             const double al = 0.35, be = 1.9, cx = 0.3, cy = -0.2, mg = 1.5, ref = 125;
-            QuadrantSums qs;
+            QuadrantSums qs, qn;  // with the sums of the positions, and without
             kernel->quadrantSums(px.u, px.v, px.g, px.n, (float)cx, (float)cy, (float)std::sin(al), (float)std::cos(al),
-                                 (float)std::sin(be), (float)std::cos(be), (float)mg, (float)ref, qs);
+                                 (float)std::sin(be), (float)std::cos(be), (float)mg, (float)ref, true, qs);
+            kernel->quadrantSums(px.u, px.v, px.g, px.n, (float)cx, (float)cy, (float)std::sin(al), (float)std::cos(al),
+                                 (float)std::sin(be), (float)std::cos(be), (float)mg, (float)ref, false, qn);
             double n[4] = {0}, g[4] = {0}, gg[4] = {0}, su[4] = {0}, sv[4] = {0};
             for (int m = 0; m < px.n; m++)
             {
@@ -425,6 +427,8 @@ TEST(Subpix_Model, initial_value_sums_match_reference)
                 EXPECT_NEAR(qs.gg[q], gg[q], 1e-5 * gg[q] + 1e-3) << q;
                 EXPECT_NEAR(qs.u[q], su[q], 1e-4 * (1 + n[q])) << q;
                 EXPECT_NEAR(qs.v[q], sv[q], 1e-4 * (1 + n[q])) << q;
+                EXPECT_EQ(qn.n[q], qs.n[q]) << q; EXPECT_EQ(qn.g[q], qs.g[q]) << q; EXPECT_EQ(qn.gg[q], qs.gg[q]) << q;
+                EXPECT_EQ(qn.u[q], 0.0) << q; EXPECT_EQ(qn.v[q], 0.0) << q;
             }
         }
 }
