@@ -15,7 +15,7 @@ foreach(t fuzz_corner_subpix fuzz_pnp_weighted)
   add_executable(${t} ${t}.cpp ${SRC})
   target_include_directories(${t} PRIVATE ${MOD}/include ${MOD}/src ${OpenCV_INCLUDE_DIRS})
   target_compile_options(${t} PRIVATE ${FLAGS})
-  # 16-float kernel chunks: clang's sanitizers take tens of minutes on the 32-float kernels' inlined
+  # 16-float kernel chunks (the default, asked for whatever it is): clang's sanitizers take tens of minutes on 32-float kernels' inlined
   # formulas (the fuzz targets test robustness, not speed; the widths share every code path)
   target_compile_definitions(${t} PRIVATE SUBPIX_CHUNK_FLOATS=16)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)

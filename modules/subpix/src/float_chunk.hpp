@@ -2,13 +2,13 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// FloatChunk: 32 floats processed together, the type the model's formulas are evaluated on in the
+// FloatChunk: 16 floats processed together, the type the model's formulas are evaluated on in the
 // fit's inner loop. It lives in the namespace SUBPIX_SIMD_NS, one per instruction set the kernel is
 // compiled for (model_kernel*.cpp), so that no function compiled for one instruction set is shared
 // with another through the linker. With GCC/Clang it is a generic vector that the compiler maps to
-// the target (8 SSE, 4 AVX or 2 AVX-512 registers: the independent parts hide the latency of the
-// formulas' long chains, a pass over 11 x 11 pixels took 1.7 us against 2.1 us with 16 floats on
-// AVX2); elsewhere a plain array the compiler may vectorise.
+// the target (4 SSE, 2 AVX or 1 AVX-512 registers: the independent parts hide the latency of the
+// formulas' long chains; on AVX2 (Zen 3) 16 floats took 0.92-0.95x the time of 32 per corner at
+// winSize 3-7 and the same at 11-15, 8 floats 1.05-1.15x); elsewhere a plain array the compiler may vectorise.
 #ifndef OPENCV_SUBPIX_FLOAT_CHUNK_HPP
 #define OPENCV_SUBPIX_FLOAT_CHUNK_HPP
 #ifndef SUBPIX_SIMD_NS
@@ -25,10 +25,10 @@
 
 namespace cv { namespace subpix { namespace SUBPIX_SIMD_NS {
 
-// (a build may ask for another width: the fuzz targets' sanitizer build takes 16, whose compile time
-// with clang's ASan/UBSan is minutes against tens of minutes for 32)
+// (a build may ask for another width; the fuzz targets' sanitizer build asks for 16 whatever the
+// default: with clang's ASan/UBSan 32 floats compile for tens of minutes)
 #ifndef SUBPIX_CHUNK_FLOATS
-#  define SUBPIX_CHUNK_FLOATS 32
+#  define SUBPIX_CHUNK_FLOATS 16
 #endif
 static const int kChunk = SUBPIX_CHUNK_FLOATS;  // (see above)
 

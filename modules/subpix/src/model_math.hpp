@@ -3,7 +3,7 @@
 // of this distribution and at http://opencv.org/license.html.
 
 // Elementary functions for the model's formulas, for T = double (reference path); the overloads
-// for T = FloatChunk (32 floats, the fit's inner loop) are in float_chunk.hpp.
+// for T = FloatChunk (16 floats, the fit's inner loop) are in float_chunk.hpp.
 #ifndef OPENCV_SUBPIX_MODEL_MATH_HPP
 #define OPENCV_SUBPIX_MODEL_MATH_HPP
 
