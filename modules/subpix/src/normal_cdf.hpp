@@ -36,20 +36,16 @@ public:
 
     void setRho(double rho);
 
-    //! L(h, k; rho), given Phi(-h) Phi(-k) already computed by the caller (T = double or FloatChunk)
-    template<typename T> SUBPIX_INLINE T upperT(const T& h, const T& k, const T& phPk) const
+    //! upperT for doubles, the value alone
+    inline double upper(double h, double k, double phPk) const
     {
-        typedef typename MathScalar<T>::type S;
-        const T hk = h * k, hs = S(0.5) * (h * h + k * k);
-        T s = phPk;
-        for (int i = 0; i < n_; i++)
-            s += S(a_[i]) * mathExp(T((S(sn_[i]) * hk - hs) * S(inv_[i])));
-        return s;
+        double dh, dk;
+        return upperT<double>(h, k, phPk, dh, dk);
     }
-    inline double upper(double h, double k, double phPk) const { return upperT<double>(h, k, phPk); }
-    /** The same with the derivatives of the quadrature's terms (the integral) by h and by k in dh,
-    dk: with the nodes fixed by rho, the exact derivatives of the L evaluated (dL/dh = -phi(h)
-    Phi(-k) + dh), from the same exponentials. */
+    /** L(h, k; rho), given Phi(-h) Phi(-k) already computed by the caller (T = double or FloatChunk),
+    and the derivatives of the quadrature's terms (the integral) by h and by k in dh, dk: with the
+    nodes fixed by rho, the exact derivatives of the L evaluated (dL/dh = -phi(h) Phi(-k) + dh),
+    from the same exponentials. */
     template<typename T> SUBPIX_INLINE T upperT(const T& h, const T& k, const T& phPk, T& dh, T& dk) const
     {
         typedef typename MathScalar<T>::type S;
