@@ -386,7 +386,7 @@ static void planeNormalEquations(const CornerModel& f, const float* u, const flo
 template<bool Curved>
 static void normalSums(const CornerModel& f, const float* u, const float* v, const float* val, int n, ChunkSums& cs)
 {
-    const int ng = Curved ? NGEOM : 5;
+    const int ng = Curved ? (int)NGEOM : (int)P_CURV_A;  // (the columns before the curvatures)
     const float lambda = (float)f.p[P_GAIN], kappa = (float)f.p[P_OFFSET];
     const float x0 = (float)f.p[P_X], y0 = (float)f.p[P_Y];
     FloatChunk C, d[NGEOM];
