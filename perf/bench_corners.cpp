@@ -19,8 +19,9 @@ std::string lcorners(int trials)
          "parameters unknown, noise variance σ_n² + 1/12, over the same window. cornerSubPixModel is the default call "
          "(CORNER_TYPE_AUTO); \"as L\" counts the trials it fitted with the L-model, \"grad\" those it handed to the "
          "gradient fallback. Failures: error > 0.5 px or a reported failure, left out of the RMS.\n\n";
-    o << "\"fail at CRLB\" is the number of failures an unbiased estimator at the bound would have: "
-         "trials × exp(−0.5² / CRLB²) for an isotropic Gaussian error of RMS CRLB. \"d² > 13.8\": converged model fits "
+    o << "\"fail at CRLB\" is the number of failures an unbiased estimator at the bound would have: the sum over the "
+         "trials of exp(−0.5² / b²), b the trial's own bound, for an isotropic Gaussian error of RMS b (the poses and gray "
+         "levels of a cell give each trial its own bound, and the failures come from the larger ones). \"d² > 13.8\": converged model fits "
          "whose error lies outside the 99.9 % ellipse of their own reported covariance (CORNER_COL_COV_*; χ² with 2 degrees "
          "of freedom), the fits that claim more than they have: a covariance that tells the error has 0.1 % of the trials "
          "there.\n\n";
@@ -32,13 +33,14 @@ std::string lcorners(int trials)
             for (double noise : {2.0, 5.0, 10.0, 20.0})
             {
                 Stats sg, sm;
-                double c2 = 0;
+                double c2 = 0, failAtBound = 0;
                 int asL = 0, grad = 0, overconfident = 0;
                 for (int k = 0; k < trials; k++)
                 {
                     const Trial tr = makeTrial(rng, psf, noise, Mat(), 0, true);
                     const double b = crlb(tr, psf, noise, false, win);
                     c2 += b * b;
+                    failAtBound += std::exp(-0.25 / (b * b));  // (b = 0, a degenerate bound: 0)
                     std::vector<Point2f> c(1, Point2f((float)tr.init.x, (float)tr.init.y)), g = c;
                     cornerSubPix(tr.image, g, Size(win, win), Size(-1, -1), kCrit);
                     Mat res;
@@ -55,7 +57,7 @@ std::string lcorners(int trials)
                 const double cr = std::sqrt(c2 / trials);
                 char buf[320];
                 snprintf(buf, sizeof(buf), "| %d | %.1f | %.0f | %.4f | %.1f | %.4f | %.2f | %d | %.4f | %.4f | %.2f | %d | %d | %d | %d |\n",
-                         win, psf, noise, cr, trials * std::exp(-0.25 / (cr * cr)), sg.rms(), sg.rms() / cr, sg.failures,
+                         win, psf, noise, cr, failAtBound, sg.rms(), sg.rms() / cr, sg.failures,
                          sm.rms(), sm.p95(), sm.rms() / cr, sm.failures, overconfident, asL, grad);
                 o << buf;
                 std::cerr << "." << std::flush;

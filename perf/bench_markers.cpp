@@ -138,7 +138,8 @@ std::string markerTable(int trials)
       << " views per row. cv::aruco::detectMarkers with each corner refinement (defaults: window 5, 30 iterations, 0.1 "
          "accuracy), and with CORNER_REFINE_NONE followed by cv::cornerSubPix or cornerSubPixModel (window 11×11, winSize 5, "
          "eps 1e-4, 100 iterations; and cornerSubPixModel with winSize 10, a window that stays within the marker's "
-         "black border cell). Error of each detected corner from the truth in px, after removing the method's pixel-centre "
+         "black border cell), or by cornerSubPixQuad (each marker's four edges fitted whole, the pixels within 5 px of "
+         "an edge and 3σ + 1 px from the others; the same criteria). Error of each detected corner from the truth in px, after removing the method's pixel-centre "
          "convention (its mean error over all corners rounded to a multiple of 0.5 px; OpenCV's is pixel centres at "
          "integers, the renderer's): RMS, p95, the mean error vector left, corners > 0.5 px off (fail, left out of RMS "
          "and p95) and corners not detected (missed).\n\n"
@@ -146,7 +147,7 @@ std::string markerTable(int trials)
     RNG rng(424242);
     for (const Vec2d cond : {Vec2d(1.0, 2), Vec2d(1.5, 5), Vec2d(1.5, 10)})
     {
-        Errors e[7];
+        Errors e[8];
         for (int k = 0; k < trials; k++)
         {
             const View v = renderView(rng, pattern, kMarkerCell, cond[0], cond[1]);
@@ -154,7 +155,7 @@ std::string markerTable(int trials)
             for (const Point& c : origins)
                 for (Point d : {Point(0, 0), Point(kMarkerCells, 0), Point(kMarkerCells, kMarkerCells), Point(0, kMarkerCells)})
                     truth.push_back(project(v, Point3d((c.x + d.x) * kMarkerCell, (c.y + d.y) * kMarkerCell, 0)));
-            for (int m = 0; m < 7; m++)
+            for (int m = 0; m < 8; m++)
             {
                 Ptr<aruco::DetectorParameters> prm = aruco::DetectorParameters::create();
                 prm->cornerRefinementMethod = m < 4 ? m : aruco::CORNER_REFINE_NONE;
@@ -166,6 +167,7 @@ std::string markerTable(int trials)
                     if (m == 4) cornerSubPix(v.image, corners[i], Size(kWin, kWin), Size(-1, -1), kCrit);
                     if (m == 5) cornerSubPixModel(v.image, corners[i], Size(kWin, kWin), Size(-1, -1), kCrit);
                     if (m == 6) cornerSubPixModel(v.image, corners[i], Size(kWinLarge, kWinLarge), Size(-1, -1), kCrit);
+                    if (m == 7) cornerSubPixQuad(v.image, corners[i], kWin, kCrit);
                 }
                 std::map<int, int> found;
                 for (size_t i = 0; i < ids.size(); i++) found[ids[i]] = (int)i;
@@ -177,9 +179,9 @@ std::string markerTable(int trials)
                 }
             }
         }
-        const char* names[7] = {kRefineName[0], kRefineName[1], kRefineName[2], kRefineName[3],
-                                "NONE + cv::cornerSubPix", "NONE + cornerSubPixModel", "NONE + cornerSubPixModel, window 21×21"};
-        for (int m = 0; m < 7; m++)
+        const char* names[8] = {kRefineName[0], kRefineName[1], kRefineName[2], kRefineName[3],
+                                "NONE + cv::cornerSubPix", "NONE + cornerSubPixModel", "NONE + cornerSubPixModel, window 21×21", "NONE + cornerSubPixQuad"};
+        for (int m = 0; m < 8; m++)
             o << "| " << cond[0] << " | " << cond[1] << " | " << names[m] << " | " << e[m].row() << " |\n";
         std::cerr << "." << std::flush;
     }

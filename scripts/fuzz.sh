@@ -20,7 +20,7 @@ work=$(mktemp -d)
 JOBS=${SUBPIX_FUZZ_JOBS:-$(nproc)}
 per=$(( (RUNS + JOBS - 1) / JOBS ))
 status=0
-for t in fuzz_corner_subpix fuzz_pnp_weighted; do
+for t in fuzz_corner_subpix fuzz_corner_quad fuzz_pnp_weighted; do
   for k in $(seq 1 "$JOBS"); do
     mkdir -p "$work/$t.$k"
     ( cd "$work/$t.$k" && ASAN_OPTIONS=detect_leaks=1 "$BUILD/$t" -runs="$per" -max_len=2048 -timeout=120 -seed="$k" \

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <vector>
 
 //! a double that is sometimes NaN, +-Inf, huge or zero
 inline double fuzzDouble(FuzzedDataProvider& fdp, double lo, double hi)
@@ -22,6 +23,20 @@ inline double fuzzDouble(FuzzedDataProvider& fdp, double lo, double hi)
     case 4: return 0.0;
     default: return lo + (hi - lo) * fdp.ConsumeProbability<double>();
     }
+}
+
+//! the gray levels f (CV_64F) at the given depth and channel count, for float depths sometimes with
+//! up to 20 pixels NaN or Inf
+inline cv::Mat fuzzImage(FuzzedDataProvider& fdp, cv::Mat f, int depth, int cn, cv::RNG& rng)
+{
+    if ((depth == CV_32F || depth == CV_64F) && fdp.ConsumeBool())
+        for (int k = fdp.ConsumeIntegralInRange<int>(0, 20); k > 0; k--)
+            f.at<double>(rng.uniform(0, f.rows), rng.uniform(0, f.cols)) = fdp.ConsumeBool() ? std::numeric_limits<double>::quiet_NaN()
+                                                                                             : std::numeric_limits<double>::infinity();
+    cv::Mat img;
+    f.convertTo(img, depth);
+    if (cn > 1) { std::vector<cv::Mat> ch(cn, img); cv::merge(ch, img); }
+    return img;
 }
 
 //! property violated: print and abort so that libFuzzer records the input

@@ -35,13 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
             }
             f.at<double>(y, x) = g;
         }
-    if ((depth == CV_32F || depth == CV_64F) && fdp.ConsumeBool())
-        for (int k = fdp.ConsumeIntegralInRange<int>(0, 20); k > 0; k--)
-            f.at<double>(rng.uniform(0, h), rng.uniform(0, w)) = fdp.ConsumeBool() ? std::numeric_limits<double>::quiet_NaN()
-                                                                                   : std::numeric_limits<double>::infinity();
-    Mat img;
-    f.convertTo(img, depth);
-    if (cn > 1) { std::vector<Mat> ch(cn, img); merge(ch, img); }
+    const Mat img = fuzzImage(fdp, f, depth, cn, rng);
     const int n = fdp.ConsumeIntegralInRange<int>(0, 50);
     std::vector<Point2f> corners;
     for (int i = 0; i < n; i++)

@@ -42,15 +42,44 @@ PERF_TEST_P(CornerRefine, board_9x6,
     SANITY_CHECK_NOTHING();
 }
 
+//! pinhole projection without distortion, as the renderer's (focal length f, principal point (c, c))
+static Point2f pinhole(double f, double c, const Vec3d& rvec, const Vec3d& tvec, const Point3d& X)
+{
+    const double th = cv::norm(rvec);  // Rodrigues: R = I + sin(th) [k]x + (1 - cos(th)) [k]x^2
+    const Vec3d k = rvec * (1 / th);
+    const Matx33d Kx(0, -k[2], k[1], k[2], 0, -k[0], -k[1], k[0], 0);
+    const Matx33d R = Matx33d::eye() + std::sin(th) * Kx + (1 - std::cos(th)) * (Kx * Kx);
+    const Vec3d p = R * Vec3d(X.x, X.y, X.z) + tvec;
+    return Point2f((float)(f * p[0] / p[2] + c), (float)(f * p[1] / p[2] + c));
+}
+
+//! a board rendered by the pinhole camera (f = c = sq px), noise 3, 8 bits; the points obj
+//! projected, each 1 px off (seeded)
+static void renderScene(Size squares, double sq, Size image, const Vec3d& rvec, const Vec3d& tvec,
+                        const std::vector<Point3d>& obj, Mat& img, std::vector<Point2f>& init)
+{
+    Mat K(3, 3, CV_64F, Scalar(0));
+    K.at<double>(0, 0) = K.at<double>(1, 1) = sq; K.at<double>(0, 2) = K.at<double>(1, 2) = sq; K.at<double>(2, 2) = 1;
+    Mat f;
+    renderChessboard(f, Rect(Point(), image), K, noArray(), Mat(rvec), Mat(tvec), squares, 1.0, 30, 220, 1.2, 4);
+    Mat n(f.size(), CV_32F);
+    RNG rng(6);
+    rng.fill(n, RNG::NORMAL, 0, 3);
+    f += n;
+    f.convertTo(img, CV_8U);
+    init.clear();
+    for (const Point3d& X : obj)
+    {
+        const float dx = rng.uniform(-1.f, 1.f), dy = rng.uniform(-1.f, 1.f);
+        init.push_back(pinhole(sq, sq, rvec, tvec, X) + Point2f(dx, dy));
+    }
+}
+
 // the L-corners of the same board's outline (each border node touches one dark square on the
 // bright surroundings), 1 px off
 static void outlineScene(Mat& img, std::vector<Point2f>& init)
 {
     const Size squares(10, 7);
-    const double sq = 48;
-    Mat K(3, 3, CV_64F, Scalar(0));
-    K.at<double>(0, 0) = K.at<double>(1, 1) = sq; K.at<double>(0, 2) = K.at<double>(1, 2) = sq; K.at<double>(2, 2) = 1;
-    const Vec3d rvec(0.05, -0.08, 0.1), tvec(0.3, 0.2, 1.05);
     std::vector<Point3d> obj;
     for (int i = 0; i <= squares.width; i++)
         for (int j = 0; j <= squares.height; j++)
@@ -61,25 +90,7 @@ static void outlineScene(Mat& img, std::vector<Point2f>& init)
                 if ((di + dj) % 2 == 0 || (i > 0 && i < squares.width) || (j > 0 && j < squares.height))
                     obj.push_back(Point3d(i, j, 0));
             }
-    Mat f;
-    renderChessboard(f, Rect(0, 0, 12 * 48, 9 * 48), K, noArray(), Mat(rvec), Mat(tvec), squares, 1.0, 30, 220, 1.2, 4);
-    Mat n(f.size(), CV_32F);
-    RNG rng(6);
-    rng.fill(n, RNG::NORMAL, 0, 3);
-    f += n;
-    f.convertTo(img, CV_8U);
-    // pinhole projection without distortion, as the renderer's
-    const double th = cv::norm(rvec);  // Rodrigues: R = I + sin(th) [k]x + (1 - cos(th)) [k]x^2
-    const Vec3d k = rvec * (1 / th);
-    const Matx33d Kx(0, -k[2], k[1], k[2], 0, -k[0], -k[1], k[0], 0);
-    const Matx33d R = Matx33d::eye() + std::sin(th) * Kx + (1 - std::cos(th)) * (Kx * Kx);
-    init.clear();
-    for (const Point3d& X : obj)
-    {
-        const Vec3d c = R * Vec3d(X.x, X.y, X.z) + tvec;
-        init.push_back(Point2f((float)(sq * c[0] / c[2] + sq + rng.uniform(-1.f, 1.f)),
-                               (float)(sq * c[1] / c[2] + sq + rng.uniform(-1.f, 1.f))));
-    }
+    renderScene(squares, 48, Size(12 * 48, 9 * 48), Vec3d(0.05, -0.08, 0.1), Vec3d(0.3, 0.2, 1.05), obj, img, init);
 }
 
 typedef tuple<bool, int> OutlineParams;
@@ -99,6 +110,29 @@ PERF_TEST_P(CornerRefineL, board_outline_L, testing::Combine(testing::Bool(), te
     {
         corners = init;
         if (model) cornerSubPixModelEx(img, corners, Size(win, win), Size(-1, -1), crit, res);
+        else cornerSubPix(img, corners, Size(win, win), Size(-1, -1), crit);
+    }
+    SANITY_CHECK_NOTHING();
+}
+
+//! one dark square of ~100 px (a marker's outline) in perspective: its four corners by
+//! cornerSubPixQuad (halfWidth), by cornerSubPixModel and by cv::cornerSubPix (winSize = halfWidth)
+enum { QUAD_CORNERSUBPIX = 0, QUAD_MODEL = 1, QUAD_EDGES = 2 };
+CV_ENUM(QuadRefiner, QUAD_CORNERSUBPIX, QUAD_MODEL, QUAD_EDGES)
+typedef TestBaseWithParam<tuple<QuadRefiner, int> > CornerRefineSquare;
+PERF_TEST_P(CornerRefineSquare, square_outline, testing::Combine(QuadRefiner::all(), testing::Values(5, 10)))
+{
+    const int method = get<0>(GetParam()), win = get<1>(GetParam());
+    Mat img;
+    std::vector<Point2f> init, corners;
+    const std::vector<Point3d> obj = {Point3d(0, 0, 0), Point3d(1, 0, 0), Point3d(1, 1, 0), Point3d(0, 1, 0)};
+    renderScene(Size(1, 1), 100, Size(200, 200), Vec3d(0.2, -0.15, 0.3), Vec3d(-0.1, -0.2, 1.3), obj, img, init);
+    const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+    TEST_CYCLE()
+    {
+        corners = init;
+        if (method == QUAD_EDGES) cornerSubPixQuad(img, corners, win, crit);
+        else if (method == QUAD_MODEL) cornerSubPixModel(img, corners, Size(win, win), Size(-1, -1), crit);
         else cornerSubPix(img, corners, Size(win, win), Size(-1, -1), crit);
     }
     SANITY_CHECK_NOTHING();

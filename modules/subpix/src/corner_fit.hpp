@@ -318,6 +318,17 @@ bool cornerCell(const CornerFit& fit, Point center, Size win, Point2d c, const s
 
 //! the window's noise level (gray levels) from the high-pass residual of its pixels
 double windowNoise(const WindowData& w);
+//! Immerkaer's operator at a pixel (r0, r1, r2: the pixel in the rows above, at and below it), the
+//! product of the second differences along x and y: flat and linear gray levels give 0, blurred
+//! edges little (a fourth derivative), white noise of variance s^2 a response of variance 36 s^2
+inline float immerkaerResponse(const float* r0, const float* r1, const float* r2)
+{
+    const float a = r0[-1] - 2 * r0[0] + r0[1], b = r1[-1] - 2 * r1[0] + r1[1], c = r2[-1] - 2 * r2[0] + r2[1];
+    return a - 2 * b + c;
+}
+//! the noise level s from the |responses| of Immerkaer's operator: median / (0.6745 * 6), robust to
+//! the pixels near an apex (0 for none; reorders resp)
+double noiseFromResponses(std::vector<float>& resp);
 //! fit.status, or CORNER_MODEL_MISMATCH when the fit does not explain the window; noise is
 //! estimated (windowNoise) when 0 and needed
 int modelCheck(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise);

@@ -176,10 +176,8 @@ void WindowData::censor(float lo, float hi, double rounding, double noiseFloor)
 
 double windowNoise(const WindowData& w)
 {
-    // Immerkaer's operator, the product of the second differences along x and y: flat and
-    // linear gray levels give 0, blurred edges little (a fourth derivative), white noise of
-    // variance s^2 a response of variance 36 s^2. The median of |response| is robust to the
-    // pixels near the apex: s = median / (0.6745 * 6). On every other pixel of large windows.
+    // Immerkaer's operator (immerkaerResponse) and the median of |response| (noiseFromResponses),
+    // on every other pixel of large windows
     static thread_local std::vector<float> resp;
     // (not where a pixel of the 3 x 3 neighbourhood is at a clipping level: a clipped plateau is flat)
     const bool clip = w.clipLow > -std::numeric_limits<float>::infinity() || w.clipHigh < std::numeric_limits<float>::infinity();
@@ -196,12 +194,15 @@ double windowNoise(const WindowData& w)
         const float* r0 = w.row(j - 1); const float* r1 = w.row(j); const float* r2 = w.row(j + 1);
         for (int i = -w.halfW; i <= w.halfW; i += step)
         {
-            const float a = r0[i - 1] - 2 * r0[i] + r0[i + 1], b = r1[i - 1] - 2 * r1[i] + r1[i + 1],
-                        c = r2[i - 1] - 2 * r2[i] + r2[i + 1];
-            const float x = a - 2 * b + c;
+            const float x = immerkaerResponse(r0 + i, r1 + i, r2 + i);
             if (std::isfinite(x) && !(clip && clippedAround(r0 + i, r1 + i, r2 + i))) resp.push_back(std::abs(x));
         }
     }
+    return noiseFromResponses(resp);
+}
+
+double noiseFromResponses(std::vector<float>& resp)
+{
     if (resp.empty()) return 0;
     std::nth_element(resp.begin(), resp.begin() + resp.size() / 2, resp.end());
     return resp[resp.size() / 2] / (0.6745 * 6);

@@ -133,6 +133,12 @@ on the caller's window, then the cells are drawn from those fits, so the results
 order or the threads; corners passed one at a time are fitted whole. Where no fit on the cell explains
 it, the first fit is kept when it did. With a known lens the cell's lines are straight in the image
 (the bend of the distortion within a window is left to the margin).
+
+Marker outlines (cornerSubPixQuad()): a window at a marker's outer corner sees only the first pixels
+of its two edges (it cannot reach past the marker's black border cell, where the bits begin), while
+the corners of a quadrilateral are the intersections of its edges, each seen over its whole
+length. cornerSubPixQuad() fits the four blurred edges of each outline whole, the same Gaussian
+edge profile as the corner model's far from its apex, and returns their intersections.
 */
 
 namespace cv
@@ -317,6 +323,48 @@ As cornerSubPixModel(), with options and with one row of results per corner (see
 CV_EXPORTS_W void cornerSubPixModelEx(InputArray image, InputOutputArray corners, Size winSize,
                                       Size zeroZone, TermCriteria criteria, OutputArray results,
                                       const CornerModelParams& params = CornerModelParams());
+
+/** @brief Refines the four corners of quadrilaterals with straight edges (the outline of an ArUco or
+AprilTag marker, a square) by fitting their four blurred edges whole.
+
+A window around one corner sees only the first pixels of its two edges; the corners of a
+quadrilateral are the intersections of its edges, and each edge is seen over its whole length.
+For each quadrilateral the model is the blurred boundary of a region of one gray level against its
+surround: at a pixel p within halfWidth of edge e (from corner e to corner e + 1) and farther than
+\f$3\sigma + 1\f$ px from the other three edges' lines,
+\f[
+I(p) = \kappa_e + \lambda_e \left(2\Phi(s_e(p)/\sigma) - 1\right),
+\f]
+\f$s_e\f$ the signed distance of p to the edge's line (> 0 inside), \f$\Phi\f$ the standard normal
+CDF, \f$\sigma\f$ the blur (the pixel box included), and an offset \f$\kappa_e\f$ and gain
+\f$\lambda_e\f$ per edge (light that changes along the target). The 8 corner coordinates, the blur
+and the 8 levels are fitted by Levenberg–Marquardt (the module's driver) to those pixels, twice:
+on the band of the input corners (blur 1.5 px), then on the band of the first fit. The same model
+check as cornerSubPixModelEx()'s decides the status (the blur between 0.2 px and halfWidth, every
+edge of the same polarity and within the band's gray levels, no corner at the shift limit, the RMSE
+within the band's own noise level or below 20 % of the contrast); a failure keeps the input corners.
+
+The edges must be straight in the image (no lens distortion, or an undistorted image) and the
+band must hold only the edge: for a marker, halfWidth below the width of its black border
+cell (the bits inside would enter the band), and each side at least \f$2(3\sigma + 1)\f$ plus a few
+pixels long.
+
+@param image Input single-channel or 3/4-channel (BGR/BGRA) image of depth CV_8U, CV_16U, CV_32F or CV_64F.
+@param corners 4·M points, each four consecutive ones the corners of one convex quadrilateral in
+order (either direction), as cv::aruco::detectMarkers returns a marker's; refined in place:
+std::vector<Point2f> or an N×1 / 1×N matrix of type CV_32FC2 or CV_64FC2.
+@param halfWidth Pixels within this distance of an edge (px, on either side) are fitted; at least 2.
+@param criteria At most criteria.maxCount iterations per round (100 when the COUNT flag is not set),
+stopping when no corner moves by more than criteria.epsilon in one step.
+@param results Optional output 4M×#CORNER_RESULT_COLS CV_64FC1 matrix, a row per corner as for
+cornerSubPixModelEx(): the quadrilateral's status, RMSE, blur and iterations; the corner's edge
+inclinations (the L-corner convention, #CORNER_TYPE_L), the mean gain and offset of its two edges,
+its position covariance from the joint fit, its shift.
+@param params Used: initialSigma (the first round's blur), lmDamping, lmMaxRejects, maxShift (<= 0:
+halfWidth, at least 2 px), minContrast, useThreads (the quadrilaterals in parallel).
+ */
+CV_EXPORTS_W void cornerSubPixQuad(InputArray image, InputOutputArray corners, int halfWidth, TermCriteria criteria,
+                                   OutputArray results = noArray(), const CornerModelParams& params = CornerModelParams());
 
 /** @brief Cramér–Rao lower bound of the corner position for the model that cornerSubPixModelEx() fits.
 

@@ -78,6 +78,27 @@ class subpix_test(NewOpenCVTests):
         b = cv.renderPlanarTarget((0, 0, 64, 64), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]), pattern, 1.0, 40, 210, 1.0, 4)
         np.testing.assert_array_equal(a, b)
 
+    def test_quad_corners(self):
+        # a dark 6x6-cell square (a marker's outline) on a bright 8x8-cell ground, 15 px cells,
+        # rotated: its four corners from the whole edges, from starts 0.8 px off
+        f, r = 120.0, 0.3
+        K = np.array([[f, 0, 50.3], [0, f, 20.6], [0, 0, 1]])
+        pattern = np.full((8, 8), 255, np.uint8)
+        pattern[1:7, 1:7] = 0
+        img = cv.renderPlanarTarget((0, 0, 190, 190), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]),
+                                    pattern, 1 / 8.0, 40, 210, 1.5, 8)
+        rot = np.array([[np.cos(r), -np.sin(r)], [np.sin(r), np.cos(r)]])
+        truth = np.array([f * rot @ np.array(p) / 8 + [50.3, 20.6] for p in [(1, 1), (7, 1), (7, 7), (1, 7)]])
+        init = (truth + [[0.8, -0.6], [-0.7, 0.5], [0.6, 0.8], [-0.5, -0.8]]).astype(np.float32).reshape(1, 4, 2)
+        crit = (cv.TERM_CRITERIA_EPS + cv.TERM_CRITERIA_COUNT, 100, 1e-6)
+        corners, res = cv.cornerSubPixQuad(img, init.copy(), 5, crit)
+        self.assertEqual(corners.shape, init.shape)
+        self.assertEqual(res.shape, (4, cv.CORNER_RESULT_COLS))
+        self.assertTrue(np.all(res[:, cv.CORNER_COL_STATUS] == cv.CORNER_CONVERGED))
+        self.assertLess(np.abs(corners.reshape(4, 2) - truth).max(), 0.01)
+        with self.assertRaises(cv.error):
+            cv.cornerSubPixQuad(img, init[:, :3].copy(), 5, crit)
+
     def test_neighbouring_corners(self):
         # 12 px squares, winSize 11: the neighbours' edges are inside every window; passed in one
         # call, the corners bound each other's cells (CornerModelParams.neighbourCells, default on)

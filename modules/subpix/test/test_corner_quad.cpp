@@ -1,0 +1,247 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+#include "test_precomp.hpp"
+#include "../src/normal_cdf.hpp"
+#include "../src/quad_model.hpp"
+
+namespace opencv_test { namespace {
+using namespace subpix_test;
+
+//! A marker-like target on the renderer: 8 x 8 cells of 1/8 unit, a bright margin of one cell, a
+//! dark border ring, 4 x 4 seeded bits inside; the scene's camera (rotation, shear) puts the
+//! pattern's origin at sc.corner, so the marker's outline is a parallelogram of 6/8 squarePx
+struct MarkerScene
+{
+    CornerScene sc;
+    Mat pattern;
+    explicit MarkerScene(uint64 seed = 7)
+    {
+        sc.squarePx = 120; sc.size = Size(190, 190); sc.node = Point(0, 0); sc.corner = Point2d(50.3, 20.6); sc.psf = 1.5;
+        pattern = Mat(8, 8, CV_8U, Scalar(255));
+        pattern(Rect(1, 1, 6, 6)).setTo(0);
+        RNG rng(seed);
+        for (int j = 2; j < 6; j++)
+            for (int i = 2; i < 6; i++) pattern.at<uchar>(j, i) = rng.uniform(0, 2) ? 255 : 0;
+    }
+    //! the scene's camera at pattern point (X, Y) (units: the pattern is 1 x 1)
+    Point2d project(double X, double Y) const
+    {
+        const Mat K = sc.camera();
+        const double c = std::cos(sc.rotation), s = std::sin(sc.rotation);
+        const double x = X * c - Y * s, y = X * s + Y * c;
+        return Point2d(K.at<double>(0, 0) * x + K.at<double>(0, 1) * y + K.at<double>(0, 2), K.at<double>(1, 1) * y + K.at<double>(1, 2));
+    }
+    //! the marker's four outer corners, in order
+    std::vector<Point2d> truth() const
+    {
+        return {project(1 / 8.0, 1 / 8.0), project(7 / 8.0, 1 / 8.0), project(7 / 8.0, 7 / 8.0), project(1 / 8.0, 7 / 8.0)};
+    }
+    //! rendering + seeded Gaussian noise, at the scene's depth
+    Mat render(uint64 seed = 1) const
+    {
+        Mat img;
+        renderPlanarTarget(img, Rect(Point(), sc.size), sc.camera(), noArray(), sc.rvec(), sc.tvec(), pattern, 1 / 8.0,
+                           sc.gMin, sc.gMax, sc.psf, sc.supersample);
+        if (sc.noise > 0)
+        {
+            Mat n(img.size(), CV_32F);
+            RNG rng(seed);
+            rng.fill(n, RNG::NORMAL, 0, sc.noise);
+            img += n;
+        }
+        Mat out;
+        img.convertTo(out, sc.depth);
+        return out;
+    }
+    //! the true corners moved by a seeded U(-jitter, jitter) per coordinate
+    std::vector<Point2f> start(double jitter, uint64 seed) const
+    {
+        RNG rng(seed);
+        std::vector<Point2f> c;
+        for (const Point2d& t : truth())
+            c.push_back(Point2f((float)(t.x + rng.uniform(-jitter, jitter)), (float)(t.y + rng.uniform(-jitter, jitter))));
+        return c;
+    }
+};
+
+TEST(Subpix_QuadModel, edge_derivatives_match_finite_differences)
+{
+    RNG rng(11);
+    for (int t = 0; t < 200; t++)
+    {
+        double v[10] = {rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0),       // p
+                        rng.uniform(-20.0, 0.0), rng.uniform(-20.0, 0.0),     // a
+                        rng.uniform(5.0, 25.0), rng.uniform(-10.0, 10.0),     // b
+                        rng.uniform(0, 2) ? 1.0 : -1.0, rng.uniform(0.4, 3.0), // inside, sigma
+                        rng.uniform(50.0, 150.0), rng.uniform(-90.0, 90.0)};  // kappa, lambda
+        auto f = [&v](const double* w) { return subpix::edgeSample(w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7], w[8], w[9]); };
+        const subpix::EdgeSample m = f(v);
+        const double analytic[8] = {m.da[0], m.da[1], m.db[0], m.db[1], 0, m.dsigma, m.dkappa, m.dlambda};
+        for (int k : {2, 3, 4, 5, 7, 8, 9})
+        {
+            const double h = 1e-6 * std::max(1.0, std::abs(v[k]));
+            double w1[10], w2[10];
+            std::copy(v, v + 10, w1); std::copy(v, v + 10, w2);
+            w1[k] += h; w2[k] -= h;
+            const double fd = (f(w1).value - f(w2).value) / (2 * h);
+            const double an = analytic[k - 2];
+            // (the value's Phi is the kernels' one-exponential form, the derivatives use the exact
+            // density: they differ by up to 3e-5 of the derivative)
+            EXPECT_NEAR(an, fd, 1e-4 * std::max(1.0, std::abs(fd))) << "trial " << t << ", parameter " << k;
+        }
+        // the value: kappa + lambda (2 Phi(s / sigma) - 1), s > 0 on the inside side
+        // (Phi from the kernels' one-exponential form: 3e-7 of the contrast)
+        EXPECT_NEAR(m.value, v[8] + v[9] * (2 * subpix::normCdf(m.s / v[7]) - 1), 1e-6 * std::abs(v[9]));
+    }
+}
+
+// Zero residual at the truth: on a noise-free render the fit ends on the exact corners, from
+// starts 1 px off, for either order of the corners.
+TEST(Subpix_CornerSubPixQuad, noise_free_marker_gives_its_corners)
+{
+    MarkerScene ms;
+    ms.sc.depth = CV_32F;
+    const Mat img = ms.render();
+    const std::vector<Point2d> truth = ms.truth();
+    const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-6);
+    for (bool reversed : {false, true})
+    {
+        std::vector<Point2f> c = ms.start(1.0, 5);
+        std::vector<Point2d> t = truth;
+        if (reversed) { std::reverse(c.begin(), c.end()); std::reverse(t.begin(), t.end()); }
+        Mat res;
+        cornerSubPixQuad(img, c, 5, crit, res);
+        ASSERT_EQ(4, res.rows);
+        ASSERT_EQ((int)CORNER_RESULT_COLS, res.cols);
+        for (int i = 0; i < 4; i++)
+        {
+            EXPECT_EQ((int)CORNER_CONVERGED, (int)res.at<double>(i, CORNER_COL_STATUS)) << i;
+            EXPECT_EQ((int)CORNER_TYPE_L, (int)res.at<double>(i, CORNER_COL_TYPE));
+            EXPECT_LT(dist(Point2d(c[i]), t[i]), 0.002) << "corner " << i << (reversed ? " (reversed)" : "");
+            // the blur with the pixel box: sqrt(1.5^2 + 1/12); a dark marker on a bright ground
+            EXPECT_NEAR(std::sqrt(1.5 * 1.5 + 1.0 / 12), res.at<double>(i, CORNER_COL_SIGMA), 0.01);
+            EXPECT_NEAR(-(ms.sc.gMax - ms.sc.gMin) / 2, res.at<double>(i, CORNER_COL_GAIN), 0.5);
+        }
+        // the corners' angles in the L-corner convention: the wedge chi(alpha) > 0, chi(beta) > 0
+        // holds the marker's centre
+        const Point2d centre = 0.25 * (t[0] + t[1] + t[2] + t[3]);
+        for (int i = 0; i < 4; i++)
+            for (int col : {(int)CORNER_COL_ALPHA, (int)CORNER_COL_BETA})
+            {
+                const double w = res.at<double>(i, col);
+                EXPECT_GT((centre.x - t[i].x) * std::sin(w) - (centre.y - t[i].y) * std::cos(w), 0) << i << " " << col;
+            }
+    }
+}
+
+// With noise (8 bits, sigma_n 5) over 12 seeds: the whole edges beat both windows' fits, and the
+// reported covariance tells the error (the mean Mahalanobis d^2 of 2 degrees of freedom is 2).
+TEST(Subpix_CornerSubPixQuad, beats_the_window_fits_and_its_covariance_tells_the_error)
+{
+    MarkerScene ms;
+    ms.sc.noise = 5;
+    const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+    const std::vector<Point2d> truth = ms.truth();
+    double eq = 0, em = 0, eg = 0, d2 = 0;
+    int n = 0;
+    for (uint64 seed = 1; seed <= 12; seed++)
+    {
+        const Mat img = ms.render(seed);
+        std::vector<Point2f> q = ms.start(1.0, 100 + seed), m = q, g = q;
+        Mat res;
+        cornerSubPixQuad(img, q, 5, crit, res);
+        cornerSubPixModel(img, m, Size(5, 5), Size(-1, -1), crit);
+        cornerSubPix(img, g, Size(5, 5), Size(-1, -1), crit);
+        for (int i = 0; i < 4; i++, n++)
+        {
+            ASSERT_EQ((int)CORNER_CONVERGED, (int)res.at<double>(i, CORNER_COL_STATUS)) << "seed " << seed;
+            const Point2d e = Point2d(q[i]) - truth[i];
+            eq += e.dot(e);
+            em += std::pow(dist(Point2d(m[i]), truth[i]), 2);
+            eg += std::pow(dist(Point2d(g[i]), truth[i]), 2);
+            const double a = res.at<double>(i, CORNER_COL_COV_XX), b = res.at<double>(i, CORNER_COL_COV_XY),
+                         c = res.at<double>(i, CORNER_COL_COV_YY), det = a * c - b * b;
+            ASSERT_GT(det, 0);
+            d2 += (c * e.x * e.x - 2 * b * e.x * e.y + a * e.y * e.y) / det;
+        }
+    }
+    const double rq = std::sqrt(eq / n), rm = std::sqrt(em / n), rg = std::sqrt(eg / n);
+    EXPECT_LT(rq, 0.3 * rm) << "quad " << rq << ", cornerSubPixModel " << rm;
+    EXPECT_LT(rq, 0.15 * rg) << "quad " << rq << ", cornerSubPix " << rg;
+    EXPECT_GT(d2 / n, 1.0);
+    EXPECT_LT(d2 / n, 4.0);
+}
+
+// What the model does not explain is a failure and keeps its input: a flat patch, noise, a band
+// wide enough to take in the marker's bits, starts beyond the shift limit.
+TEST(Subpix_CornerSubPixQuad, what_it_cannot_fit_keeps_its_input)
+{
+    MarkerScene ms;
+    ms.sc.noise = 2;
+    const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+    Mat noise(ms.sc.size, CV_8U);
+    RNG rng(3);
+    rng.fill(noise, RNG::UNIFORM, 0, 256);
+    const Mat flat(ms.sc.size, CV_8U, Scalar(128)), marker = ms.render();
+    struct Case { const char* what; Mat img; int halfWidth; float offset; };
+    const Case cases[] = {{"flat", flat, 5, 0.f}, {"noise", noise, 5, 0.f}, {"band over the bits", marker, 20, 0.f},
+                          {"starts 8 px off", marker, 5, 8.f}};  // (beyond the shift limit, halfWidth)
+    for (const Case& k : cases)
+    {
+        std::vector<Point2f> c = ms.start(1.0, 9);
+        for (Point2f& p : c) p.x += k.offset;
+        const std::vector<Point2f> c0 = c;
+        Mat res;
+        cornerSubPixQuad(k.img, c, k.halfWidth, crit, res);
+        for (int i = 0; i < 4; i++)
+        {
+            EXPECT_GE((int)res.at<double>(i, CORNER_COL_STATUS), (int)CORNER_FAILED) << k.what;
+            EXPECT_EQ(c0[i], c[i]) << k.what;
+        }
+    }
+}
+
+TEST(Subpix_CornerSubPixQuad, bad_input)
+{
+    MarkerScene ms;
+    const Mat img = ms.render();
+    const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+    std::vector<Point2f> c = ms.start(0.5, 1), three(c.begin(), c.begin() + 3);
+    EXPECT_THROW(cornerSubPixQuad(Mat(), c, 5, crit), cv::Exception);
+    EXPECT_THROW(cornerSubPixQuad(Mat(img.size(), CV_8UC2, Scalar(0)), c, 5, crit), cv::Exception);
+    EXPECT_THROW(cornerSubPixQuad(img, c, 1, crit), cv::Exception);
+    EXPECT_THROW(cornerSubPixQuad(img, three, 5, crit), cv::Exception);
+    std::vector<Point2f> none;
+    EXPECT_NO_THROW(cornerSubPixQuad(img, none, 5, crit));
+    // per quadrilateral: a non-finite corner, a crossed one (bow-tie), one outside the image
+    std::vector<Point2f> nan = c, bow = c, out = c;
+    nan[2].x = std::numeric_limits<float>::quiet_NaN();
+    std::swap(bow[1], bow[2]);
+    for (Point2f& p : out) p += Point2f(1000, 0);
+    std::vector<Point2f> all;
+    for (const std::vector<Point2f>* q : {&nan, &bow, &out, &c}) all.insert(all.end(), q->begin(), q->end());
+    const std::vector<Point2f> all0 = all;
+    Mat res;
+    cornerSubPixQuad(img, all, 5, crit, res);
+    ASSERT_EQ(16, res.rows);
+    const int expected[4] = {CORNER_OUTSIDE, CORNER_DEGENERATE, CORNER_OUTSIDE, CORNER_CONVERGED};
+    for (int k = 0; k < 4; k++)
+        for (int i = 0; i < 4; i++)
+        {
+            EXPECT_EQ(expected[k], (int)res.at<double>(4 * k + i, CORNER_COL_STATUS)) << k;
+            if (k < 3 && !(k == 0 && i == 2)) { EXPECT_EQ(all0[4 * k + i], all[4 * k + i]) << k; }
+            if (k < 3) { EXPECT_EQ(-1, res.at<double>(4 * k + i, CORNER_COL_RMSE)); }
+        }
+    EXPECT_TRUE(std::isnan(all[2].x));
+    // double-precision points, and the same results for any thread count
+    std::vector<Point2d> d(all0.begin(), all0.end());
+    Mat resSerial;
+    CornerModelParams p;
+    p.useThreads = false;
+    cornerSubPixQuad(img, d, 5, crit, resSerial, p);
+    EXPECT_EQ(0, cv::norm(res, resSerial, NORM_INF));
+    EXPECT_LT(dist(d[12], Point2d(all[12])), 1e-5);
+}
+
+}} // namespace
