@@ -25,6 +25,14 @@ inline double fuzzDouble(FuzzedDataProvider& fdp, double lo, double hi)
     }
 }
 
+//! an image format the functions take: depth 8U, 16U, 32F or 64F, 1, 3 or 4 channels
+inline void fuzzFormat(FuzzedDataProvider& fdp, int& depth, int& cn)
+{
+    const int depths[4] = {CV_8U, CV_16U, CV_32F, CV_64F}, cns[3] = {1, 3, 4};
+    depth = depths[fdp.ConsumeIntegralInRange<int>(0, 3)];
+    cn = cns[fdp.ConsumeIntegralInRange<int>(0, 2)];
+}
+
 //! the gray levels f (CV_64F) at the given depth and channel count, for float depths sometimes with
 //! up to 20 pixels NaN or Inf
 inline cv::Mat fuzzImage(FuzzedDataProvider& fdp, cv::Mat f, int depth, int cn, cv::RNG& rng)

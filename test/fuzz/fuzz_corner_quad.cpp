@@ -13,8 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     fuzzInit();
     FuzzedDataProvider fdp(data, size);
     const int w = fdp.ConsumeIntegralInRange<int>(1, 160), h = fdp.ConsumeIntegralInRange<int>(1, 160);
-    const int depths[4] = {CV_8U, CV_16U, CV_32F, CV_64F}, cns[3] = {1, 3, 4};
-    const int depth = depths[fdp.ConsumeIntegralInRange<int>(0, 3)], cn = cns[fdp.ConsumeIntegralInRange<int>(0, 2)];
+    int depth, cn;
+    fuzzFormat(fdp, depth, cn);
     // a dark convex quadrilateral (or a bow-tie) on a bright ground, flat, noise or a checker
     std::vector<Point> poly;
     for (int i = 0; i < 4; i++) poly.push_back(Point(fdp.ConsumeIntegralInRange<int>(-20, w + 20), fdp.ConsumeIntegralInRange<int>(-20, h + 20)));

@@ -11,8 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     fuzzInit();
     FuzzedDataProvider fdp(data, size);
     const int w = fdp.ConsumeIntegralInRange<int>(1, 200), h = fdp.ConsumeIntegralInRange<int>(1, 200);
-    const int depths[4] = {CV_8U, CV_16U, CV_32F, CV_64F}, cns[3] = {1, 3, 4};
-    const int depth = depths[fdp.ConsumeIntegralInRange<int>(0, 3)], cn = cns[fdp.ConsumeIntegralInRange<int>(0, 2)];
+    int depth, cn;
+    fuzzFormat(fdp, depth, cn);
     Mat f(h, w, CV_64F);
     const int content = fdp.ConsumeIntegralInRange<int>(0, 5);
     const double cx = fdp.ConsumeIntegralInRange<int>(0, w), cy = fdp.ConsumeIntegralInRange<int>(0, h);
