@@ -359,7 +359,11 @@ stopping when no corner moves by more than criteria.epsilon in one step.
 @param results Optional output 4M×#CORNER_RESULT_COLS CV_64FC1 matrix, a row per corner as for
 cornerSubPixModelEx(): the quadrilateral's status, RMSE, blur and iterations; the corner's edge
 inclinations (the L-corner convention, #CORNER_TYPE_L), the mean gain and offset of its two edges,
-its position covariance from the joint fit, its shift.
+its position covariance from the joint fit, its shift. The status: #CORNER_CONVERGED or #CORNER_MAX_ITER
+(refined); #CORNER_OUTSIDE (a corner not finite, or too little of the band in the image),
+#CORNER_DEGENERATE (not a strictly convex quadrilateral, or too small for its band), #CORNER_DIVERGED
+(the steps kept leaving the shift limit), #CORNER_LOW_CONTRAST (an edge's gain below minContrast) or
+#CORNER_MODEL_MISMATCH (the model check above): the four input corners kept.
 @param params Used: initialSigma (the first round's blur), lmDamping, lmMaxRejects, maxShift (<= 0:
 halfWidth, at least 2 px), minContrast, useThreads (the quadrilaterals in parallel).
  */
