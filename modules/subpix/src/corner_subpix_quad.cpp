@@ -37,7 +37,7 @@ Point2d corner(const QuadVec& q, int i) { return Point2d(q[2 * (i & 3)], q[2 * (
 
 //! +1 when the quadrilateral turns positively at every corner ((b - a) x (c - b) > 0 in image
 //! coordinates: clockwise on the screen, y down), -1 when negatively, 0 when it is not strictly
-//! convex; the inside is where edgeDistance > 0
+//! convex; the inside is where EdgeLine::distance > 0
 double orientation(const QuadVec& q)
 {
     int pos = 0, neg = 0;
@@ -50,12 +50,11 @@ double orientation(const QuadVec& q)
     return pos == 4 ? 1.0 : neg == 4 ? -1.0 : 0.0;
 }
 
-//! signed distance of p to the line of edge e (> 0 inside)
-double edgeDistance(const QuadVec& q, int e, double inside, double px, double py)
+//! the line of edge e (corner e to e + 1)
+EdgeLine edgeLine(const QuadVec& q, int e)
 {
     const Point2d a = corner(q, e), b = corner(q, e + 1);
-    const double ex = b.x - a.x, ey = b.y - a.y;
-    return inside * (ex * (py - a.y) - ey * (px - a.x)) / std::sqrt(ex * ex + ey * ey);
+    return EdgeLine(a.x, a.y, b.x, b.y);
 }
 
 //! the pixels of gray (its top-left pixel at origin in the image) within halfWidth of an edge's
@@ -64,6 +63,7 @@ void bandPixels(const Mat& gray, Point origin, const QuadVec& q, double inside, 
                 std::vector<BandPixel>& out)
 {
     out.clear();
+    const EdgeLine line[4] = {edgeLine(q, 0), edgeLine(q, 1), edgeLine(q, 2), edgeLine(q, 3)};
     for (int r = 1; r < gray.rows - 1; r++)  // (a one-pixel rim for the noise operator)
     {
         const float* row = gray.ptr<float>(r);
@@ -71,7 +71,7 @@ void bandPixels(const Mat& gray, Point origin, const QuadVec& q, double inside, 
         {
             const double x = origin.x + c, y = origin.y + r;
             double d[4];
-            for (int e = 0; e < 4; e++) d[e] = edgeDistance(q, e, inside, x, y);
+            for (int e = 0; e < 4; e++) d[e] = line[e].distance(x, y, inside);
             for (int e = 0; e < 4; e++)
             {
                 if (std::abs(d[e]) > halfWidth) continue;
@@ -98,12 +98,12 @@ struct QuadProblem
         // per edge, the 7 x 7 block of its parameters (its two corners, the blur, its levels),
         // then added into the whole
         double A[4][7][7] = {}, g[4][7] = {};
+        const EdgeLine line[4] = {edgeLine(q, 0), edgeLine(q, 1), edgeLine(q, 2), edgeLine(q, 3)};
         ne.cost = 0;
         for (const BandPixel& p : px)
         {
-            const int e = p.edge, a = e, b = (e + 1) & 3;
-            const EdgeSample m = edgeSample(p.x, p.y, q[2 * a], q[2 * a + 1], q[2 * b], q[2 * b + 1], inside,
-                                            q[Q_SIGMA], q[Q_KAPPA + e], q[Q_LAMBDA + e]);
+            const int e = p.edge;
+            const EdgeSample m = edgeSample(p.x, p.y, line[e], inside, q[Q_SIGMA], q[Q_KAPPA + e], q[Q_LAMBDA + e]);
             const double J[7] = {m.da[0], m.da[1], m.db[0], m.db[1], m.dsigma, m.dkappa, m.dlambda};
             const double r = m.value - p.g;
             for (int i = 0; i < 7; i++)
@@ -150,9 +150,10 @@ struct QuadProblem
 void edgeLevels(const std::vector<BandPixel>& px, double inside, QuadVec& q)
 {
     double n[4] = {0}, sf[4] = {0}, sff[4] = {0}, sg[4] = {0}, sfg[4] = {0};
+    const EdgeLine line[4] = {edgeLine(q, 0), edgeLine(q, 1), edgeLine(q, 2), edgeLine(q, 3)};
     for (const BandPixel& p : px)
     {
-        const double f = 2 * normCdf(edgeDistance(q, p.edge, inside, p.x, p.y) / q[Q_SIGMA]) - 1;
+        const double f = 2 * normCdf(line[p.edge].distance(p.x, p.y, inside) / q[Q_SIGMA]) - 1;
         n[p.edge] += 1; sf[p.edge] += f; sff[p.edge] += f * f; sg[p.edge] += p.g; sfg[p.edge] += f * p.g;
     }
     for (int e = 0; e < 4; e++)

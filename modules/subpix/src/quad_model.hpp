@@ -26,14 +26,23 @@ struct EdgeSample
     double dsigma, dkappa, dlambda;
 };
 
-inline EdgeSample edgeSample(double px, double py, double ax, double ay, double bx, double by, double inside,
-                             double sigma, double kappa, double lambda)
+//! the line of an edge from a to b: what every pixel of its band shares
+struct EdgeLine
+{
+    double ax, ay, bx, by, ex, ey, L2, L;
+    EdgeLine(double ax_, double ay_, double bx_, double by_)
+        : ax(ax_), ay(ay_), bx(bx_), by(by_), ex(bx_ - ax_), ey(by_ - ay_), L2(ex * ex + ey * ey), L(std::sqrt(L2)) {}
+    //! signed distance of (px, py) to the line, > 0 on the side `inside` (as EdgeSample::s)
+    double distance(double px, double py, double inside) const { return inside * (ex * (py - ay) - ey * (px - ax)) / L; }
+};
+
+inline EdgeSample edgeSample(double px, double py, const EdgeLine& l, double inside, double sigma, double kappa, double lambda)
 {
     EdgeSample o;
-    const double ex = bx - ax, ey = by - ay, L2 = ex * ex + ey * ey, L = std::sqrt(L2);
+    const double ax = l.ax, ay = l.ay, bx = l.bx, by = l.by, ex = l.ex, ey = l.ey, L2 = l.L2, L = l.L;
     const double qx = px - ax, qy = py - ay;   // p - a
     const double rx = bx - px, ry = by - py;   // b - p
-    o.s = inside * (ex * qy - ey * qx) / L;
+    o.s = l.distance(px, py, inside);
     // (Phi and its density from one exponential, as the corner model's kernels: 3e-7 of the contrast)
     double pdf;
     const double z = o.s / sigma, cdf2 = 2 * mathCdfPdf(z, pdf) - 1;

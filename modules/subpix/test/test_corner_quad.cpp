@@ -75,7 +75,7 @@ TEST(Subpix_QuadModel, edge_derivatives_match_finite_differences)
                         rng.uniform(5.0, 25.0), rng.uniform(-10.0, 10.0),     // b
                         rng.uniform(0, 2) ? 1.0 : -1.0, rng.uniform(0.4, 3.0), // inside, sigma
                         rng.uniform(50.0, 150.0), rng.uniform(-90.0, 90.0)};  // kappa, lambda
-        auto f = [&v](const double* w) { return subpix::edgeSample(w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7], w[8], w[9]); };
+        auto f = [&v](const double* w) { return subpix::edgeSample(w[0], w[1], subpix::EdgeLine(w[2], w[3], w[4], w[5]), w[6], w[7], w[8], w[9]); };
         const subpix::EdgeSample m = f(v);
         const double analytic[8] = {m.da[0], m.da[1], m.db[0], m.db[1], 0, m.dsigma, m.dkappa, m.dlambda};
         for (int k : {2, 3, 4, 5, 7, 8, 9})
