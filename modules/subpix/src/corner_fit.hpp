@@ -202,8 +202,10 @@ void wedgeFromQuadrants(const double* qn, const double* qs, InitialValues& out);
 struct StageData;  // scratch buffers of the fit (corner_stage.hpp)
 
 //! Levenberg–Marquardt fit of one window, corner starting at offset (window coordinates), of the
-//! given CornerType (CORNER_TYPE_AUTO: the one the window's gray levels suggest), checked by modelCheck()
-void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int type, CornerFit& out, StageData& scratch);
+//! given CornerType (CORNER_TYPE_AUTO: the one the window's gray levels suggest), checked by modelCheck();
+//! with start, the initial values are taken about that point instead (the bound stays about offset)
+void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int type, CornerFit& out, StageData& scratch,
+               const Point2d* start = 0);
 
 //! CORNER_LIGHT_AUTO frees an illumination plane when it lowers the cost by this many residual
 //! variances: chi^2 with 2 degrees of freedom at p = 0.01 (a plane freed where the light is even
@@ -264,6 +266,11 @@ bool hasGradientCorner(const WindowData& w);
 //! cv::cornerSubPix of one corner (on the image when it is 8UC1 or 32FC1, else on a 32F gray
 //! patch around it); false when it cannot run or gives a non-finite point
 bool gradientCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const TermCriteria& crit, Point2d& out);
+//! a fit whose position's larger standard deviation exceeds this (px) may have converged in a
+//! minimum of a window whose centre is far from the corner: the fit is then repeated on the window
+//! centred at it, from it (11 x 11, an L-corner of sigma_f 1.5 px, sigma_n 2, the window centred
+//! 1.2 px from the corner: a fit 0.59 px off, +-1.4 px, then 0.11 px off; the bound there is 0.06 px)
+constexpr double kRecentreDeviation = 0.5;
 //! the first fit of a corner of cornerSubPixModelEx, on the caller's window (startCorner)
 struct CornerStart
 {
@@ -279,7 +286,8 @@ struct Neighbour
     Point2d p;
     double slack;
 };
-//! a corner of cornerSubPixModelEx, first: the suggested type on the caller's window
+//! a corner of cornerSubPixModelEx, first: the suggested type on the caller's window (and when its
+//! position is uncertain, kRecentreDeviation, on the window centred at it: the more certain of the two)
 CornerStart startCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
                         StageData& scratch);
 //! then: the fit on the cell the neighbours bound (CornerModelParams::neighbourCells), and while no

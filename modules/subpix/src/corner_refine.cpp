@@ -10,11 +10,12 @@
 
 namespace cv { namespace subpix {
 
-void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int type, CornerFit& out, StageData& scratch)
+void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int type, CornerFit& out, StageData& scratch,
+               const Point2d* start)
 {
     out = CornerFit();
     InitialValues init;
-    if (!initialiseCorner(w, offset, s.params.initialSigma, init))
+    if (!initialiseCorner(w, start ? *start : offset, s.params.initialSigma, init))
     {
         out.status = CORNER_DEGENERATE;
         return;
@@ -74,6 +75,51 @@ static void fitToImage(const WindowData& w, Point2d c0, double maxShift, CornerF
     fit.covXX = C(0, 0); fit.covXY = 0.5 * (C(0, 1) + C(1, 0)); fit.covYY = C(1, 1);
 }
 
+//! the larger eigenvalue of a fit's position covariance (px^2)
+static double positionVariance(const CornerFit& f)
+{
+    const double m = 0.5 * (f.covXX + f.covYY), d = 0.5 * (f.covXX - f.covYY);
+    return m + std::sqrt(d * d + f.covXY * f.covXY);
+}
+
+//! the fit of the window w, checked and mapped to the image (st.fit, st.at, st.c1);
+//! start: where the initial values are taken (window coordinates; the bound stays about c0)
+static void fitStart(Point2d c0, const FitSettings& s, const WindowData& w, StageData& scratch, int type,
+                     const Point2d* start, CornerStart& st)
+{
+    const Point2d offset0(c0.x - w.center.x, c0.y - w.center.y);
+    CornerFit& fit = st.fit;
+    fitCorner(w, offset0, s, type, fit, scratch, start);
+    // the fitted corner in window coordinates (in a lens-straightened frame it maps back to the
+    // image; the edges' angles there are the image's at the window centre), else the input
+    Point2d at(fit.x, fit.y), image;
+    if (w.straight) at = w.frame.toImage(at, image) ? image - Point2d(w.center) : offset0;
+    st.at = fit.status < CORNER_FAILED && std::hypot(at.x - offset0.x, at.y - offset0.y) <= s.maxShift ? at : offset0;
+    st.c1 = c0;
+    if (fit.status < CORNER_FAILED) fitToImage(w, c0, s.maxShift, fit, st.c1);  // (may find it too far: failed)
+}
+
+/** A fit that explains its window with an uncertain position (kRecentreDeviation), nearer another
+window centre than that of the window w it was fitted on: the same type again, from it, on the window of
+size win centred there; st (fit, centre, at, c1) becomes that fit when it explains its window with a
+smaller position variance. Not on a neighbours' cell (its lines are in the caller's window). */
+static void recentre(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
+                     StageData& scratch, CornerStart& st)
+{
+    const double var = st.fit.status < CORNER_FAILED ? positionVariance(st.fit) : 0.0;
+    const Point near(cvRound(st.c1.x), cvRound(st.c1.y));
+    if (!(var > kRecentreDeviation * kRecentreDeviation) || near == st.center || near.x < 0 || near.y < 0 ||
+        near.x >= img.cols || near.y >= img.rows || !loadWindow(img, st.c1, win, zeroZone, s, w))
+        return;
+    CornerStart next = st;
+    next.center = w.center;
+    const Point2d start(st.c1.x - w.center.x, st.c1.y - w.center.y);
+    fitStart(c0, s, w, scratch, st.fit.type, &start, next);
+    const int iterations = st.fit.iterations + next.fit.iterations;  // (of both)
+    if (next.fit.status < CORNER_FAILED && positionVariance(next.fit) < var) st = next;
+    st.fit.iterations = iterations;
+}
+
 CornerStart startCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
                         StageData& scratch)
 {
@@ -85,16 +131,21 @@ CornerStart startCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, con
     st.loaded = true;
     st.center = w.center;
     // the type the window suggests (or the one asked for) on the caller's window
-    const Point2d offset0(c0.x - w.center.x, c0.y - w.center.y);
-    CornerFit& fit = st.fit;
-    fitCorner(w, offset0, s, s.params.cornerType, fit, scratch);
-    // the fitted corner in window coordinates (in a lens-straightened frame it maps back to the
-    // image; the edges' angles there are the image's at the window centre), else the input
-    Point2d at(fit.x, fit.y), image;
-    if (w.straight) at = w.frame.toImage(at, image) ? image - Point2d(w.center) : offset0;
-    st.at = fit.status < CORNER_FAILED && std::hypot(at.x - offset0.x, at.y - offset0.y) <= s.maxShift ? at : offset0;
-    if (fit.status < CORNER_FAILED) fitToImage(w, c0, s.maxShift, fit, st.c1);  // (may find it too far: failed)
+    fitStart(c0, s, w, scratch, s.params.cornerType, 0, st);
+    recentre(img, c0, win, zeroZone, s, w, scratch, st);
     return st;
+}
+
+//! a fit of finishCorner on the window w, recentred (recentre: without a cell); c1 its corner
+static CornerFit recentred(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
+                           StageData& scratch, const CornerCell* cell, const CornerFit& fit, Point2d& c1)
+{
+    if (cell) return fit;
+    CornerStart st;
+    st.fit = fit; st.loaded = true; st.center = w.center; st.c1 = c1;
+    recentre(img, c0, win, zeroZone, s, w, scratch, st);
+    c1 = st.c1;
+    return st.fit;
 }
 
 CornerFit finishCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
@@ -142,7 +193,7 @@ CornerFit finishCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, cons
         {
             fit = next;
             fit.iterations = iterations;
-            return fit;
+            return recentred(img, c0, win, zeroZone, s, w, scratch, cell, fit, c1);
         }
     }
     if (cell && start.fit.status < CORNER_FAILED)
@@ -179,7 +230,7 @@ CornerFit finishCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, cons
                 fit = next;
                 fit.iterations = iterations;
                 c1 = cg;
-                return fit;
+                return recentred(img, c0, win, zeroZone, s, w, scratch, cell, fit, c1);
             }
         }
         const double noise = fit.noise;

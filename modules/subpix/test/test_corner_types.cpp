@@ -173,6 +173,33 @@ TEST(Subpix_CornerTypes, blurred_L_corner_in_a_small_window_is_fitted_near_the_t
     EXPECT_EQ(0, far);
 }
 
+TEST(Subpix_CornerTypes, uncertain_fit_is_repeated_on_the_window_centred_at_it)
+{
+    // L-corners (sigma_f 1.5 px, noise 5) in 11 x 11 windows centred 2 px from the corner: on the
+    // caller's window these fits converged 1.68 / 0.79 / 1.60 px off with position deviations of
+    // 1.3 / 9.0 / 0.54 px (explained windows: the corner near the rim leaves the edges' directions
+    // to few pixels). Repeated from there on the window centred at the fit (kRecentreDeviation),
+    // they end within 0.3 px, and their covariance is the smaller one.
+    const struct { double rotation, shear, x, y, direction; int seed; } scenes[] = {
+        {-0.377, 86.09, 31.188, 32.857, 3.215, 1077}, {-1.856, 95.40, 31.482, 32.877, 2.512, 1125},
+        {-1.518, 98.90, 31.813, 32.544, 1.384, 1287}};
+    for (const auto& c : scenes)
+    {
+        CornerScene sc = CornerScene::lCorner();
+        sc.psf = 1.5; sc.noise = 5; sc.rotation = c.rotation; sc.shearDeg = c.shear; sc.corner = Point2d(c.x, c.y);
+        const Point2d t = sc.truth();
+        const Mat img = sc.render(c.seed);
+        const Point2f p0((float)(t.x + 2 * std::cos(c.direction)), (float)(t.y + 2 * std::sin(c.direction)));
+        std::vector<Point2f> pts(1, p0);
+        Mat res;
+        cornerSubPixModelEx(img, pts, Size(5, 5), Size(-1, -1), kCrit, res);
+        ASSERT_LT(res.at<double>(0, CORNER_COL_STATUS), CORNER_FAILED) << c.seed;
+        EXPECT_EQ(CORNER_TYPE_L, res.at<double>(0, CORNER_COL_TYPE)) << c.seed;
+        EXPECT_LT(cv::norm(Point2d(pts[0]) - t), 0.3) << c.seed;
+        EXPECT_LT(std::sqrt(res.at<double>(0, CORNER_COL_COV_XX) + res.at<double>(0, CORNER_COL_COV_YY)), 0.35) << c.seed;
+    }
+}
+
 TEST(Subpix_CornerTypes, strongly_blurred_L_corner_is_fitted_from_the_gradient_corner)
 {
     // a wedge blurred by 3 px in an 11 x 11 window, the caller's corner up to 1 px off: around an
