@@ -206,6 +206,7 @@ int quadCheck(const QuadFit& f, const QuadProblem& pb, LMStatus lm, double halfR
 {
     if (lm == LM_INVALID) return CORNER_DEGENERATE;
     if (lm == LM_DIVERGED) return CORNER_DIVERGED;
+    if (halfRange < s.minContrast) return CORNER_LOW_CONTRAST;  // a flat band: no edge to fit
     const QuadVec& q = f.q;
     if (q[Q_SIGMA] < kMinSampledSigma || q[Q_SIGMA] > kQuadMaxSigmaShare * halfWidth) return CORNER_MODEL_MISMATCH;
     // one region against its surround: every edge of the same polarity, within the band's range
@@ -434,7 +435,11 @@ void cornerSubPixQuad(InputArray _image, InputOutputArray _corners, int halfWidt
         if (isDouble) cm.ptr<Point2d>()[n] = out[n];
         else cm.ptr<Point2f>()[n] = Point2f((float)out[n].x, (float)out[n].y);
     }
-    if (_results.needed()) results.copyTo(_results);
+    if (_results.needed())
+    {
+        _results.create(count, CORNER_RESULT_COLS, CV_64F);  // (0 x CORNER_RESULT_COLS for no corners)
+        if (count > 0) results.copyTo(_results);
+    }
 }
 
 } // namespace cv

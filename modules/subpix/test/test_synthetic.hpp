@@ -113,6 +113,63 @@ struct CornerScene
     }
 };
 
+//! A marker-like target on the renderer: 8 x 8 cells of 1/8 unit, a bright margin of one cell, a
+//! dark border ring, 4 x 4 seeded bits inside; the scene's camera (rotation, shear) puts the
+//! pattern's origin at sc.corner, so the marker's outline is a parallelogram of 6/8 squarePx
+struct MarkerScene
+{
+    CornerScene sc;
+    Mat pattern;
+    explicit MarkerScene(uint64 seed = 7)
+    {
+        sc.squarePx = 120; sc.size = Size(190, 190); sc.node = Point(0, 0); sc.corner = Point2d(50.3, 20.6); sc.psf = 1.5;
+        pattern = Mat(8, 8, CV_8U, Scalar(255));
+        pattern(Rect(1, 1, 6, 6)).setTo(0);
+        RNG rng(seed);
+        for (int j = 2; j < 6; j++)
+            for (int i = 2; i < 6; i++) pattern.at<uchar>(j, i) = rng.uniform(0, 2) ? 255 : 0;
+    }
+    //! the scene's camera at pattern point (X, Y) (units: the pattern is 1 x 1)
+    Point2d project(double X, double Y) const
+    {
+        const Mat K = sc.camera();
+        const double c = std::cos(sc.rotation), s = std::sin(sc.rotation);
+        const double x = X * c - Y * s, y = X * s + Y * c;
+        return Point2d(K.at<double>(0, 0) * x + K.at<double>(0, 1) * y + K.at<double>(0, 2), K.at<double>(1, 1) * y + K.at<double>(1, 2));
+    }
+    //! the marker's four outer corners, in order
+    std::vector<Point2d> truth() const
+    {
+        return {project(1 / 8.0, 1 / 8.0), project(7 / 8.0, 1 / 8.0), project(7 / 8.0, 7 / 8.0), project(1 / 8.0, 7 / 8.0)};
+    }
+    //! rendering + seeded Gaussian noise, at the scene's depth
+    Mat render(uint64 seed = 1) const
+    {
+        Mat img;
+        renderPlanarTarget(img, Rect(Point(), sc.size), sc.camera(), noArray(), sc.rvec(), sc.tvec(), pattern, 1 / 8.0,
+                           sc.gMin, sc.gMax, sc.psf, sc.supersample);
+        if (sc.noise > 0)
+        {
+            Mat n(img.size(), CV_32F);
+            RNG rng(seed);
+            rng.fill(n, RNG::NORMAL, 0, sc.noise);
+            img += n;
+        }
+        Mat out;
+        img.convertTo(out, sc.depth);
+        return out;
+    }
+    //! the true corners moved by a seeded U(-jitter, jitter) per coordinate
+    std::vector<Point2f> start(double jitter, uint64 seed) const
+    {
+        RNG rng(seed);
+        std::vector<Point2f> c;
+        for (const Point2d& t : truth())
+            c.push_back(Point2f((float)(t.x + rng.uniform(-jitter, jitter)), (float)(t.y + rng.uniform(-jitter, jitter))));
+        return c;
+    }
+};
+
 inline double dist(Point2d a, Point2d b) { return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y)); }
 
 }} // namespace

@@ -362,7 +362,7 @@ inclinations (the L-corner convention, #CORNER_TYPE_L), the mean gain and offset
 its position covariance from the joint fit, its shift. The status: #CORNER_CONVERGED or #CORNER_MAX_ITER
 (refined); #CORNER_OUTSIDE (a corner not finite, or too little of the band in the image),
 #CORNER_DEGENERATE (not a strictly convex quadrilateral, or too small for its band), #CORNER_DIVERGED
-(the steps kept leaving the shift limit), #CORNER_LOW_CONTRAST (an edge's gain below minContrast) or
+(the steps kept leaving the shift limit), #CORNER_LOW_CONTRAST (the band's half range or an edge's gain below minContrast) or
 #CORNER_MODEL_MISMATCH (the model check above): the four input corners kept.
 @param params Used: initialSigma (the first round's blur), lmDamping, lmMaxRejects, maxShift (<= 0:
 halfWidth, at least 2 px), minContrast, useThreads (the quadrilaterals in parallel).
