@@ -20,7 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     for (int i = 0; i < 4; i++) poly.push_back(Point(fdp.ConsumeIntegralInRange<int>(-20, w + 20), fdp.ConsumeIntegralInRange<int>(-20, h + 20)));
     const int content = fdp.ConsumeIntegralInRange<int>(0, 3);
     RNG rng(fdp.ConsumeIntegral<uint32_t>());
-    Mat f(h, w, CV_64F, Scalar(content == 0 ? 220 : 100));
+    // (a ground of 300: overexposed, clipped in the integer depths)
+    Mat f(h, w, CV_64F, Scalar(content == 0 ? (fdp.ConsumeBool() ? 300 : 220) : 100));
     if (content == 0) fillPoly(f, std::vector<std::vector<Point> >(1, poly), Scalar(30));
     if (content == 1) rng.fill(f, RNG::UNIFORM, 0, 255);
     if (content == 2)
@@ -44,6 +45,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     prm.minContrast = fdp.ConsumeBool() ? 0.0 : fuzzDouble(fdp, -1, 100);
     prm.lmDamping = fdp.ConsumeBool() ? 1e-3 : fuzzDouble(fdp, -1, 10);
     prm.lmMaxRejects = fdp.ConsumeIntegralInRange<int>(-2, 200);
+    // censoring ranges (and empty or inverted ones)
+    prm.censorClipped = fdp.ConsumeBool();
+    if (fdp.ConsumeBool())
+    {
+        prm.clipLow = fuzzDouble(fdp, -10, 300);
+        prm.clipHigh = fuzzDouble(fdp, -10, 300);
+    }
     const std::vector<Point2f> input = corners;
     const int nc = (int)corners.size();
     Mat res;

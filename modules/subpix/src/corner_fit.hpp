@@ -155,6 +155,17 @@ struct FitSettings
     float clipHigh = std::numeric_limits<float>::infinity();
 };
 
+//! the clipping levels of CornerModelParams::censorClipped in s (clipLow, clipHigh): the caller's,
+//! or the limits of integer depths (none for float images, or without censorClipped)
+inline void setClipLevels(const CornerModelParams& params, int depth, FitSettings& s)
+{
+    if (!params.censorClipped) return;
+    const bool given = params.clipLow != 0 || params.clipHigh != 0;
+    if (given) { s.clipLow = (float)params.clipLow; s.clipHigh = (float)params.clipHigh; }
+    else if (depth == CV_8U) { s.clipLow = 0.f; s.clipHigh = 255.f; }
+    else if (depth == CV_16U) { s.clipLow = 0.f; s.clipHigh = 65535.f; }
+}
+
 struct CornerFit
 {
     int status = CORNER_OUTSIDE;

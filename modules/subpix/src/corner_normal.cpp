@@ -22,22 +22,6 @@ inline int quadPoints(const PixelQuadrature& quad, float* qx, float* qy, float* 
     return nq;
 }
 
-//! log Phi(t) and the inverse Mills ratio phi(t) / Phi(t) of the standard normal distribution
-//! (below t = -30, where Phi underflows soon after, their asymptotic forms)
-inline void logPhiMills(double t, double& logPhi, double& mills)
-{
-    const double logSqrt2Pi = 0.91893853320467274;
-    if (t < -30)
-    {
-        logPhi = -0.5 * t * t - std::log(-t) - logSqrt2Pi;
-        mills = -t - 1 / t;
-        return;
-    }
-    const double P = 0.5 * std::erfc(-t * 0.70710678118654752);
-    logPhi = std::log(P);
-    mills = std::exp(-0.5 * t * t - logSqrt2Pi) / P;
-}
-
 /** Adds the censored pixels' terms to ne (a Tobit likelihood, Tobin 1958). A pixel at the upper
 clipping level observes only that the gray level mu + noise is above it: likelihood Phi(t),
 t = (mu - high) / s (at the lower level t = (low - mu) / s), s the noise sigma. In the units of the

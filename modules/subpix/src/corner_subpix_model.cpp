@@ -167,14 +167,7 @@ static subpix::FitSettings fitSettings(int depth, Size winSize, TermCriteria cri
     s.minContrast = params.minContrast > 0 ? params.minContrast
                   : depth == CV_8U ? 0.01 * 255 : depth == CV_16U ? 0.01 * 65535 : 0.0;
     s.params.lmMaxRejects = std::max(0, std::min(params.lmMaxRejects, 100));
-    if (params.censorClipped)
-    {
-        // the clipping levels: the caller's, or the limits of integer depths
-        const bool given = params.clipLow != 0 || params.clipHigh != 0;
-        if (given) { s.clipLow = (float)params.clipLow; s.clipHigh = (float)params.clipHigh; }
-        else if (depth == CV_8U) { s.clipLow = 0.f; s.clipHigh = 255.f; }
-        else if (depth == CV_16U) { s.clipLow = 0.f; s.clipHigh = 65535.f; }
-    }
+    subpix::setClipLevels(params, depth, s);
     return s;
 }
 

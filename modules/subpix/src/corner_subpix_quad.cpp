@@ -30,8 +30,9 @@ constexpr double kQuadMinPixelsPerWidth = 4.0;
 //! the largest blur accepted, as a share of halfWidth (a blur as wide as the band has no edge in it)
 constexpr double kQuadMaxSigmaShare = 1.0;
 
-//! a pixel of the band about one edge: image coordinates, gray level, edge (0..3: corner e to e + 1)
-struct BandPixel { float x, y, g; int edge; };
+//! a pixel of the band about one edge: image coordinates, gray level, edge (0..3: corner e to e + 1),
+//! censored (CornerModelParams::censorClipped): +1 at the upper clipping level, -1 at the lower, 0 not
+struct BandPixel { float x, y, g; int edge; int side; };
 
 Point2d corner(const QuadVec& q, int i) { return Point2d(q[2 * (i & 3)], q[2 * (i & 3) + 1]); }
 
@@ -77,21 +78,28 @@ void bandPixels(const Mat& gray, Point origin, const QuadVec& q, double inside, 
                 if (std::abs(d[e]) > halfWidth) continue;
                 bool alone = true;
                 for (int o = 1; o < 4; o++) alone = alone && d[(e + o) & 3] >= margin;
-                if (alone && std::isfinite(row[c])) out.push_back(BandPixel{(float)x, (float)y, row[c], e});
+                if (alone && std::isfinite(row[c])) out.push_back(BandPixel{(float)x, (float)y, row[c], e, 0});
             }
         }
     }
 }
 
-//! the least-squares problem of the four edges over the band (levenbergMarquardt's interface)
+//! the censored likelihood's levels and noise (as WindowData's: the true gray level of a pixel at
+//! the upper clipping level is above high, at the lower below low)
+struct QuadCensoring { bool on = false; double low = 0, high = 0, noise = 1; };
+
+//! the least-squares problem of the four edges over the band (levenbergMarquardt's interface); the
+//! censored pixels' terms those of the corner fit's Tobit likelihood (accumulateCensored)
 struct QuadProblem
 {
     typedef QuadVec Vec;
-    struct Normal { QuadMat A; QuadVec g; double cost = 0; };
+    //! rss: the squared residuals of the pixels not censored (cost: with the censored terms)
+    struct Normal { QuadMat A; QuadVec g; double cost = 0, rss = 0; };
     const std::vector<BandPixel>& px;
     double inside;
     QuadVec start;
     double maxShift;
+    const QuadCensoring& cens;
 
     bool accumulate(const QuadVec& q, Normal& ne) const
     {
@@ -99,19 +107,33 @@ struct QuadProblem
         // then added into the whole
         double A[4][7][7] = {}, g[4][7] = {};
         const EdgeLine line[4] = {edgeLine(q, 0), edgeLine(q, 1), edgeLine(q, 2), edgeLine(q, 3)};
-        ne.cost = 0;
+        ne.cost = ne.rss = 0;
         for (const BandPixel& p : px)
         {
             const int e = p.edge;
             const EdgeSample m = edgeSample(p.x, p.y, line[e], inside, q[Q_SIGMA], q[Q_KAPPA + e], q[Q_LAMBDA + e]);
             const double J[7] = {m.da[0], m.da[1], m.db[0], m.db[1], m.dsigma, m.dkappa, m.dlambda};
-            const double r = m.value - p.g;
+            double r = m.value - p.g, w = 1;
+            if (cens.on && p.side != 0)
+            {
+                // a censored pixel: the residual m(t) s toward the level, its weight m (m + t)
+                const double sn = cens.noise, t = p.side > 0 ? (m.value - cens.high) / sn : (cens.low - m.value) / sn;
+                double logPhi, mills;
+                logPhiMills(t, logPhi, mills);
+                r = p.side > 0 ? -sn * mills : sn * mills;
+                w = std::min(std::max(mills * (mills + t), 0.0), 1.0);
+                ne.cost -= 2 * sn * sn * logPhi;
+            }
+            else
+            {
+                ne.cost += r * r;
+                ne.rss += r * r;
+            }
             for (int i = 0; i < 7; i++)
             {
                 g[e][i] += J[i] * r;
-                for (int j = 0; j <= i; j++) A[e][i][j] += J[i] * J[j];
+                for (int j = 0; j <= i; j++) A[e][i][j] += w * J[i] * J[j];
             }
-            ne.cost += r * r;
         }
         ne.A.setZero(); ne.g.setZero();
         for (int e = 0; e < 4; e++)
@@ -174,18 +196,51 @@ bool bandComplete(const std::vector<BandPixel>& px, int halfWidth)
     return n[0] >= need && n[1] >= need && n[2] >= need && n[3] >= need;
 }
 
-//! the noise level of the band's pixels (Immerkaer's operator on the gray patch)
-double bandNoise(const Mat& gray, Point origin, const std::vector<BandPixel>& px)
+//! half the range of the band's gray levels
+double bandHalfRange(const std::vector<BandPixel>& px)
+{
+    float lo = HUGE_VALF, hi = -HUGE_VALF;
+    for (const BandPixel& p : px) { lo = std::min(lo, p.g); hi = std::max(hi, p.g); }
+    return 0.5 * ((double)hi - lo);
+}
+
+//! the noise level of the band's pixels (Immerkaer's operator on the gray patch), not where a pixel
+//! of the 3 x 3 neighbourhood is at a clipping level (lo, hi: a clipped plateau is flat)
+double bandNoise(const Mat& gray, Point origin, const std::vector<BandPixel>& px, float lo, float hi)
 {
     std::vector<float> resp;
     resp.reserve(px.size());
     for (const BandPixel& p : px)
     {
         const int r = (int)p.y - origin.y, c = (int)p.x - origin.x;
-        const float x = immerkaerResponse(gray.ptr<float>(r - 1) + c, gray.ptr<float>(r) + c, gray.ptr<float>(r + 1) + c);
-        if (std::isfinite(x)) resp.push_back(std::abs(x));
+        const float* rows[3] = {gray.ptr<float>(r - 1) + c, gray.ptr<float>(r) + c, gray.ptr<float>(r + 1) + c};
+        bool clip = false;
+        for (int j = 0; j < 3; j++)
+            for (int i = -1; i <= 1; i++) clip = clip || rows[j][i] <= lo + kClipTolerance || rows[j][i] >= hi - kClipTolerance;
+        const float x = immerkaerResponse(rows[0], rows[1], rows[2]);
+        if (std::isfinite(x) && !clip) resp.push_back(std::abs(x));
     }
     return noiseFromResponses(resp);
+}
+
+/** The band's pixels at the clipping levels of s (BandPixel::side) and the censored likelihood's
+levels and noise (WindowData::censor's rules: the quantisation's half step, the noise of the band
+away from the clipped pixels, at least one pixel in four not censored); off when none is clipped. */
+QuadCensoring censorBand(const Mat& gray, Point origin, const FitSettings& s, double halfRange, std::vector<BandPixel>& px)
+{
+    QuadCensoring c;
+    int n = 0;
+    for (BandPixel& p : px)
+    {
+        p.side = p.g <= s.clipLow + kClipTolerance ? -1 : p.g >= s.clipHigh - kClipTolerance ? 1 : 0;
+        n += p.side == 0;
+    }
+    if (n == (int)px.size() || n < std::max(25, (int)(kMinUncensoredShare * px.size()))) return c;
+    const double rounding = s.quantNoise > 0 ? 0.5 : 0.0;
+    c.low = s.clipLow + rounding; c.high = s.clipHigh - rounding;
+    c.noise = std::max(bandNoise(gray, origin, px, s.clipLow, s.clipHigh), std::max(s.quantNoise, kMinCensorNoise * halfRange));
+    c.on = c.noise > 0 && std::isfinite(c.noise);
+    return c;
 }
 
 //! the result of one quadrilateral
@@ -223,7 +278,7 @@ int quadCheck(const QuadFit& f, const QuadProblem& pb, LMStatus lm, double halfR
     // residual: as the corner fit's check (corner_check.cpp), on the band's pixels
     if (!(f.rmse <= kResidualFloor * std::min(minGain, halfRange)))
     {
-        noise = bandNoise(gray, origin, pb.px);
+        noise = bandNoise(gray, origin, pb.px, s.clipLow, s.clipHigh);
         const double tau = kResidualNoiseRatio + kResidualNoiseSpread / std::sqrt((double)std::max(f.pixels, 1));
         if (!(f.rmse <= tau * std::max(std::max(noise, s.quantNoise), kNoiseFloorShare * 2 * minGain)))
             return CORNER_MODEL_MISMATCH;
@@ -244,7 +299,8 @@ QuadFit fitQuad(const Mat& gray, Point origin, bool clipped, const Point2d* c, i
     q[Q_SIGMA] = s.params.initialSigma > 0 ? s.params.initialSigma : kQuadStartSigma;
 
     std::vector<BandPixel> px;
-    QuadProblem pb{px, f.inside, q, s.maxShift};
+    QuadCensoring cens;
+    QuadProblem pb{px, f.inside, q, s.maxShift, cens};
     LMSettings lms;
     lms.maxIters = s.maxIters;
     lms.eps = s.eps;
@@ -266,22 +322,22 @@ QuadFit fitQuad(const Mat& gray, Point origin, bool clipped, const Point2d* c, i
             return f;
         }
         if (round == 0) edgeLevels(px, f.inside, q);
+        cens = censorBand(gray, origin, s, bandHalfRange(px), px);
         lm = levenbergMarquardt(pb, q, ne, lms);
         f.evaluations += lm.evaluations;
         if (lm.status == LM_INVALID || lm.status == LM_DIVERGED) break;
     }
     f.q = q;
-    f.pixels = (int)px.size();
+    f.pixels = 0;  // (those not censored: the residual's)
+    for (const BandPixel& p : px) f.pixels += !cens.on || p.side == 0;
     if (lm.linearStep) pb.accumulate(q, ne);  // (the converged step was not evaluated)
-    f.rmse = std::sqrt(ne.cost / std::max(f.pixels, 1));
-    float lo = HUGE_VALF, hi = -HUGE_VALF;
-    for (const BandPixel& p : px) { lo = std::min(lo, p.g); hi = std::max(hi, p.g); }
-    f.status = quadCheck(f, pb, lm.status, 0.5 * (hi - lo), s, halfWidth, f.noise, gray, origin);
+    f.rmse = std::sqrt(ne.rss / std::max(f.pixels, 1));
+    f.status = quadCheck(f, pb, lm.status, bandHalfRange(px), s, halfWidth, f.noise, gray, origin);
     if (f.status >= CORNER_FAILED) return f;
-    // covariance of the corners: s^2 (J^T J)^-1, s^2 = cost / (N - NQ)
+    // covariance of the corners: s^2 (J^T J)^-1, s^2 = rss / (N - NQ)
     const FreeCholesky<NQ> chol(ne.A, (1u << NQ) - 1);
     if (!chol.ok) { f.status = CORNER_DEGENERATE; return f; }
-    const double s2 = ne.cost / std::max(f.pixels - NQ, 1);
+    const double s2 = ne.rss / std::max(f.pixels - NQ, 1);
     for (int i = 0; i < 4; i++)
     {
         QuadVec ex = QuadVec::Zero(), ey = QuadVec::Zero();
@@ -387,6 +443,9 @@ void cornerSubPixQuad(InputArray _image, InputOutputArray _corners, int halfWidt
     CV_Check(params.lmDamping, params.lmDamping >= 0 && params.lmDamping < 1e6, "cornerSubPixQuad: CornerModelParams::lmDamping must be in [0, 1e6)");
     CV_Check(params.minContrast, std::isfinite(params.minContrast) && std::isfinite(params.maxShift),
              "cornerSubPixQuad: CornerModelParams::minContrast and maxShift must be finite");
+    CV_Check(params.clipLow, std::isfinite(params.clipLow) && std::isfinite(params.clipHigh) &&
+             (params.clipLow < params.clipHigh || (params.clipLow == 0 && params.clipHigh == 0)),
+             "cornerSubPixQuad: CornerModelParams::clipLow must be below clipHigh (or both 0: the depth's limits)");
     Mat cm = _corners.getMat();
     int count = cm.empty() ? 0 : cm.checkVector(2, CV_32F);
     const bool isDouble = count < 0;
@@ -406,6 +465,7 @@ void cornerSubPixQuad(InputArray _image, InputOutputArray _corners, int halfWidt
     s.minContrast = params.minContrast > 0 ? params.minContrast
                   : depth == CV_8U ? 0.01 * 255 : depth == CV_16U ? 0.01 * 65535 : 0.0;
     s.params.lmMaxRejects = std::max(0, std::min(params.lmMaxRejects, 100));
+    subpix::setClipLevels(params, depth, s);
 
     const int quads = count / 4;
     std::vector<Point2d> pts(count);

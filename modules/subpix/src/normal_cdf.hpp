@@ -21,6 +21,22 @@ inline double normPdf(double x) { return kInvSqrt2Pi * std::exp(-0.5 * x * x); }
 //! standard normal CDF (libm, full precision)
 inline double normCdf(double x) { return 0.5 * std::erfc(-x * kInvSqrt2); }
 
+//! log Phi(t) and the inverse Mills ratio phi(t) / Phi(t) of the standard normal distribution
+//! (below t = -30, where Phi underflows soon after, their asymptotic forms)
+inline void logPhiMills(double t, double& logPhi, double& mills)
+{
+    const double logSqrt2Pi = 0.91893853320467274;
+    if (t < -30)
+    {
+        logPhi = -0.5 * t * t - std::log(-t) - logSqrt2Pi;
+        mills = -t - 1 / t;
+        return;
+    }
+    const double P = 0.5 * std::erfc(-t * 0.70710678118654752);
+    logPhi = std::log(P);
+    mills = std::exp(-0.5 * t * t - logSqrt2Pi) / P;
+}
+
 /** Upper orthant probability L(h, k; rho) = P(X > h, Y > k) of the standard bivariate normal with
 correlation rho, for |rho| <= kMaxRho. Drezner–Wesolowsky as refined by Genz (2004):
   L = Phi(-h) Phi(-k) + 1/(2 pi) * int_0^{asin rho} exp(-(h^2 + k^2 - 2hk sin t) / (2 cos^2 t)) dt,

@@ -118,6 +118,41 @@ TEST(Subpix_CornerSubPixQuad, beats_the_window_fits_and_its_covariance_tells_the
 
 // What the model does not explain is a failure and keeps its input: a flat patch, noise, a band
 // wide enough to take in the marker's bits, starts beyond the shift limit.
+TEST(Subpix_CornerSubPixQuad, clipped_ground_is_censored)
+{
+    // an overexposed bright ground (its level 300, clipped at 255 by the 8-bit image): fitted as
+    // it reads, the edge profile flattened at 255 moved the lines 0.50 px (RMS) toward the dark
+    // side with every fit "converged"; the pixels at 255 as censored observations (the Tobit
+    // likelihood of the corner fit) leave 0.015 px
+    const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+    double e2[2] = {0, 0};
+    int n = 0;
+    for (int k = 0; k < 4; k++)
+    {
+        MarkerScene ms(7 + k);
+        ms.sc.noise = 2; ms.sc.gMax = 300; ms.sc.rotation = 0.3 + 0.02 * k; ms.sc.corner += Point2d(0.37 * k, 0.23 * k);
+        const Mat img = ms.render(20 + k);
+        const std::vector<Point2d> t = ms.truth();
+        for (int censor = 0; censor < 2; censor++)
+        {
+            std::vector<Point2f> c = ms.start(1.0, 30 + k);
+            Mat res;
+            CornerModelParams p;
+            p.censorClipped = censor == 1;
+            cornerSubPixQuad(img, c, 5, crit, res, p);
+            for (int i = 0; i < 4; i++)
+            {
+                ASSERT_LT(res.at<double>(i, CORNER_COL_STATUS), CORNER_FAILED) << k << " " << censor;
+                e2[censor] += std::pow(dist(Point2d(c[i]), t[i]), 2);
+            }
+        }
+        n += 4;
+    }
+    const double asRead = std::sqrt(e2[0] / n), censored = std::sqrt(e2[1] / n);
+    EXPECT_LT(censored, 0.04);
+    EXPECT_LT(censored, 0.2 * asRead);  // (the bias is the clipping's: 0.50 px as read)
+}
+
 TEST(Subpix_CornerSubPixQuad, what_it_cannot_fit_keeps_its_input)
 {
     MarkerScene ms;

@@ -365,7 +365,9 @@ its position covariance from the joint fit, its shift. The status: #CORNER_CONVE
 (the steps kept leaving the shift limit), #CORNER_LOW_CONTRAST (the band's half range or an edge's gain below minContrast) or
 #CORNER_MODEL_MISMATCH (the model check above): the four input corners kept.
 @param params Used: initialSigma (the first round's blur), lmDamping, lmMaxRejects, maxShift (<= 0:
-halfWidth, at least 2 px), minContrast, useThreads (the quadrilaterals in parallel).
+halfWidth, at least 2 px), minContrast, censorClipped with clipLow / clipHigh (the band's pixels at the
+clipping levels are censored observations, as in the corner fit: an overexposed ground otherwise
+moves the lines toward the dark side), useThreads (the quadrilaterals in parallel).
  */
 CV_EXPORTS_W void cornerSubPixQuad(InputArray image, InputOutputArray corners, int halfWidth, TermCriteria criteria,
                                    OutputArray results = noArray(), const CornerModelParams& params = CornerModelParams());
