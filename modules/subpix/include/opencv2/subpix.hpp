@@ -69,7 +69,10 @@ The fit of one window (paper Sec. 3.2–3.3, with a schedule of its own):
    levels far from both edges suggest (two levels on opposite quadrants, or one quadrant against
    the other three); when it does not pass the check, the same type on the central half of the
    window (a neighbouring corner, curved edges or uneven light at the rim), then the other type on
-   the whole window and on its half;
+   the whole window and on its half; a fit that passes with an uncertain position (the larger
+   standard deviation of its covariance above 0.5 px: a minimum of a window whose centre is far
+   from the corner) is repeated from it on the window centred there, and the fit with the smaller
+   covariance is kept;
 6. gradient fallback: a window that no model explains but whose gradients are not those of a
    single edge is refined by cv::cornerSubPix itself (#CORNER_GRADIENT, the same point as
    cv::cornerSubPix, its own shift limit), so the drop-in is never worse than cv::cornerSubPix;
