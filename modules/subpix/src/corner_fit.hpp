@@ -280,7 +280,7 @@ bool gradientCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const T
 //! a fit whose position's larger standard deviation exceeds this (px) may have converged in a
 //! minimum of a window whose centre is far from the corner: the fit is then repeated on the window
 //! centred at it, from it (11 x 11, an L-corner of sigma_f 1.5 px, sigma_n 2, the window centred
-//! 1.2 px from the corner: a fit 0.59 px off, +-1.4 px, then 0.11 px off; the bound there is 0.06 px)
+//! 1.2 px from the corner: a fit 0.59 px off, +-1.4 px, then 0.105 px off, at its bound of 0.10 px)
 constexpr double kRecentreDeviation = 0.5;
 //! the first fit of a corner of cornerSubPixModelEx, on the caller's window (startCorner)
 struct CornerStart
