@@ -5,6 +5,7 @@
 #include <fuzzer/FuzzedDataProvider.h>
 #include <opencv2/core.hpp>
 #include <opencv2/core/utility.hpp>
+#include <opencv2/subpix.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -51,6 +52,17 @@ inline cv::Mat fuzzImage(FuzzedDataProvider& fdp, cv::Mat f, int depth, int cn, 
 #define FUZZ_CHECK(cond, msg) do { if (!(cond)) { std::fprintf(stderr, "property violated: %s (%s)\n", msg, #cond); std::abort(); } } while (0)
 
 //! one-time setup: single thread keeps runs reproducible and fast
+//! the censoring of clipped pixels: on or off, and sometimes clipping levels (empty or inverted ones too)
+inline void fuzzCensoring(FuzzedDataProvider& fdp, cv::CornerModelParams& prm)
+{
+    prm.censorClipped = fdp.ConsumeBool();
+    if (fdp.ConsumeBool())
+    {
+        prm.clipLow = fuzzDouble(fdp, -10, 300);
+        prm.clipHigh = fuzzDouble(fdp, -10, 300);
+    }
+}
+
 inline void fuzzInit()
 {
     static bool done = false;

@@ -45,13 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     prm.minContrast = fdp.ConsumeBool() ? 0.0 : fuzzDouble(fdp, -1, 100);
     prm.lmDamping = fdp.ConsumeBool() ? 1e-3 : fuzzDouble(fdp, -1, 10);
     prm.lmMaxRejects = fdp.ConsumeIntegralInRange<int>(-2, 200);
-    // censoring ranges (and empty or inverted ones)
-    prm.censorClipped = fdp.ConsumeBool();
-    if (fdp.ConsumeBool())
-    {
-        prm.clipLow = fuzzDouble(fdp, -10, 300);
-        prm.clipHigh = fuzzDouble(fdp, -10, 300);
-    }
+    fuzzCensoring(fdp, prm);  // (and empty or inverted clipping ranges)
     const std::vector<Point2f> input = corners;
     const int nc = (int)corners.size();
     Mat res;

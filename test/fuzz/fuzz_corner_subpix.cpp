@@ -73,12 +73,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     }
     // uneven light and clipping: the planes' modes (and invalid ones), censoring ranges (and empty ones)
     prm.illumination = fdp.ConsumeIntegralInRange<int>(-1, 3);
-    prm.censorClipped = fdp.ConsumeBool();
-    if (fdp.ConsumeBool())
-    {
-        prm.clipLow = fuzzDouble(fdp, -10, 300);
-        prm.clipHigh = fuzzDouble(fdp, -10, 300);
-    }
+    fuzzCensoring(fdp, prm);
     const std::vector<Point2f> input = corners;
     const int nc = (int)corners.size();
     Mat res;
