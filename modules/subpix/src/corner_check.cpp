@@ -14,7 +14,11 @@ static bool residualExplained(const CornerFit& fit, const WindowData& w, const F
 {
     // (of the gain, or of the window's own contrast when the gain is larger: a misfit can push
     // the gain far beyond the gray levels there are)
-    if (fit.rmse <= kResidualFloor * std::min(std::abs(fit.gain), w.halfRange))
+    // (not in a window with clipped pixels fitted as they read, too few left uncensored: the
+    // clipped levels bias an L-corner's edges by far more than the noise shows)
+    const bool clippedAsRead = !w.censored && (w.clipLow > -std::numeric_limits<float>::infinity() ||
+                                               w.clipHigh < std::numeric_limits<float>::infinity());
+    if (!clippedAsRead && fit.rmse <= kResidualFloor * std::min(std::abs(fit.gain), w.halfRange))
         return true;
     if (!(noise > 0)) noise = windowNoise(w);
     const double tau = kResidualNoiseRatio + kResidualNoiseSpread / std::sqrt((double)std::max(fit.pixels, 1));
@@ -40,10 +44,24 @@ static bool levelsExplained(const CornerFit& fit, const WindowData& w)
         const double s = fit.type == CORNER_TYPE_L ? (q == 3 ? 1.0 : -1.0) : (q == 0 || q == 3 ? 1.0 : -1.0);
         const double du = planes ? su[q] / n[q] - fit.x : 0.0, dv = planes ? sv[q] / n[q] - fit.y : 0.0;
         const double K = fit.offset + fit.offsetU * du + fit.offsetV * dv, L = fit.gain + fit.gainU * du + fit.gainV * dv;
+        // (beyond a censored clipping level the window reads the clipping level)
+        double level = K + s * L;
+        if (w.censoredHigh) level = std::min(level, (double)w.clipHigh);
+        if (w.censoredLow) level = std::max(level, (double)w.clipLow);
         tested++;
-        ok = ok && std::abs(sum[q] / n[q] - (K + s * L)) <= kLevelTolerance * std::abs(fit.gain);
+        ok = ok && std::abs(sum[q] / n[q] - level) <= kLevelTolerance * std::abs(fit.gain);
     }
     return ok || tested < 3;  // too few flat parts to tell: the residual tests decide
+}
+
+//! the window has pixels at a clipping level, none censored, and the fit's level on that side is
+//! within kClippedLevelShare of the step from it
+static bool clippedLevel(const CornerFit& fit, const WindowData& w)
+{
+    if (w.censored) return false;
+    const double high = fit.offset + std::abs(fit.gain), low = fit.offset - std::abs(fit.gain), tol = kClippedLevelShare * (high - low);
+    return (w.maxValue >= w.clipHigh - kClipTolerance && high >= w.clipHigh - tol) ||
+           (w.minValue <= w.clipLow + kClipTolerance && low <= w.clipLow + tol);
 }
 
 int modelCheck(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise)
@@ -61,7 +79,15 @@ int modelCheck(const CornerFit& fit, const WindowData& w, const FitSettings& s, 
         return CORNER_MODEL_MISMATCH;
     // the fitted levels are gray levels the window has: a misfit can fake another corner type
     // with a blur of the window's size and a gain far beyond the window's range
-    if (std::abs(fit.gain) > kMaxGainOverRange * w.halfRange || fit.offset < w.minValue || fit.offset > w.maxValue)
+    // (a censored side's level is any level beyond its clipping level)
+    const double high = w.censoredHigh ? std::max((double)w.maxValue, fit.offset + std::abs(fit.gain)) : w.maxValue;
+    const double low = w.censoredLow ? std::min((double)w.minValue, fit.offset - std::abs(fit.gain)) : w.minValue;
+    if (std::abs(fit.gain) > kMaxGainOverRange * 0.5 * (high - low) || fit.offset < low || fit.offset > high)
+        return CORNER_MODEL_MISMATCH;
+    // a window clipped beyond what censoring can take (too few pixels left uncensored), fitted as it
+    // reads: a fitted level at the clipping level is the clipping's, not the corner's (an L-corner's
+    // edges move by a pixel and more toward the ground's side)
+    if (clippedLevel(fit, w))
         return CORNER_MODEL_MISMATCH;
     // the gain plane changes the gain within the window by less than kMaxGainVariation of it
     if (std::abs(fit.gainU) * w.halfW + std::abs(fit.gainV) * w.halfH > kMaxGainVariation * std::abs(fit.gain))

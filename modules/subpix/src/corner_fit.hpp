@@ -84,6 +84,7 @@ struct WindowData
     //! kMinUncensoredShare of the pixels (or 25) would be left. rounding: the quantisation's
     //! half step (0.5 for integer depths: 255 is any gray level from 254.5 up)
     bool censored = false;
+    bool censoredHigh = false, censoredLow = false;          // censored pixels at the upper / lower level
     std::vector<float> ku, kv, kval, kcu, kcv, kcval;        // the uncensored pixels (all, coarse grid)
     std::vector<float> xu, xv, xside, xcu, xcv, xcside;      // the censored ones; side +1 upper, -1 lower
     float clipLow = -std::numeric_limits<float>::infinity(); // the clipping levels censor() was given
@@ -129,7 +130,14 @@ struct PixelQuadrature
 };
 
 //! censoring leaves at least this share of the window's pixels to the fit (else none is censored)
-constexpr double kMinUncensoredShare = 0.25;
+constexpr double kMinUncensoredShare = 0.1;
+//! a censored window's fit that leaves its clipped level within this share of the step to the
+//! other level beyond the clipping level is repeated from the initial values with that level
+//! raised beyond the clipping level by kRaisedLevelShare of the step, the lower cost kept: from the
+//! levels as read the Tobit likelihood has a minimum with the clipped side's edges moved outwards
+//! (L-corners of a marker on a ground exposed at 400, clipped at 255: 1.3 px off, CONVERGED)
+constexpr double kClippedLevelShare = 0.1;
+constexpr double kRaisedLevelShare = 0.5;
 //! a gray level within this of a clipping level is at it (gray levels converted from 3 or 4
 //! clipped channels are the limit up to float rounding)
 constexpr float kClipTolerance = 1e-3f;
@@ -180,6 +188,7 @@ struct CornerFit
     double curvA = 0, curvB = 0;
     double offsetU = 0, offsetV = 0, gainU = 0, gainV = 0;  // slopes of the illumination planes (fit coordinates)
     double initAlpha = 0, initBeta = 0, initSigma = 0;       // the initial edges and blur (0: no start)
+    double cost = 0;        // the fit's final cost (sum r^2, with censored pixels their Tobit terms)
 };
 
 

@@ -10,6 +10,27 @@
 
 namespace cv { namespace subpix {
 
+/** p1: the initial values p0 with the level of the clipped side raised beyond the clipping level
+(kRaisedLevelShare of the step to the other level), when the censored window w has pixels clipped on
+one side only and the fit left that level at it or beyond it by at most kClippedLevelShare of that step */
+static bool raisedStart(const WindowData& w, const CornerFit& fit, const double* p0, double* p1)
+{
+    const bool upper = w.censoredHigh;
+    if (upper == w.censoredLow) return false;  // (none, or both sides)
+    const double fitHigh = fit.offset + std::abs(fit.gain), fitLow = fit.offset - std::abs(fit.gain);
+    // (a level below the clipping level is the flat pixels'; one far beyond it, the edges')
+    if (upper ? fitHigh < w.censorHigh || fitHigh > w.censorHigh + kClippedLevelShare * (w.censorHigh - fitLow)
+              : fitLow > w.censorLow || fitLow < w.censorLow - kClippedLevelShare * (fitHigh - w.censorLow))
+        return false;
+    double hi = p0[P_OFFSET] + std::abs(p0[P_GAIN]), lo = p0[P_OFFSET] - std::abs(p0[P_GAIN]);
+    if (upper) hi = w.censorHigh + kRaisedLevelShare * (w.censorHigh - lo);
+    else lo = w.censorLow - kRaisedLevelShare * (hi - w.censorLow);
+    std::copy(p0, p0 + NPARAMS, p1);
+    p1[P_OFFSET] = 0.5 * (hi + lo);
+    p1[P_GAIN] = (p0[P_GAIN] < 0 ? -0.5 : 0.5) * (hi - lo);
+    return hi > lo;
+}
+
 void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int type, CornerFit& out, StageData& scratch,
                const Point2d* start)
 {
@@ -33,6 +54,15 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int ty
         offset = w.toFit(offset);
     }
     fitModel(w, offset, s, type, p0, out, scratch);
+    double p1[NPARAMS];
+    if (out.status < CORNER_FAILED && raisedStart(w, out, p0, p1))
+    {
+        CornerFit raised;
+        fitModel(w, offset, s, type, p1, raised, scratch);
+        raised.iterations += out.iterations;  // (of both)
+        if (raised.status < CORNER_FAILED && raised.cost < out.cost) out = raised;
+        else out.iterations = raised.iterations;
+    }
     out.initAlpha = p0[P_ALPHA]; out.initBeta = p0[P_BETA]; out.initSigma = p0[P_SIGMA];
     double noise = 0;
     out.status = modelCheck(out, w, s, noise);

@@ -105,7 +105,8 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shap
     std::copy(p, p + NPARAMS, x.p);
     LMSettings lm;
     lm.maxIters = maxIters; lm.eps = eps;
-    lm.mu = s.params.lmDamping; lm.maxRejects = s.params.lmMaxRejects; lm.rateTest = rateTest;
+    // (not with censored pixels: see finalStep)
+    lm.mu = s.params.lmDamping; lm.maxRejects = s.params.lmMaxRejects; lm.rateTest = rateTest && sd.x.n == 0;
     // (a residual variance is the cost over the degrees of freedom)
     lm.maxSettledDecrease = kSettledChi2 / std::max(1, sd.n - freeCount(free));
     const LMResult r = levenbergMarquardt(pb, x, ne, lm);
@@ -114,7 +115,7 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shap
     {
         // the cost after the last step, taken on the linearised model (as finalStep's)
         ne.cost = std::max(ne.cost + r.linearChange, 0.0);
-        ne.rss = std::max(ne.rss + r.linearChange, 0.0);
+        if (sd.x.n == 0) ne.rss = std::max(ne.rss + r.linearChange, 0.0);  // (see finalStep)
     }
     Stage st;
     st.iterations = r.evaluations;
@@ -214,8 +215,12 @@ bool finalStep(const FitSettings& s, int shape, const PixelQuadrature& quad, Poi
           fn.set(s.params.model, pn, s.params.tanhRho, shape)))
         return false;
     const double change = linearisedChange<NPARAMS>(ne.A, ne.g, delta);
+    // with censored pixels, whose Tobit terms are far from the linearised model's quadratic, only a
+    // step that settles the cost (kSettledChi2) is taken unevaluated; the uncensored pixels' sum of
+    // squares is the one before it (the change is the censored terms' too)
+    if (sd.x.n > 0 && -change > kSettledChi2 * ne.variance(freeCount(fs.free))) return false;
     ne.cost = std::max(ne.cost + change, 0.0);
-    ne.rss = std::max(ne.rss + change, 0.0);  // (with censored pixels: near enough)
+    if (sd.x.n == 0) ne.rss = std::max(ne.rss + change, 0.0);
     std::copy(pn, pn + NPARAMS, fs.p);
     return true;
 }
@@ -256,6 +261,7 @@ static void fitResult(const WindowData& w, Point2d offset, const FitSettings& s,
     }
 
     const int N = nFit;
+    out.cost = ne.cost;
     const double sigma2 = ne.variance(freeCount(free));
     if (status == CORNER_DIVERGED)
     {

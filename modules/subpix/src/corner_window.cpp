@@ -147,7 +147,7 @@ bool WindowData::straighten(const Lens& lens)
 
 void WindowData::censor(float lo, float hi, double rounding, double noiseFloor)
 {
-    censored = false;
+    censored = censoredHigh = censoredLow = false;
     if (!(lo > -std::numeric_limits<float>::infinity()) && !(hi < std::numeric_limits<float>::infinity())) return;
     if (minValue > lo + kClipTolerance && maxValue < hi - kClipTolerance) return;  // no pixel at a clipping level
     clipLow = lo; clipHigh = hi;  // (windowNoise leaves the clipped pixels out)
@@ -172,6 +172,7 @@ void WindowData::censor(float lo, float hi, double rounding, double noiseFloor)
     // the likelihood's noise: the window's, where no pixel is clipped (a clipped plateau has none)
     censorNoise = std::max(windowNoise(*this), noiseFloor);
     censored = censorNoise > 0 && std::isfinite(censorNoise);  // (else fitted as it reads)
+    for (float sd : xside) (sd > 0 ? censoredHigh : censoredLow) = censored;
 }
 
 double windowNoise(const WindowData& w)

@@ -165,6 +165,38 @@ TEST(Subpix_Light, clipped_highlights_are_censored)
     EXPECT_NEAR(0.5 * (340 - 40) * 257, res.at<double>(0, CORNER_COL_GAIN), 15 * 257);
 }
 
+// a marker's outer corners (L-corners) on an overexposed ground, 400 and 600 for a 255 clip: three
+// quarters of the window read 255. Three things had each left corners 1.3-2.3 px off with status
+// CONVERGED and a position deviation of 0.03-0.07 px: too few pixels left uncensored to censor any
+// (fitted as read), a Tobit minimum at the levels as read (the bright level at the clip), and the
+// model check's level and range tests, which compared a level beyond the clip with the 255 the
+// window reads. Every corner the window fit refines is within 0.35 px now (its deviation ~0.1-0.4 px)
+TEST(Subpix_Light, overexposed_ground_of_a_marker)
+{
+    for (double ground : {400.0, 600.0})
+    {
+        int modelFits = 0;
+        for (int k = 0; k < 4; k++)
+        {
+            MarkerScene ms(7 + k);
+            ms.sc.noise = 2; ms.sc.gMax = ground; ms.sc.rotation = 0.3 + 0.02 * k; ms.sc.corner += Point2d(0.37 * k, 0.23 * k);
+            const Mat img = ms.render(20 + k);
+            const std::vector<Point2d> t = ms.truth();
+            std::vector<Point2f> c = ms.start(1.0, 30 + k);
+            Mat res;
+            cornerSubPixModelEx(img, c, Size(11, 11), Size(-1, -1), kCrit, res);
+            for (int i = 0; i < 4; i++)
+            {
+                const int st = (int)res.at<double>(i, CORNER_COL_STATUS);
+                if (st >= CORNER_FAILED || res.at<double>(i, CORNER_COL_TYPE) == CORNER_TYPE_GRADIENT) continue;
+                modelFits++;
+                EXPECT_LT(dist(Point2d(c[i]), t[i]), 0.35) << "ground " << ground << " marker " << k << " corner " << i;
+            }
+        }
+        EXPECT_GE(modelFits, 14) << "ground " << ground;  // (16 now)
+    }
+}
+
 // levels within the noise's reach of the limits (dark 2, bright 253, noise 5 gray levels): a third
 // of the pixels read 0 or 255. They are censored observations (a Tobit likelihood): the fitted
 // levels are the true ones; fitting them as data pulls both levels towards the middle (the
