@@ -119,8 +119,13 @@ level is \f$h - 0.5\f$ for integer depths, where rounding reads \f$h\f$ from the
 likewise at the lower level. So an overexposed square's level is fitted from its blurred edge and
 no longer pulls the corner, and levels within the noise's reach of the limits (a dark square at a
 few gray levels) are not biased by the clipped or by the truncated noise. The covariance is that of
-the censored likelihood. The initial values and the gradient test still see every pixel; a window
-where fewer than a quarter of the pixels would be left uncensored is fitted as it reads.
+the censored likelihood. The initial values and the gradient test still see every pixel; a censored
+fit that leaves the clipped side's level at the clipping level (the likelihood has a minimum there,
+near the levels as read) is repeated from the same start with that level raised beyond it, and the
+fit of lower cost is kept. The model check takes a censored side's fitted level as any level beyond
+its clipping level. A window where fewer than a tenth of the pixels (or 25) would be left
+uncensored is fitted as it reads; there a fitted level at the clipping level is the clipping's, not
+the corner's (#CORNER_MODEL_MISMATCH: an L-corner on an overexposed ground moves by a pixel and more).
 
 Neighbouring corners (CornerModelParams::neighbourCells): the corners of one call are each other's
 neighbours. A chessboard's neighbouring corners, or a marker's other corners, lie on the corner's
