@@ -103,7 +103,7 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone, c
     halfRange = 0.5 * ((double)maxValue - (double)minValue);
     clipped = (int)val.size() < expected;
     straight = false;
-    censored = false;
+    censored = censoredHigh = censoredLow = false;
     clipLow = -std::numeric_limits<float>::infinity(); clipHigh = std::numeric_limits<float>::infinity();
     return (int)val.size() >= std::max(25, expected / 2);
 }

@@ -170,10 +170,11 @@ TEST(Subpix_Light, clipped_highlights_are_censored)
 // CONVERGED and a position deviation of 0.03-0.07 px: too few pixels left uncensored to censor any
 // (fitted as read), a Tobit minimum at the levels as read (the bright level at the clip), and the
 // model check's level and range tests, which compared a level beyond the clip with the 255 the
-// window reads. Every corner the window fit refines is within 0.35 px now (its deviation ~0.1-0.4 px)
+// window reads. Every corner the window fit refines is within 0.35 px now (its deviation ~0.1-0.4 px);
+// at a ground of 1000 (the edges' lower fifth left) within 4 of its own deviations (0.2-0.4 px)
 TEST(Subpix_Light, overexposed_ground_of_a_marker)
 {
-    for (double ground : {400.0, 600.0})
+    for (double ground : {400.0, 600.0, 1000.0})
     {
         int modelFits = 0;
         for (int k = 0; k < 4; k++)
@@ -190,7 +191,10 @@ TEST(Subpix_Light, overexposed_ground_of_a_marker)
                 const int st = (int)res.at<double>(i, CORNER_COL_STATUS);
                 if (st >= CORNER_FAILED || res.at<double>(i, CORNER_COL_TYPE) == CORNER_TYPE_GRADIENT) continue;
                 modelFits++;
-                EXPECT_LT(dist(Point2d(c[i]), t[i]), 0.35) << "ground " << ground << " marker " << k << " corner " << i;
+                const double e = dist(Point2d(c[i]), t[i]);
+                const double sd = std::sqrt(res.at<double>(i, CORNER_COL_COV_XX) + res.at<double>(i, CORNER_COL_COV_YY));
+                EXPECT_LT(e, ground < 1000 ? 0.35 : 4 * sd) << "ground " << ground << " marker " << k << " corner " << i;
+                EXPECT_GT(res.at<double>(i, CORNER_COL_RMSE), 1.0);  // (the noise is 2)
             }
         }
         EXPECT_GE(modelFits, 14) << "ground " << ground;  // (16 now)
