@@ -16,9 +16,7 @@ static bool residualExplained(const CornerFit& fit, const WindowData& w, const F
     // the gain far beyond the gray levels there are)
     // (not in a window with clipped pixels fitted as they read, too few left uncensored: the
     // clipped levels bias an L-corner's edges by far more than the noise shows)
-    const bool clippedAsRead = !w.censored && (w.clipLow > -std::numeric_limits<float>::infinity() ||
-                                               w.clipHigh < std::numeric_limits<float>::infinity());
-    if (!clippedAsRead && fit.rmse <= kResidualFloor * std::min(std::abs(fit.gain), w.halfRange))
+    if (!w.clippedAsRead() && fit.rmse <= kResidualFloor * std::min(std::abs(fit.gain), w.halfRange))
         return true;
     if (!(noise > 0)) noise = windowNoise(w);
     const double tau = kResidualNoiseRatio + kResidualNoiseSpread / std::sqrt((double)std::max(fit.pixels, 1));
@@ -58,8 +56,8 @@ static bool levelsExplained(const CornerFit& fit, const WindowData& w)
 //! within kClippedLevelShare of the step from it
 static bool clippedLevel(const CornerFit& fit, const WindowData& w)
 {
-    if (w.censored) return false;
-    const double high = fit.offset + std::abs(fit.gain), low = fit.offset - std::abs(fit.gain), tol = kClippedLevelShare * (high - low);
+    if (!w.clippedAsRead()) return false;
+    const double high = fit.highLevel(), low = fit.lowLevel(), tol = kClippedLevelShare * (high - low);
     return (w.maxValue >= w.clipHigh - kClipTolerance && high >= w.clipHigh - tol) ||
            (w.minValue <= w.clipLow + kClipTolerance && low <= w.clipLow + tol);
 }
@@ -80,8 +78,8 @@ int modelCheck(const CornerFit& fit, const WindowData& w, const FitSettings& s, 
     // the fitted levels are gray levels the window has: a misfit can fake another corner type
     // with a blur of the window's size and a gain far beyond the window's range
     // (a censored side's level is any level beyond its clipping level)
-    const double high = w.censoredHigh ? std::max((double)w.maxValue, fit.offset + std::abs(fit.gain)) : w.maxValue;
-    const double low = w.censoredLow ? std::min((double)w.minValue, fit.offset - std::abs(fit.gain)) : w.minValue;
+    const double high = w.censoredHigh ? std::max((double)w.maxValue, fit.highLevel()) : w.maxValue;
+    const double low = w.censoredLow ? std::min((double)w.minValue, fit.lowLevel()) : w.minValue;
     if (std::abs(fit.gain) > kMaxGainOverRange * 0.5 * (high - low) || fit.offset < low || fit.offset > high)
         return CORNER_MODEL_MISMATCH;
     // a window clipped beyond what censoring can take (too few pixels left uncensored), fitted as it

@@ -92,6 +92,11 @@ struct WindowData
     double censorLow = 0, censorHigh = 0;  // the true gray level is below / above these (gray levels)
     double censorNoise = 0;                // the noise sigma of the censored likelihood
     void censor(float lo, float hi, double rounding, double noiseFloor);
+    //! pixels at a clipping level, none censored (too few would be left): fitted as they read
+    bool clippedAsRead() const
+    {
+        return !censored && (clipLow > -std::numeric_limits<float>::infinity() || clipHigh < std::numeric_limits<float>::infinity());
+    }
     CensoredSet censoredPixels(bool coarse) const
     {
         if (!censored) return kNoCensoredPixels;
@@ -189,6 +194,9 @@ struct CornerFit
     double offsetU = 0, offsetV = 0, gainU = 0, gainV = 0;  // slopes of the illumination planes (fit coordinates)
     double initAlpha = 0, initBeta = 0, initSigma = 0;       // the initial edges and blur (0: no start)
     double cost = 0;        // the fit's final cost (sum r^2, with censored pixels their Tobit terms)
+    //! the fitted corner's two gray levels, kappa +- |lambda| (at the corner)
+    double highLevel() const { return offset + std::abs(gain); }
+    double lowLevel() const { return offset - std::abs(gain); }
 };
 
 

@@ -17,7 +17,7 @@ static bool raisedStart(const WindowData& w, const CornerFit& fit, const double*
 {
     const bool upper = w.censoredHigh;
     if (upper == w.censoredLow) return false;  // (none, or both sides)
-    const double fitHigh = fit.offset + std::abs(fit.gain), fitLow = fit.offset - std::abs(fit.gain);
+    const double fitHigh = fit.highLevel(), fitLow = fit.lowLevel();
     // (a level below the clipping level is the flat pixels'; one far beyond it, the edges')
     if (upper ? fitHigh < w.censorHigh || fitHigh > w.censorHigh + kClippedLevelShare * (w.censorHigh - fitLow)
               : fitLow > w.censorLow || fitLow < w.censorLow - kClippedLevelShare * (fitHigh - w.censorLow))
