@@ -70,8 +70,8 @@ void CornerIndex::near(int self, std::vector<int>& out) const
         for (int x = std::max(bx - 1, 0); x <= std::min(bx + 1, gx_ - 1); x++)
             for (int m = start_[y * gx_ + x]; m < start_[y * gx_ + x + 1]; m++)
             {
-                const Point2d& q = pts_[order_[m]];
-                if (order_[m] != self && std::hypot(q.x - p.x, q.y - p.y) <= radius_) out.push_back(order_[m]);
+                const Point2d d = pts_[order_[m]] - p;
+                if (order_[m] != self && d.x * d.x + d.y * d.y <= radius_ * radius_) out.push_back(order_[m]);
             }
 }
 

@@ -58,6 +58,7 @@ struct WindowData
     std::vector<float> buf;           // (2w+3)x(2h+3) gray values incl. a 1-pixel rim, NaN outside
     std::vector<float> u, v, val;     // the pixels the fit uses
     std::vector<float> cu, cv, cval;  // those with even u and v (the coarse stage)
+    Size grid = Size(-1, -1);         // u, v, cu, cv are all pixels of a window of this half-size
     bool clipped = false;             // some pixels were outside the image or not finite
     float minValue = 0, maxValue = 0; // range of the gray values
     double halfRange = 0;             // (maxValue - minValue) / 2
@@ -65,6 +66,8 @@ struct WindowData
     //! false when too few pixels are usable (less than half of the window or 25 pixels); with a
     //! cell, the pixels outside it are left out (NaN in buf, not counted as outside the image)
     bool load(const Mat& img, Point2d corner, Size win, Size zeroZone, const CornerCell* cell = 0);
+    //! load's pixels of a window inside the image, of integer gray levels (none is NaN)
+    void loadWhole();
     //! the coarse grid (every other row and column) or all the pixels the fit uses
     PixelSet pixels(bool coarse) const
     {

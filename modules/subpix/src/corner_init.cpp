@@ -73,7 +73,8 @@ Point2d gradientStart(const GradientSums& st, Point2d offset)
     const double det = st.gxx * st.gyy - st.gxy * st.gxy;
     if (!(det > 1e-9 * (st.gxx + st.gyy) * (st.gxx + st.gyy))) return offset;
     const Point2d q((st.gyy * st.bx - st.gxy * st.by) / det, (st.gxx * st.by - st.gxy * st.bx) / det);
-    return std::hypot(q.x - offset.x, q.y - offset.y) < kMaxGradientStart ? q : offset;
+    const Point2d d = q - offset;
+    return d.x * d.x + d.y * d.y < kMaxGradientStart * kMaxGradientStart ? q : offset;
 }
 
 //! the two edge inclinations alpha < beta < alpha + pi from the two peaks of the orientation
@@ -81,19 +82,23 @@ Point2d gradientStart(const GradientSums& st, Point2d offset)
 bool edgeAngles(const GradientSums& st, double& alpha, double& beta)
 {
     const int NB = kOrientationBins;
-    double smooth[NB];
+    // the histogram smoothed (circular), with one bin of each neighbour on either side
+    double smooth[NB + 2];
     for (int b = 0; b < NB; b++)
-        smooth[b] = st.hist[(b + NB - 1) % NB] + 2 * st.hist[b] + st.hist[(b + 1) % NB];
-    const int b1 = (int)(std::max_element(smooth, smooth + NB) - smooth);
+        smooth[b + 1] = st.hist[b == 0 ? NB - 1 : b - 1] + 2 * st.hist[b] + st.hist[b == NB - 1 ? 0 : b + 1];
+    smooth[0] = smooth[NB]; smooth[NB + 1] = smooth[1];
+    const double* sm = smooth + 1;
+    int b1 = 0;
+    for (int b = 1; b < NB; b++) b1 = sm[b] > sm[b1] ? b : b1;  // (the first of equal maxima)
     int b2 = -1;
     for (int b = 0; b < NB; b++)
     {
         int d = std::abs(b - b1); d = std::min(d, NB - d);
         if (d < kMinPeakSeparation) continue;
-        if (smooth[b] < smooth[(b + NB - 1) % NB] || smooth[b] < smooth[(b + 1) % NB]) continue;
-        if (b2 < 0 || smooth[b] > smooth[b2]) b2 = b;
+        if (sm[b] < sm[b - 1] || sm[b] < sm[b + 1]) continue;
+        if (b2 < 0 || sm[b] > sm[b2]) b2 = b;
     }
-    if (!(smooth[b1] > 0) || b2 < 0 || smooth[b2] < kSecondPeakShare * smooth[b1])
+    if (!(sm[b1] > 0) || b2 < 0 || sm[b2] < kSecondPeakShare * sm[b1])
         return false;
     // each peak: the weighted circular mean (doubled angles) of the orientations near it
     double sc[2] = {0, 0}, ss2[2] = {0, 0};

@@ -124,7 +124,8 @@ static void fitStart(Point2d c0, const FitSettings& s, const WindowData& w, Stag
     // image; the edges' angles there are the image's at the window centre), else the input
     Point2d at(fit.x, fit.y), image;
     if (w.straight) at = w.frame.toImage(at, image) ? image - Point2d(w.center) : offset0;
-    st.at = fit.status < CORNER_FAILED && std::hypot(at.x - offset0.x, at.y - offset0.y) <= s.maxShift ? at : offset0;
+    const Point2d moved = at - offset0;
+    st.at = fit.status < CORNER_FAILED && moved.x * moved.x + moved.y * moved.y <= s.maxShift * s.maxShift ? at : offset0;
     st.c1 = c0;
     if (fit.status < CORNER_FAILED) fitToImage(w, c0, s.maxShift, fit, st.c1);  // (may find it too far: failed)
 }

@@ -64,8 +64,9 @@ struct CornerProblem
     unsigned free;
     Point2d offset;
     double maxSigma;  // the blur stays below the window's half-size
+    int model;        // CornerModelType
 
-    bool set(CornerModel& f, const State& x) const { return f.set(s.params.model, x.p, s.params.tanhRho, shape); }
+    bool set(CornerModel& f, const State& x) const { return f.set(model, x.p, s.params.tanhRho, shape); }
     bool accumulate(const State& x, Normal& ne) const
     {
         CornerModel f;
@@ -94,13 +95,42 @@ struct CornerProblem
     double stepSize2(const State&, const Vec& d) const { return d[P_X] * d[P_X] + d[P_Y] * d[P_Y]; }
 };
 
+//! the small windows' stage takes its first step on the tanh form (tanhStep) from this many pixels
+//! (7 x 7: the exact pass 0.68 us, the tanh one 0.60; at 5 x 5 the fits of the speed board took more
+//! steps, their RMS error 0.176 -> 0.184 px)
+constexpr int kTanhStepPixels = 40;
+
+/** The first step of the exact model's stage pb from x on the tanh form (its pass costs 60-70 % of the
+exact one's), taken without evaluating the tanh form again: kept (x moved, ne the exact normal
+equations there, lm told so) when the exact cost there is below the tanh form's at x; the passes
+it took. */
+int tanhStep(const CornerProblem& pb, CornerProblem::State& x, Normal& ne, LMSettings& lm)
+{
+    CornerProblem pt = pb;
+    pt.model = CORNER_MODEL_TANH;
+    Normal n0;
+    if (!pt.accumulate(x, n0)) return 0;
+    const CornerProblem::Vec d = pt.step(n0, lm.mu);
+    const CornerProblem::State x1 = pt.update(x, d);
+    if (!(pb.inBound(x1) && pb.admissible(x1, d) && pb.accumulate(x1, ne))) return 1;
+    if (!(ne.cost < n0.cost)) return 2;
+    x = x1;
+    lm.evaluated = true;
+    lm.prevStep2 = pb.stepSize2(x, d);
+    return 2;
+}
+
 /** Levenberg–Marquardt on the stage's pixels (sd), from p (updated in place) for at most maxIters
 steps, stopping when the corner moves by less than eps, the parameters free. ne receives the
-normal equations at the final p (at the previous one after a step below eps). */
+normal equations at the final p (at the previous one after a step below eps). rateTest: the stage
+also stops on the rate test; fromStart: p are the initial values, the first step is on the tanh
+form (tanhStep: the exact model, no censored pixel, kTanhStepPixels; not the coarse stage of large
+windows, whose exact steps from there took more passes: 3.09 -> 3.43 per corner at 23 x 23). */
 Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shape, const PixelQuadrature& quad,
-              Point2d offset, int maxIters, double eps, double* p, Normal& ne, unsigned free, bool rateTest = false)
+              Point2d offset, int maxIters, double eps, double* p, Normal& ne, unsigned free, bool rateTest = false,
+              bool fromStart = false)
 {
-    const CornerProblem pb{s, sd, quad, shape, free, offset, (double)std::max(w.halfW, w.halfH)};
+    const CornerProblem pb{s, sd, quad, shape, free, offset, (double)std::max(w.halfW, w.halfH), s.params.model};
     CornerProblem::State x;
     std::copy(p, p + NPARAMS, x.p);
     LMSettings lm;
@@ -109,7 +139,10 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shap
     lm.mu = s.params.lmDamping; lm.maxRejects = s.params.lmMaxRejects; lm.rateTest = rateTest && sd.x.n == 0;
     // (a residual variance is the cost over the degrees of freedom)
     lm.maxSettledDecrease = kSettledChi2 / std::max(1, sd.n - freeCount(free));
-    const LMResult r = levenbergMarquardt(pb, x, ne, lm);
+    const bool tanhFirst = fromStart && sd.x.n == 0 && maxIters > 1 && pb.model == CORNER_MODEL_EXACT && sd.n >= kTanhStepPixels;
+    const int first = tanhFirst ? tanhStep(pb, x, ne, lm) : 0;
+    LMResult r = levenbergMarquardt(pb, x, ne, lm);
+    r.evaluations += first;
     std::copy(x.p, x.p + NPARAMS, p);
     if (r.linearStep)
     {
@@ -141,9 +174,12 @@ void canonicalAngles(double& alpha, double& beta, double& lambda, double& ca, do
 bool positionCovariance(const MatP& A, unsigned free, double sigma2, Matx22d& cov)
 {
     const FreeCholesky<NPARAMS> chol(A, free);
-    if (!chol.ok) return false;
-    const VecP cx = chol.solve(VecP::Unit(P_X)) * sigma2, cy = chol.solve(VecP::Unit(P_Y)) * sigma2;
-    cov = Matx22d(cx[P_X], cx[P_Y], cx[P_Y], cy[P_Y]);
+    if (!chol.ok || chol.idx[0] != P_X || chol.idx[1] != P_Y) return false;
+    // (A^-1)_ij = sum_k y_i[k] y_j[k] with y_i the columns of L^-1 of the position's two parameters
+    double yx[NPARAMS], yy[NPARAMS], xx = 0, xy = 0, yy2 = 0;
+    chol.inverseColumn(0, yx); chol.inverseColumn(1, yy);
+    for (int k = 0; k < chol.n; k++) { xx += yx[k] * yx[k]; xy += yx[k] * yy[k]; yy2 += yy[k] * yy[k]; }
+    cov = Matx22d(sigma2 * xx, sigma2 * xy, sigma2 * xy, sigma2 * yy2);
     return std::isfinite(cov(0, 0)) && std::isfinite(cov(0, 1)) && std::isfinite(cov(1, 1)) && cov(0, 0) >= 0 && cov(1, 1) >= 0;
 }
 
@@ -210,7 +246,7 @@ bool finalStep(const FitSettings& s, int shape, const PixelQuadrature& quad, Poi
     for (int i = 0; i < NPARAMS; i++) pn[i] = fs.p[i] + delta[i];
     const double dx = pn[P_X] - offset.x, dy = pn[P_Y] - offset.y;
     CornerModel fn;
-    if (!(delta.allFinite() && std::hypot(delta[P_X], delta[P_Y]) <= kFinalStep &&
+    if (!(delta.allFinite() && delta[P_X] * delta[P_X] + delta[P_Y] * delta[P_Y] <= kFinalStep * kFinalStep &&
           dx * dx + dy * dy <= s.maxShift * s.maxShift && pn[P_SIGMA] > kMinSigma &&
           fn.set(s.params.model, pn, s.params.tanhRho, shape)))
         return false;
@@ -305,7 +341,7 @@ static void fitResult(const WindowData& w, Point2d offset, const FitSettings& s,
     out.curvA = ca; out.curvB = cb;
     out.covXX = cov(0, 0); out.covXY = cov(0, 1); out.covYY = cov(1, 1);
     out.pixels = N;
-    out.shift = std::hypot(p[P_X] - offset.x, p[P_Y] - offset.y);
+    out.shift = std::sqrt((p[P_X] - offset.x) * (p[P_X] - offset.x) + (p[P_Y] - offset.y) * (p[P_Y] - offset.y));
 }
 
 /** The schedule: a coarse stage on a quarter of the pixels (every other row and column) until the
@@ -335,7 +371,7 @@ void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int sha
     if (s.maxIters > 1 || !sparse)
     {
         sd.select(w, sparse);
-        coarse = lmStage(w, sd, s, shape, quad, offset, sparse ? s.maxIters - 1 : s.maxIters, std::max(s.eps, kCoarseEps), fs.p, fs.ne, fs.free, !sparse);
+        coarse = lmStage(w, sd, s, shape, quad, offset, sparse ? s.maxIters - 1 : s.maxIters, std::max(s.eps, kCoarseEps), fs.p, fs.ne, fs.free, !sparse, !sparse);
         if (coarse.status == CORNER_DIVERGED || coarse.status == CORNER_DEGENERATE)
         {
             out.status = coarse.status; out.iterations = coarse.iterations;

@@ -62,6 +62,20 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone, c
             r[i] = std::numeric_limits<float>::quiet_NaN();
         }
     }
+    straight = false;
+    censored = censoredHigh = censoredLow = false;
+    clipLow = -std::numeric_limits<float>::infinity(); clipHigh = std::numeric_limits<float>::infinity();
+    // a window of integer gray levels inside the image, without a zero zone or a cell: all its
+    // pixels, whose coordinates the last such window of its size has left in u, v, cu, cv
+    const bool whole = (img.depth() == CV_8U || img.depth() == CV_16U) && !(cell && cell->n > 0) &&
+                       (zeroZone.width < 0 || zeroZone.height < 0) && center.x - halfW >= 0 && center.y - halfH >= 0 &&
+                       center.x + halfW < img.cols && center.y + halfH < img.rows;
+    if (whole)
+    {
+        loadWhole();
+        return val.size() >= 25;
+    }
+    grid = Size(-1, -1);
     // the usable pixels, written through pointers into buffers of the largest size
     const size_t maxN = (size_t)(2 * halfW + 1) * (2 * halfH + 1);
     u.resize(maxN); v.resize(maxN); val.resize(maxN);
@@ -102,10 +116,42 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone, c
     maxValue = n > 0 ? hi : 0.f;
     halfRange = 0.5 * ((double)maxValue - (double)minValue);
     clipped = (int)val.size() < expected;
-    straight = false;
-    censored = censoredHigh = censoredLow = false;
-    clipLow = -std::numeric_limits<float>::infinity(); clipHigh = std::numeric_limits<float>::infinity();
     return (int)val.size() >= std::max(25, expected / 2);
+}
+
+void WindowData::loadWhole()
+{
+    const int W = 2 * halfW + 1, H = 2 * halfH + 1;
+    if (grid != Size(halfW, halfH))
+    {
+        u.clear(); v.clear(); cu.clear(); cv.clear();
+        for (int j = -halfH; j <= halfH; j++)
+            for (int i = -halfW; i <= halfW; i++)
+            {
+                u.push_back((float)i); v.push_back((float)j);
+                if (!(i & 1) && !(j & 1)) { cu.push_back((float)i); cv.push_back((float)j); }
+            }
+        grid = Size(halfW, halfH);
+    }
+    // the gray values row by row (those of the coarse grid: even rows and columns), their range
+    val.resize((size_t)W * H); cval.resize(cu.size());
+    float lo = std::numeric_limits<float>::max(), hi = -lo;
+    float* pg = val.data();
+    float* qg = cval.data();
+    for (int j = -halfH; j <= halfH; j++, pg += W)
+    {
+        const float* r = row(j) - halfW;
+        for (int i = 0; i < W; i++)
+        {
+            pg[i] = r[i];
+            lo = std::min(lo, r[i]); hi = std::max(hi, r[i]);
+        }
+        if (j & 1) continue;
+        for (int i = halfW & 1; i < W; i += 2) *qg++ = r[i];
+    }
+    minValue = lo; maxValue = hi;
+    halfRange = 0.5 * ((double)maxValue - (double)minValue);
+    clipped = false;
 }
 
 bool WindowData::straighten(const Lens& lens)

@@ -10,61 +10,112 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <Eigen/Dense>
 
 namespace cv { namespace subpix {
 
+//! a loop the compiler unrolls completely when its trip count is a constant (the fixed-size
+//! factorisations below: their chains of dependent operations overlap only when unrolled)
+#if defined(__clang__)
+#define SUBPIX_UNROLL _Pragma("unroll")
+#elif defined(__GNUC__)
+#define SUBPIX_UNROLL _Pragma("GCC unroll 16")
+#else
+#define SUBPIX_UNROLL
+#endif
+
 /** Cholesky factorisation M = L L^T of the block of the free parameters (bit i of free: parameter
 i) of a symmetric N x N matrix, damped: of M + mu diag(M) (diagonal entries at least 1e-12 for the
-damping); ok = false when that block is not positive definite. */
+damping); ok = false when that block is not positive definite. The factorisation and the solve run
+at the block's size as a compile-time constant (a 7 x 7 block: 0.13 instead of 0.29 us). */
 template<int N> struct FreeCholesky
 {
     typedef Eigen::Matrix<double, N, N> Mat;
     typedef Eigen::Matrix<double, N, 1> Vec;
     int n = 0;       // free parameters
     int idx[N];      // their indices, in order
-    double L[N][N];
+    double L[N][N];  // the factor (lower triangle), in the free parameters' order
+    double inv[N];   // 1 / L[i][i]
     bool ok = false;
 
     FreeCholesky(const Mat& M, unsigned free, double mu = 0)
     {
         for (int i = 0; i < N; i++)
             if ((free >> i) & 1) idx[n++] = i;
-        for (int j = 0; j < n && j < N; j++)  // (j < N: n <= N, which the compiler cannot see)
+        // the damped block's lower triangle, factorised in place
+        for (int i = 0; i < n && i < N; i++)  // (i < N: n <= N, which the compiler cannot see)
         {
-            const double mjj = M(idx[j], idx[j]);
-            double d = mjj + mu * std::max(mjj, 1e-12);
-            for (int k = 0; k < j; k++) d -= L[j][k] * L[j][k];
-            if (!(d > 0)) return;  // also NaN
-            L[j][j] = std::sqrt(d);
-            const double inv = 1 / L[j][j];
-            for (int i = j + 1; i < n; i++)
-            {
-                double s = M(idx[i], idx[j]);
-                for (int k = 0; k < j; k++) s -= L[i][k] * L[j][k];
-                L[i][j] = s * inv;
-            }
+            for (int j = 0; j <= i; j++) L[i][j] = M(idx[i], idx[j]);
+            L[i][i] += mu * std::max(L[i][i], 1e-12);
         }
-        ok = true;
+        ok = factor(std::integral_constant<int, N>());
     }
     //! x = M^-1 b on the free parameters, 0 on the held ones
     Vec solve(const Vec& b) const
     {
         double y[N];
-        for (int i = 0; i < n; i++)
-        {
-            double s = b[idx[i]];
-            for (int k = 0; k < i; k++) s -= L[i][k] * y[k];
-            y[i] = s / L[i][i];
-        }
+        for (int i = 0; i < n && i < N; i++) y[i] = b[idx[i]];
+        solve(y, std::integral_constant<int, N>());
         Vec x = Vec::Zero();
-        for (int i = n - 1; i >= 0; i--)
-        {
-            double s = y[i];
-            for (int k = i + 1; k < n; k++) s -= L[k][i] * x[idx[k]];
-            x[idx[i]] = s / L[i][i];
-        }
+        for (int i = 0; i < n && i < N; i++) x[idx[i]] = y[i];
         return x;
+    }
+    //! column c of L^-1 (free parameters' order; 0 above c): (M^-1)_ij = sum_k y_i[k] y_j[k]
+    void inverseColumn(int c, double* y) const
+    {
+        for (int i = 0; i < c && i < N; i++) y[i] = 0;
+        y[c] = inv[c];
+        for (int i = c + 1; i < n && i < N; i++)
+        {
+            double s = 0;
+            for (int k = c; k < i; k++) s -= L[i][k] * y[k];
+            y[i] = s * inv[i];
+        }
+    }
+
+private:
+    //! the factorisation of the leading K x K block, column by column, each updating the block
+    //! after it (the updates are independent of each other)
+    template<int K> bool factorFixed()
+    {
+        SUBPIX_UNROLL for (int j = 0; j < K; j++)
+        {
+            const double d = L[j][j];
+            if (!(d > 0)) return false;  // also NaN
+            L[j][j] = std::sqrt(d);
+            inv[j] = 1 / L[j][j];
+            SUBPIX_UNROLL for (int i = j + 1; i < K; i++) L[i][j] *= inv[j];
+            SUBPIX_UNROLL for (int i = j + 1; i < K; i++)
+                SUBPIX_UNROLL for (int k = j + 1; k <= i; k++) L[i][k] -= L[i][j] * L[k][j];
+        }
+        return true;
+    }
+    //! y = (L L^T)^-1 y on the leading K entries: forward, then back substitution, by columns
+    template<int K> void solveFixed(double* y) const
+    {
+        SUBPIX_UNROLL for (int k = 0; k < K; k++)
+        {
+            y[k] *= inv[k];
+            SUBPIX_UNROLL for (int i = k + 1; i < K; i++) y[i] -= L[i][k] * y[k];
+        }
+        SUBPIX_UNROLL for (int k = K - 1; k >= 0; k--)
+        {
+            y[k] *= inv[k];
+            SUBPIX_UNROLL for (int i = 0; i < k; i++) y[i] -= L[k][i] * y[k];
+        }
+    }
+    // (the dispatch from n to its size K)
+    bool factor(std::integral_constant<int, 0>) { return true; }
+    template<int K> bool factor(std::integral_constant<int, K>)
+    {
+        return n == K ? factorFixed<K>() : factor(std::integral_constant<int, K - 1>());
+    }
+    void solve(double*, std::integral_constant<int, 0>) const {}
+    template<int K> void solve(double* y, std::integral_constant<int, K>) const
+    {
+        if (n == K) solveFixed<K>(y);
+        else solve(y, std::integral_constant<int, K - 1>());
     }
 };
 
@@ -99,12 +150,16 @@ template<int N>
 double linearisedChange(const Eigen::Matrix<double, N, N>& A, const Eigen::Matrix<double, N, 1>& g,
                         const Eigen::Matrix<double, N, 1>& delta)
 {
-    double q = 0;
+    // (over the parameters that move: the held ones' zeros add nothing)
+    int nz = 0, at[N];
     for (int i = 0; i < N; i++)
+        if (delta[i] != 0) at[nz++] = i;
+    double q = 0;
+    for (int a = 0; a < nz; a++)
     {
-        if (delta[i] == 0) continue;
+        const int i = at[a];
         double r = 0;
-        for (int j = 0; j < N; j++) r += A(i, j) * delta[j];
+        for (int b = 0; b < nz; b++) r += A(i, at[b]) * delta[at[b]];
         q += delta[i] * (2 * g[i] + r);
     }
     return q;
@@ -120,6 +175,10 @@ struct LMSettings
     //! also converged when the move the steps have left, were they to shrink on at the rate q of this
     //! step to the previous (undamped) one, s q / (1 - q), is at most eps (q at most 1/2)
     bool rateTest = false;
+    //! the squared size of the step that led to the start, for the rate test's first step (0: none)
+    double prevStep2 = 0;
+    //! the normal equations passed in are those at the start already (a step taken before)
+    bool evaluated = false;
     //! a step of size at most eps ends the iterations only when the cost decrease the linearised
     //! model predicts for it is at most this share of the cost (< 0: whatever it is): a corner
     //! that stays put while the other parameters still move (a blur far from its value) has not
@@ -162,11 +221,11 @@ template<class Problem, class State, class Normal>
 LMResult levenbergMarquardt(Problem& pb, State& x, Normal& ne, const LMSettings& s)
 {
     LMResult res;
-    if (!pb.accumulate(x, ne)) { res.status = LM_INVALID; return res; }
-    res.evaluations = 1;
+    if (!s.evaluated && !pb.accumulate(x, ne)) { res.status = LM_INVALID; return res; }
+    res.evaluations = s.evaluated ? 0 : 1;
     double mu = s.mu;
     int rejects = 0;
-    double prevSize2 = 0;  // the last accepted step's size^2, when the damping did not rise after it
+    double prevSize2 = s.prevStep2;  // the last accepted step's size^2, when the damping did not rise after it
     Normal trial;
     for (int it = 0; it < s.maxIters; it++)
     {
