@@ -89,14 +89,17 @@ bool edgeAngles(const GradientSums& st, double& alpha, double& beta)
     smooth[0] = smooth[NB]; smooth[NB + 1] = smooth[1];
     const double* sm = smooth + 1;
     int b1 = 0;
-    for (int b = 1; b < NB; b++) b1 = sm[b] > sm[b1] ? b : b1;  // (the first of equal maxima)
+    double top = sm[0];
+    for (int b = 1; b < NB; b++)
+        if (sm[b] > top) { top = sm[b]; b1 = b; }  // (the first of equal maxima)
+    // the second: the highest local maximum far enough from the first (the first of equal ones)
     int b2 = -1;
+    double second = 0;
     for (int b = 0; b < NB; b++)
     {
         int d = std::abs(b - b1); d = std::min(d, NB - d);
-        if (d < kMinPeakSeparation) continue;
-        if (sm[b] < sm[b - 1] || sm[b] < sm[b + 1]) continue;
-        if (b2 < 0 || sm[b] > sm[b2]) b2 = b;
+        const bool peak = d >= kMinPeakSeparation && !(sm[b] < sm[b - 1]) && !(sm[b] < sm[b + 1]);
+        if (peak && (b2 < 0 || sm[b] > second)) { b2 = b; second = sm[b]; }
     }
     if (!(sm[b1] > 0) || b2 < 0 || sm[b2] < kSecondPeakShare * sm[b1])
         return false;

@@ -52,6 +52,13 @@ struct CornerModel
     double g = 0, dg = 0;                    // 1 - 4 theta1/pi, and d/dtheta1
     double d1 = 1, d2 = 0, dd1 = 0, dd2 = 0; // delta1, delta2 of Eq. 9 and d/dtheta1
 
+    //! set() would succeed for these parameters (without its quadrature's nodes)
+    static bool admissible(const double* params)
+    {
+        const double sa = std::sin(params[P_ALPHA]), ca = std::cos(params[P_ALPHA]);
+        const double sb = std::sin(params[P_BETA]), cb = std::cos(params[P_BETA]);
+        return std::abs(ca * cb + sa * sb) <= BivariateNormal::kMaxRho && params[P_SIGMA] > 0;
+    }
     //! false when the shear is too small for the model (|rho| above BivariateNormal::kMaxRho);
     //! the L model (a wedge) is always the exact one
     bool set(int modelType, const double* params, double tanhRho, int cornerShape = CORNER_TYPE_X)

@@ -81,7 +81,7 @@ struct CornerProblem
         for (int i = 0; i < NPARAMS; i++) xn.p[i] = x.p[i] + d[i];
         return xn;
     }
-    bool evaluable(const State& x) const { CornerModel f; return set(f, x); }
+    bool evaluable(const State& x) const { return CornerModel::admissible(x.p); }
     bool inBound(const State& x) const
     {
         const double dx = x.p[P_X] - offset.x, dy = x.p[P_Y] - offset.y;
@@ -139,7 +139,9 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shap
     lm.mu = s.params.lmDamping; lm.maxRejects = s.params.lmMaxRejects; lm.rateTest = rateTest && sd.x.n == 0;
     // (a residual variance is the cost over the degrees of freedom)
     lm.maxSettledDecrease = kSettledChi2 / std::max(1, sd.n - freeCount(free));
-    const bool tanhFirst = fromStart && sd.x.n == 0 && maxIters > 1 && pb.model == CORNER_MODEL_EXACT && sd.n >= kTanhStepPixels;
+    // (the L-corner has no tanh form: CornerModel::set)
+    const bool tanhFirst = fromStart && sd.x.n == 0 && maxIters > 1 && pb.model == CORNER_MODEL_EXACT &&
+                           shape != CORNER_TYPE_L && sd.n >= kTanhStepPixels;
     const int first = tanhFirst ? tanhStep(pb, x, ne, lm) : 0;
     LMResult r = levenbergMarquardt(pb, x, ne, lm);
     r.evaluations += first;
@@ -245,10 +247,9 @@ bool finalStep(const FitSettings& s, int shape, const PixelQuadrature& quad, Poi
     double pn[NPARAMS];
     for (int i = 0; i < NPARAMS; i++) pn[i] = fs.p[i] + delta[i];
     const double dx = pn[P_X] - offset.x, dy = pn[P_Y] - offset.y;
-    CornerModel fn;
     if (!(delta.allFinite() && delta[P_X] * delta[P_X] + delta[P_Y] * delta[P_Y] <= kFinalStep * kFinalStep &&
           dx * dx + dy * dy <= s.maxShift * s.maxShift && pn[P_SIGMA] > kMinSigma &&
-          fn.set(s.params.model, pn, s.params.tanhRho, shape)))
+          CornerModel::admissible(pn)))
         return false;
     const double change = linearisedChange<NPARAMS>(ne.A, ne.g, delta);
     // with censored pixels, whose Tobit terms are far from the linearised model's quadratic, only a
@@ -289,8 +290,7 @@ static void fitResult(const WindowData& w, Point2d offset, const FitSettings& s,
     const Normal& ne = fs.ne;
     const int status = fs.status;
     const unsigned free = fs.free;
-    CornerModel f;
-    if (status == CORNER_DEGENERATE || !f.set(s.params.model, p, s.params.tanhRho, shape))
+    if (status == CORNER_DEGENERATE || !CornerModel::admissible(p))
     {
         out.status = CORNER_DEGENERATE;
         return;
@@ -304,7 +304,9 @@ static void fitResult(const WindowData& w, Point2d offset, const FitSettings& s,
         out.status = status;
         return;
     }
-    if (std::abs(f.rho) > kMaxEdgeCos)
+    // (the edges' cos(alpha - beta), as CornerModel::set has it)
+    const double rho = std::cos(p[P_ALPHA]) * std::cos(p[P_BETA]) + std::sin(p[P_ALPHA]) * std::sin(p[P_BETA]);
+    if (std::abs(rho) > kMaxEdgeCos)
     {
         out.status = CORNER_DEGENERATE;
         return;
@@ -349,8 +351,9 @@ corner moves by less than kCoarseEps, then the final step on all pixels (those b
 CornerModel::kTail sigmas of both edges enter the normal equations as the ideal step), or the
 Levenberg–Marquardt iterations on them when that step is too large. Small windows (a coarse grid
 below kCoarseGridPixels) run one stage on all pixels, which stops on the rate test too (LMSettings::
-rateTest): its last step, whose move with those it leaves is below eps, is the final step (taken
-without evaluating the model again). Then the optional curvature test and the result. */
+rateTest): its first step is on the tanh form (tanhStep), its last step, whose move with those it
+leaves is below eps, is the final step (taken without evaluating the model again). Then the optional
+curvature test and the result. */
 void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int shape, const double* p0, CornerFit& out,
               StageData& sd)
 {

@@ -60,6 +60,8 @@ The fit of one window (paper Sec. 3.2–3.3, with a schedule of its own):
    stage on all pixels instead, until the corner moves by less than max(criteria.epsilon, 0.005 px)
    or the steps shrink fast enough that the move they leave is (a step s at the rate q of the
    previous one leaves s q / (1 - q)), and its last step, taken on the linearised model, is the final one;
+   their first step (from 7×7, the exact model's X-corner) is taken on the tanh form, whose pass costs
+   less, and kept when the exact cost after it is below the tanh form's before it;
 4. model check (the fit must explain its window, else #CORNER_MODEL_MISMATCH): the blur is not
    below the pixel's own (0.2 px), the corner is not held at the maxShift boundary, and the RMSE
    is below 20 % of the contrast or within \f$1.4 + 3/\sqrt N\f$ of the noise level the window
