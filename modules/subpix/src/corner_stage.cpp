@@ -124,8 +124,9 @@ int tanhStep(const CornerProblem& pb, CornerProblem::State& x, Normal& ne, LMSet
 steps, stopping when the corner moves by less than eps, the parameters free. ne receives the
 normal equations at the final p (at the previous one after a step below eps). rateTest: the stage
 also stops on the rate test; fromStart: p are the initial values, the first step is on the tanh
-form (tanhStep: the exact model, no censored pixel, kTanhStepPixels; not the coarse stage of large
-windows, whose exact steps from there took more passes: 3.09 -> 3.43 per corner at 23 x 23). */
+form (tanhStep: the exact model, no censored pixel, kTanhStepPixels; with the rate test, which ends
+the stage at the exact step after it: without it, the coarse stage of 23 x 23 windows took 3.43
+instead of 3.09 passes per corner, with it 3.01). */
 Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shape, const PixelQuadrature& quad,
               Point2d offset, int maxIters, double eps, double* p, Normal& ne, unsigned free, bool rateTest = false,
               bool fromStart = false)
@@ -347,13 +348,13 @@ static void fitResult(const WindowData& w, Point2d offset, const FitSettings& s,
 }
 
 /** The schedule: a coarse stage on a quarter of the pixels (every other row and column) until the
-corner moves by less than kCoarseEps, then the final step on all pixels (those beyond
-CornerModel::kTail sigmas of both edges enter the normal equations as the ideal step), or the
-Levenberg–Marquardt iterations on them when that step is too large. Small windows (a coarse grid
-below kCoarseGridPixels) run one stage on all pixels, which stops on the rate test too (LMSettings::
-rateTest): its first step is on the tanh form (tanhStep), its last step, whose move with those it
-leaves is below eps, is the final step (taken without evaluating the model again). Then the optional
-curvature test and the result. */
+corner moves by less than kCoarseEps, or the steps shrink fast enough that the move they leave is
+(the rate test, LMSettings::rateTest), its first step on the tanh form (tanhStep); then the final
+step on all pixels (those beyond CornerModel::kTail sigmas of both edges enter the normal equations
+as the ideal step), or the Levenberg–Marquardt iterations on them when that step is too large. Small
+windows (a coarse grid below kCoarseGridPixels) run that stage on all pixels: its last step, whose
+move with those it leaves is below eps, is the final step (taken without evaluating the model
+again). Then the optional curvature test and the result. */
 void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int shape, const double* p0, CornerFit& out,
               StageData& sd)
 {
@@ -374,7 +375,7 @@ void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int sha
     if (s.maxIters > 1 || !sparse)
     {
         sd.select(w, sparse);
-        coarse = lmStage(w, sd, s, shape, quad, offset, sparse ? s.maxIters - 1 : s.maxIters, std::max(s.eps, kCoarseEps), fs.p, fs.ne, fs.free, !sparse, !sparse);
+        coarse = lmStage(w, sd, s, shape, quad, offset, sparse ? s.maxIters - 1 : s.maxIters, std::max(s.eps, kCoarseEps), fs.p, fs.ne, fs.free, true, true);
         if (coarse.status == CORNER_DIVERGED || coarse.status == CORNER_DEGENERATE)
         {
             out.status = coarse.status; out.iterations = coarse.iterations;

@@ -53,15 +53,14 @@ The fit of one window (paper Sec. 3.2–3.3, with a schedule of its own):
 2. coarse stage: Levenberg–Marquardt (damping by the gain ratio, @cite Nielsen1999) on every other
    row and column of the window until the corner moves by less than max(criteria.epsilon, 0.005 px)
    (and the step's predicted decrease of the cost is within 50 residual variances: a corner that
-   stays put while the blur or the edges still move far has not converged);
+   stays put while the blur or the edges still move far has not converged), or the steps shrink fast
+   enough that the move they leave is (a step s at the rate q of the previous one leaves
+   s q / (1 - q)); its first step (the exact model's X-corner, from 7×7) is taken on the tanh form,
+   whose pass costs less, and kept when the exact cost after it is below the tanh form's before it;
 3. final step: one Gauss–Newton step on all pixels of the window from the coarse solution
    (Levenberg–Marquardt iterations instead when it would move the corner by more than 0.25 px);
    windows up to 15×15 (whose every other row and column hold fewer than 50 pixels) run the coarse
-   stage on all pixels instead, until the corner moves by less than max(criteria.epsilon, 0.005 px)
-   or the steps shrink fast enough that the move they leave is (a step s at the rate q of the
-   previous one leaves s q / (1 - q)), and its last step, taken on the linearised model, is the final one;
-   their first step (from 7×7, the exact model's X-corner) is taken on the tanh form, whose pass costs
-   less, and kept when the exact cost after it is below the tanh form's before it;
+   stage on all pixels instead, and its last step, taken on the linearised model, is the final one;
 4. model check (the fit must explain its window, else #CORNER_MODEL_MISMATCH): the blur is not
    below the pixel's own (0.2 px), the corner is not held at the maxShift boundary, and the RMSE
    is below 20 % of the contrast or within \f$1.4 + 3/\sqrt N\f$ of the noise level the window
@@ -171,7 +170,7 @@ Values below #CORNER_FAILED mean the corner was refined (its position was update
 */
 enum CornerStatus
 {
-    CORNER_CONVERGED    = 0,  //!< converged: the coarse stage's last step moved the corner by less than max(criteria.epsilon, 0.005 px) and the final step was taken (see @ref subpix), or the last Levenberg–Marquardt step moved it by less than criteria.epsilon; and the model explains the window (see #CORNER_MODEL_MISMATCH)
+    CORNER_CONVERGED    = 0,  //!< converged: the coarse stage's last step moved the corner by less than max(criteria.epsilon, 0.005 px) (or the steps shrank fast enough) and the final step was taken (see @ref subpix), or the last Levenberg–Marquardt step moved it by less than criteria.epsilon; and the model explains the window (see #CORNER_MODEL_MISMATCH)
     CORNER_MAX_ITER     = 1,  //!< refined, but criteria.maxCount iterations were reached before convergence
     CORNER_CLIPPED      = 2,  //!< refined from a window clipped by the image border (fewer pixels)
     CORNER_GRADIENT     = 3,  //!< refined by the gradient method of cv::cornerSubPix: no corner model explains the window (CornerModelParams::gradientFallback)
