@@ -117,6 +117,7 @@ int tanhStep(const CornerProblem& pb, CornerProblem::State& x, Normal& ne, LMSet
     x = x1;
     lm.evaluated = true;
     lm.prevStep2 = pb.stepSize2(x, d);
+    lm.maxIters -= 1;  // (the step taken; lmStage asks for maxIters > 1)
     return 2;
 }
 

@@ -189,4 +189,95 @@ TEST(Subpix_LevenbergMarquardt, free_cholesky_solves_the_free_block)
     EXPECT_TRUE(dampedStep<3>(S, b, 0.0, 7).allFinite());
 }
 
+TEST(Subpix_LevenbergMarquardt, free_cholesky_at_every_block_size)
+{
+    // a random symmetric positive definite 13 x 13 matrix; for free blocks of every size (the
+    // fixed-size factorisations): the solve against a dense LDLT of the block, and the inverse's
+    // entries from the columns of L^-1 (the position covariance)
+    cv::RNG rng(13);
+    Eigen::Matrix<double, 13, 40> J;
+    for (int i = 0; i < 13; i++)
+        for (int j = 0; j < 40; j++) J(i, j) = rng.gaussian(1.0);
+    const Eigen::Matrix<double, 13, 13> M = J * J.transpose();
+    Eigen::Matrix<double, 13, 1> b;
+    for (int i = 0; i < 13; i++) b[i] = rng.gaussian(1.0);
+    for (int n = 1; n <= 13; n++)
+    {
+        unsigned free = 0;
+        for (int k = 0; k < n;)  // n distinct parameters, at random
+        {
+            const unsigned bit = 1u << rng.uniform(0, 13);
+            if (!(free & bit)) { free |= bit; k++; }
+        }
+        const FreeCholesky<13> chol(M, free);
+        ASSERT_TRUE(chol.ok) << n;
+        ASSERT_EQ(n, chol.n);
+        Eigen::MatrixXd B(n, n);
+        Eigen::VectorXd bb(n);
+        for (int i = 0; i < n; i++)
+        {
+            bb[i] = b[chol.idx[i]];
+            for (int j = 0; j < n; j++) B(i, j) = M(chol.idx[i], chol.idx[j]);
+        }
+        const Eigen::VectorXd ref = B.ldlt().solve(bb);
+        const Eigen::Matrix<double, 13, 1> x = chol.solve(b);
+        for (int i = 0; i < 13; i++)
+            if (!((free >> i) & 1)) EXPECT_EQ(0.0, x[i]);
+        for (int i = 0; i < n; i++) EXPECT_NEAR(ref[i], x[chol.idx[i]], 1e-9 * (1 + std::abs(ref[i]))) << n;
+        const Eigen::MatrixXd inv = B.inverse();
+        double y0[13], y1[13];
+        chol.inverseColumn(0, y0);
+        chol.inverseColumn(n > 1 ? 1 : 0, y1);
+        double s00 = 0, s01 = 0;
+        for (int k = 0; k < n; k++) { s00 += y0[k] * y0[k]; s01 += y0[k] * y1[k]; }
+        EXPECT_NEAR(inv(0, 0), s00, 1e-9 * std::abs(inv(0, 0))) << n;
+        EXPECT_NEAR(inv(0, n > 1 ? 1 : 0), s01, 1e-9 * (std::abs(inv(0, 0)) + 1e-12)) << n;
+    }
+}
+
+TEST(Subpix_LevenbergMarquardt, a_stage_continued_from_a_step_taken_before)
+{
+    // the driver started at a point whose normal equations are known (LMSettings::evaluated) does
+    // not evaluate it again, and its rate test knows the step that led there (prevStep2): it ends
+    // at a first step that is small enough against that one, without evaluating anything
+    Rosenbrock pb;
+    Rosenbrock::State x = pb.start;
+    Rosenbrock::Normal ne;
+    LMSettings s;
+    s.eps = 1e-12;
+    s.maxIters = 25;
+    ASSERT_EQ(LM_MAX_ITER, levenbergMarquardt(pb, x, ne, s).status);  // (near the minimum)
+    // one more step d (taken before the stage), the normal equations there, the stage's first step d2
+    const Rosenbrock::Vec d = pb.step(ne, 1e-9);
+    const Rosenbrock::State start = pb.update(x, d);
+    Rosenbrock::Normal atStart;
+    pb.accumulate(start, atStart);
+    LMSettings c;
+    const Rosenbrock::Vec d2 = pb.step(atStart, c.mu);
+    const double q = std::sqrt(d2.squaredNorm() / d.squaredNorm());
+    ASSERT_LT(q, 0.25);
+    // eps between the move the rate test leaves and the step itself: only the rate test ends there
+    c.rateTest = true;
+    c.eps = 1.01 * std::sqrt(d2.squaredNorm()) * q / (1 - q);
+    c.evaluated = true;
+    c.prevStep2 = d.squaredNorm();
+    Rosenbrock cont = pb;
+    cont.evaluations = 0;
+    Rosenbrock::State xc = start;
+    Rosenbrock::Normal nc = atStart;
+    LMResult r = levenbergMarquardt(cont, xc, nc, c);
+    EXPECT_EQ(LM_CONVERGED, r.status);
+    EXPECT_EQ(0, cont.evaluations);
+    EXPECT_EQ(0, r.evaluations);
+    EXPECT_TRUE(r.linearStep);
+    EXPECT_NEAR(start.x + d2[0], xc.x, 1e-15);
+    // without the step before, the same start evaluates its first step
+    c.prevStep2 = 0;
+    Rosenbrock fresh = cont;
+    xc = start; nc = atStart;
+    r = levenbergMarquardt(fresh, xc, nc, c);
+    EXPECT_GE(fresh.evaluations, 1);
+    EXPECT_EQ(fresh.evaluations, r.evaluations);
+}
+
 }} // namespace
