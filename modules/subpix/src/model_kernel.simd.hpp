@@ -568,12 +568,12 @@ static void gradientSums(const GradientInput& in, GradientSums& out)
         // (the gradients left out are 0: they may be NaN)
         const FloatChunk gx = use.select(loadContiguous(pgx, i0, n, 0.f), zero), gy = use.select(loadContiguous(pgy, i0, n, 0.f), zero);
         const FloatChunk t2 = use.select(taper * taper, zero), wgt = mag2 * t2;
-        const FloatChunk inv = 1.f / use.select(mag2, FloatChunk(1.f));
-        storeContiguous(wgt, pw + i0, cnt);
-        storeContiguous(wgt * ((gx * gx - gy * gy) * inv), pc + i0, cnt);
-        storeContiguous(wgt * (2.f * gx * gy * inv), ps + i0, cnt);
-        storeContiguous(orientationChunk(gx, gy) * (float)(NB / kPi), pb + i0, cnt);
         const FloatChunk txx = t2 * gx * gx, txy = t2 * gx * gy, tyy = t2 * gy * gy;
+        // the weight |g|^2 t^2 and the doubled-angle vector it weights, (cos 2 phi, sin 2 phi) |g|^2 t^2
+        storeContiguous(wgt, pw + i0, cnt);
+        storeContiguous(txx - tyy, pc + i0, cnt);
+        storeContiguous(2.f * txy, ps + i0, cnt);
+        storeContiguous(orientationChunk(gx, gy) * (float)(NB / kPi), pb + i0, cnt);
         axx.add(txx); axy.add(txy); ayy.add(tyy);
         abx.add(txx * pu + txy * pv); aby.add(txy * pu + tyy * pv);
         const FloatChunk d = mathSqrt(use.select(mag2, zero)) * 0.125f;  // Sobel = 8 x the derivative
