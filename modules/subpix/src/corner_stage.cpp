@@ -123,13 +123,13 @@ int tanhStep(const CornerProblem& pb, CornerProblem::State& x, Normal& ne, LMSet
 
 /** Levenberg–Marquardt on the stage's pixels (sd), from p (updated in place) for at most maxIters
 steps, stopping when the corner moves by less than eps, the parameters free. ne receives the
-normal equations at the final p (at the previous one after a step below eps). rateTest: the stage
-also stops on the rate test; fromStart: p are the initial values, the first step is on the tanh
-form (tanhStep: the exact model, no censored pixel, kTanhStepPixels; with the rate test, which ends
-the stage at the exact step after it: without it, the coarse stage of 23 x 23 windows took 3.43
-instead of 3.09 passes per corner, with it 3.01). */
+normal equations at the final p (at the previous one after a step below eps). fromStart: p are the
+initial values; the stage also stops on the rate test, and its first step is on the tanh form
+(tanhStep: the exact model, no censored pixel, kTanhStepPixels; the rate test ends the stage at the
+exact step after it: without it, the coarse stage of 23 x 23 windows took 3.43 instead of 3.09
+passes per corner, with it 3.01). */
 Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shape, const PixelQuadrature& quad,
-              Point2d offset, int maxIters, double eps, double* p, Normal& ne, unsigned free, bool rateTest = false,
+              Point2d offset, int maxIters, double eps, double* p, Normal& ne, unsigned free,
               bool fromStart = false)
 {
     const CornerProblem pb{s, sd, quad, shape, free, offset, (double)std::max(w.halfW, w.halfH), s.params.model};
@@ -138,7 +138,7 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shap
     LMSettings lm;
     lm.maxIters = maxIters; lm.eps = eps;
     // (not with censored pixels: see finalStep)
-    lm.mu = s.params.lmDamping; lm.maxRejects = s.params.lmMaxRejects; lm.rateTest = rateTest && sd.x.n == 0;
+    lm.mu = s.params.lmDamping; lm.maxRejects = s.params.lmMaxRejects; lm.rateTest = fromStart && sd.x.n == 0;
     // (a residual variance is the cost over the degrees of freedom)
     lm.maxSettledDecrease = kSettledChi2 / std::max(1, sd.n - freeCount(free));
     // (the L-corner has no tanh form: CornerModel::set)
@@ -376,7 +376,7 @@ void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int sha
     if (s.maxIters > 1 || !sparse)
     {
         sd.select(w, sparse);
-        coarse = lmStage(w, sd, s, shape, quad, offset, sparse ? s.maxIters - 1 : s.maxIters, std::max(s.eps, kCoarseEps), fs.p, fs.ne, fs.free, true, true);
+        coarse = lmStage(w, sd, s, shape, quad, offset, sparse ? s.maxIters - 1 : s.maxIters, std::max(s.eps, kCoarseEps), fs.p, fs.ne, fs.free, true);
         if (coarse.status == CORNER_DIVERGED || coarse.status == CORNER_DEGENERATE)
         {
             out.status = coarse.status; out.iterations = coarse.iterations;
