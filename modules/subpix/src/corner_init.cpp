@@ -133,15 +133,11 @@ bool levelRegression(const PixelSet& px, float cx, float cy, double alpha, doubl
     for (int pass = 0; pass < 2 && (s1 < kMinLevelPixels || !(std::abs(s1 * s1 - ss * ss) > 1e-9 * s1 * s1)); pass++)
     {
         margin = pass == 0 ? kLevelMargin : 0.f;
-        // the sums of the regression on s = sgn(chi_a) sgn(chi_b) (+1 in quadrants 0 and 3) from the
-        // quadrants' sums of the gray levels less ref (the window's mid level: no cancellation)
-        QuadrantSums q;
-        modelKernel().quadrantSums(px.u, px.v, px.g, px.n, cx, cy, sa, ca, sb, cb, margin, ref, false, q);
-        s1 = q.n[0] + q.n[1] + q.n[2] + q.n[3];
-        ss = q.n[0] + q.n[3] - q.n[1] - q.n[2];
-        sv = q.g[0] + q.g[1] + q.g[2] + q.g[3];
-        ssv = q.g[0] + q.g[3] - q.g[1] - q.g[2];
-        svv = q.gg[0] + q.gg[1] + q.gg[2] + q.gg[3];
+        // the sums of the regression on s = sgn(chi_a) sgn(chi_b) of the gray levels less ref (the
+        // window's mid level: no cancellation)
+        LevelSums q;
+        modelKernel().levelSums(px.u, px.v, px.g, px.n, cx, cy, sa, ca, sb, cb, margin, ref, q);
+        s1 = q.n; ss = q.s; sv = q.g; ssv = q.sg; svv = q.gg;
     }
     const double det = s1 * s1 - ss * ss;  // sum(s^2) = s1
     if (s1 < kMinLevelPixels || !(std::abs(det) > 1e-9 * s1 * s1))

@@ -103,8 +103,11 @@ struct GradientInput
 inline size_t gradientScratch(int n, int bufSize) { return (size_t)2 * bufSize + (size_t)8 * n + 4 * kGradientSlack + 64; }
 
 //! per quadrant q = 2 [a > 0] + [b > 0] of the pixels beyond the margin of both lines (quadrantSums):
-//! count, sum of g - ref, of (g - ref)^2, of u, of v
-struct QuadrantSums { double n[4], g[4], gg[4], u[4], v[4]; };
+//! count, sum of g - ref, of u, of v
+struct QuadrantSums { double n[4], g[4], u[4], v[4]; };
+//! the sums of the least squares of the same pixels' g - ref on s = sgn(a) sgn(b) (levelSums):
+//! sum 1, s, g - ref, s (g - ref), (g - ref)^2
+struct LevelSums { double n, s, g, sg, gg; };
 
 struct ModelKernel
 {
@@ -137,6 +140,9 @@ struct ModelKernel
     |a| >= margin and |b| >= margin; the sums of u and v only when positions is set (else 0) */
     void (*quadrantSums)(const float* u, const float* v, const float* g, int n, float cx, float cy, float sa, float ca,
                          float sb, float cb, float margin, float ref, bool positions, QuadrantSums& out);
+    /** the level sums of the same pixels (the X-corner's levels: one regression, fewer sums) */
+    void (*levelSums)(const float* u, const float* v, const float* g, int n, float cx, float cy, float sa, float ca,
+                      float sb, float cb, float margin, float ref, LevelSums& out);
 };
 
 //! the kernels compiled into the library that this CPU can run, the baseline first

@@ -41,8 +41,9 @@ inline void logPhiMills(double t, double& logPhi, double& mills)
 correlation rho, for |rho| <= kMaxRho. Drezner–Wesolowsky as refined by Genz (2004):
   L = Phi(-h) Phi(-k) + 1/(2 pi) * int_0^{asin rho} exp(-(h^2 + k^2 - 2hk sin t) / (2 cos^2 t)) dt,
 integrated by Gauss–Legendre quadrature. Genz uses 6/12/20 points (|rho| < 0.3 / 0.75 / 0.925,
-error < 1e-14); a corner model needs far less, so 3/5/8 points are used (error < 3e-8 for
-|h|, |k| <= 4, measured against a 1-D integral, see the tests).
+error < 1e-14); a corner model needs far less: the fewest points whose error is below 3e-8 for
+|h|, |k| <= 4 (the apex tier), 1 to 8 as |rho| grows (kNodesUpTo; measured against a 1-D integral,
+see the tests: the edges of a chessboard seen nearly square-on, |rho| < 0.18, take 2).
 The nodes depend on rho only, so they are set once per rho and reused for every pixel. */
 class BivariateNormal
 {
@@ -128,8 +129,12 @@ inline void gaussLegendre(int n, const double*& nodes, const double*& weights)
 inline void BivariateNormal::setRho(double rho)
 {
     CV_DbgAssert(std::abs(rho) <= kMaxRho);
+    // the largest |rho| at which n = 1 .. 8 points integrate to within 3e-8 (measured over |h|, |k| <= 4
+    // against 30 points, a little below where the error reaches it)
+    static const double kNodesUpTo[kMaxNodes] = {0.015, 0.18, 0.42, 0.6, 0.74, 0.83, 0.88, 1.0};
     const double ar = std::abs(rho);
-    const int n = ar < 0.3 ? 3 : ar < 0.75 ? 5 : 8;
+    int n = 1;
+    while (n < kMaxNodes && ar > kNodesUpTo[n - 1]) n++;
     const double asr = 0.5 * std::asin(rho);
     const double* x; const double* w;
     gaussLegendre(n, x, w);

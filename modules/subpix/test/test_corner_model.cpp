@@ -26,11 +26,12 @@ static double bvnReference(double h, double k, double r)
 TEST(Subpix_Model, bivariate_normal_matches_integral)
 {
     BivariateNormal b;
-    for (double r : {-0.92, -0.6, -0.2, 0.0, 0.25, 0.5, 0.8, 0.92})
+    // (each node count at the largest |rho| it serves, both signs, and between)
+    for (double r : {-0.92, -0.88, -0.6, -0.2, -0.015, 0.0, 0.015, 0.1, 0.18, 0.25, 0.42, 0.5, 0.6, 0.74, 0.8, 0.83, 0.88, 0.92})
     {
         b.setRho(r);
-        for (double h = -4; h <= 4; h += 1.0)
-            for (double k = -4; k <= 4; k += 1.0)
+        for (double h = -4; h <= 4; h += 0.5)
+            for (double k = -4; k <= 4; k += 0.5)
                 EXPECT_NEAR(bvnReference(h, k, r), b.upper(h, k, normCdf(-h) * normCdf(-k)), 3e-8)
                     << "h=" << h << " k=" << k << " rho=" << r;
     }
@@ -410,6 +411,9 @@ TEST(Subpix_Model, initial_value_sums_match_reference)
                                  (float)std::sin(be), (float)std::cos(be), (float)mg, (float)ref, true, qs);
             kernel->quadrantSums(px.u, px.v, px.g, px.n, (float)cx, (float)cy, (float)std::sin(al), (float)std::cos(al),
                                  (float)std::sin(be), (float)std::cos(be), (float)mg, (float)ref, false, qn);
+            LevelSums ls;  // the X-corner levels' regression of the same pixels
+            kernel->levelSums(px.u, px.v, px.g, px.n, (float)cx, (float)cy, (float)std::sin(al), (float)std::cos(al),
+                              (float)std::sin(be), (float)std::cos(be), (float)mg, (float)ref, ls);
             double n[4] = {0}, g[4] = {0}, gg[4] = {0}, su[4] = {0}, sv[4] = {0};
             for (int m = 0; m < px.n; m++)
             {
@@ -424,12 +428,18 @@ TEST(Subpix_Model, initial_value_sums_match_reference)
             {
                 EXPECT_EQ(qs.n[q], n[q]) << q;
                 EXPECT_NEAR(qs.g[q], g[q], 1e-3 * (1 + n[q])) << q;
-                EXPECT_NEAR(qs.gg[q], gg[q], 1e-5 * gg[q] + 1e-3) << q;
                 EXPECT_NEAR(qs.u[q], su[q], 1e-4 * (1 + n[q])) << q;
                 EXPECT_NEAR(qs.v[q], sv[q], 1e-4 * (1 + n[q])) << q;
-                EXPECT_EQ(qn.n[q], qs.n[q]) << q; EXPECT_EQ(qn.g[q], qs.g[q]) << q; EXPECT_EQ(qn.gg[q], qs.gg[q]) << q;
+                EXPECT_EQ(qn.n[q], qs.n[q]) << q; EXPECT_EQ(qn.g[q], qs.g[q]) << q;
                 EXPECT_EQ(qn.u[q], 0.0) << q; EXPECT_EQ(qn.v[q], 0.0) << q;
             }
+            // (s = +1 in quadrants 0 and 3)
+            const double gsum = g[0] + g[1] + g[2] + g[3], ggsum = gg[0] + gg[1] + gg[2] + gg[3];
+            EXPECT_EQ(ls.n, n[0] + n[1] + n[2] + n[3]);
+            EXPECT_EQ(ls.s, n[0] + n[3] - n[1] - n[2]);
+            EXPECT_NEAR(ls.g, gsum, 1e-3 * (1 + ls.n));
+            EXPECT_NEAR(ls.sg, g[0] + g[3] - g[1] - g[2], 1e-3 * (1 + ls.n));
+            EXPECT_NEAR(ls.gg, ggsum, 1e-5 * ggsum + 1e-3);
         }
 }
 
