@@ -582,14 +582,24 @@ static void gradientSums(const GradientInput& in, GradientSums& out)
     }
     out.gxx = axx.sum(); out.gxy = axy.sum(); out.gyy = ayy.sum(); out.bx = abx.sum(); out.by = aby.sum();
     out.s1g = as1.sum(); out.s2g = as2.sum();
-    // 4. the histogram (a scatter: one pixel at a time)
+    // 4. the histogram (a scatter: one pixel at a time), of every pixel: those without a weight add
+    // zeros to bin 0 (whether a pixel near the threshold has a weight is as good as random: a branch
+    // on it costs more than the zeros); a bin's three sums in one vector of doubles
+#ifdef SUBPIX_CHUNK_VECTOR
+    typedef double BinSums __attribute__((vector_size(32)));  // (weight, cos, sin, 0)
+    BinSums bins[NB];
+    for (int q = 0; q < NB; q++) bins[q] = BinSums{};
+    for (int m = 0; m < n; m++)
+        bins[imin(NB - 1, (int)pb[m])] += BinSums{pw[m], pc[m], ps[m], 0.0};  // (pb >= 0)
+    for (int q = 0; q < NB; q++) { out.hist[q] = bins[q][0]; out.binC[q] = bins[q][1]; out.binS[q] = bins[q][2]; }
+#else
     for (int q = 0; q < NB; q++) out.hist[q] = out.binC[q] = out.binS[q] = 0;
     for (int m = 0; m < n; m++)
     {
-        if (!(pw[m] > 0)) continue;
         const int bin = imin(NB - 1, (int)pb[m]);  // (pb >= 0)
         out.hist[bin] += pw[m]; out.binC[bin] += pc[m]; out.binS[bin] += ps[m];
     }
+#endif
 }
 
 //! the pixels beyond margin of both lines through (cx, cy) (far, in the lanes that hold one), and
