@@ -107,21 +107,35 @@ SUBPIX_CHUNK_INLINE bool evalContiguous(const CornerModel& f, const FloatChunk& 
     return true;
 }
 
+//! the lanes' indices (a chunk has at most 32)
+static const float kLaneIndex[32] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15,
+                                     16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31};
+
 //! 1 in the first cnt lanes, 0 in the padding
 SUBPIX_CHUNK_INLINE FloatChunk validLanes(int cnt)
 {
-    FloatChunk v;
-    for (int j = 0; j < kChunk; j++) v[j] = j < cnt ? 1.f : 0.f;
-    return v;
+    return (loadChunk(kLaneIndex) < (float)cnt).select(FloatChunk(1.f), FloatChunk::Zero());
+}
+
+// (the last chunk of a range, out of line: inlined at every load and store of the kernels' loops,
+// its lane-by-lane code would double their size, and the kernels of one fit would no longer fit
+// the instruction cache together)
+static SUBPIX_NOINLINE FloatChunk loadTail(const float* x, int cnt, float x0)
+{
+    FloatChunk r;
+    for (int j = 0; j < kChunk; j++) r[j] = j < cnt ? x[j] - x0 : 0.f;
+    return r;
+}
+static SUBPIX_NOINLINE void storeTail(const FloatChunk& x, float* out, int cnt)
+{
+    for (int j = 0; j < cnt; j++) out[j] = x[j];
 }
 
 //! loads n - i0 (at most a chunk) of the contiguous values x relative to x0, zero-padded
 SUBPIX_CHUNK_INLINE FloatChunk loadContiguous(const float* x, int i0, int n, float x0)
 {
-    FloatChunk r;
     if (n - i0 >= kChunk) return loadChunk(x + i0) - x0;
-    for (int j = 0; j < kChunk; j++) r[j] = i0 + j < n ? x[i0 + j] - x0 : 0.f;
-    return r;
+    return loadTail(x + i0, n - i0, x0);
 }
 
 /** Splits the points by tier (exact model, X or L): far ones get C = +-1 through onFar(i, s), the others
@@ -458,7 +472,7 @@ SUBPIX_CHUNK_INLINE FloatChunk chunkMax(const FloatChunk& a, const FloatChunk& b
 SUBPIX_CHUNK_INLINE void storeContiguous(const FloatChunk& x, float* out, int cnt)
 {
     if (cnt == kChunk) storeChunk(x, out);
-    else for (int j = 0; j < cnt; j++) out[j] = x[j];
+    else storeTail(x, out, cnt);
 }
 
 //! the orientation of the vector (x, y) mod pi, in [0, pi], to about 1.5e-3 rad: atan2 by a

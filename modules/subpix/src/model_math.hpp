@@ -16,6 +16,13 @@
 #else
 #  define SUBPIX_INLINE inline
 #endif
+#if defined(__GNUC__) || defined(__clang__)
+#  define SUBPIX_NOINLINE __attribute__((noinline))
+#elif defined(_MSC_VER)
+#  define SUBPIX_NOINLINE __declspec(noinline)
+#else
+#  define SUBPIX_NOINLINE
+#endif
 
 namespace cv { namespace subpix {
 
