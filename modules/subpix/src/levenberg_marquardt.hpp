@@ -213,7 +213,8 @@ evaluating the problem again, as cv::cornerSubPix takes its last step). The prob
 
 The damping follows the gain ratio of each accepted step (Nielsen 1999: the actual over the
 predicted decrease); each rejected step multiplies it by 10. Stops: a step of size at most eps
-whose predicted decrease is within maxSettledDecrease (LM_CONVERGED); a rejected step within 10 eps
+(or, with the rate test, one whose steps left are) whose predicted decrease is within
+maxSettledDecrease (LM_CONVERGED); a rejected step within 10 eps
 (at the minimum: LM_CONVERGED); more than maxRejects rejected steps in a row (LM_CONVERGED at a
 minimum, LM_DIVERGED when the steps kept leaving the bound); maxIters steps (LM_MAX_ITER); a start
 that cannot be evaluated (LM_INVALID). */
@@ -235,11 +236,11 @@ LMResult levenbergMarquardt(Problem& pb, State& x, Normal& ne, const LMSettings&
         const bool inBound = pb.inBound(xn);
         const double q = prevSize2 > 0 ? std::sqrt(size2 / prevSize2) : 1.0;
         const double change = linearisedChange(ne.A, ne.g, delta);
-        // (a step below eps: the other parameters must be still too; the rate test has seen the
-        // steps shrink)
-        const bool small = size2 <= s.eps * s.eps &&
-                           (s.maxSettledDecrease < 0 || -change <= s.maxSettledDecrease * ne.cost);
-        const bool settled = small || (s.rateTest && q <= 0.5 && size2 * q * q <= s.eps * s.eps * (1 - q) * (1 - q));
+        // (a step below eps, or one the rate test has seen shrink enough: the other parameters must
+        // be still too)
+        const bool still = s.maxSettledDecrease < 0 || -change <= s.maxSettledDecrease * ne.cost;
+        const bool small = size2 <= s.eps * s.eps && still;
+        const bool settled = small || (s.rateTest && still && q <= 0.5 && size2 * q * q <= s.eps * s.eps * (1 - q) * (1 - q));
         if (settled && inBound && pb.evaluable(xn))
         {
             x = xn;

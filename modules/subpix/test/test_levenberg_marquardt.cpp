@@ -164,6 +164,21 @@ TEST(Subpix_LevenbergMarquardt, a_still_parameter_is_not_convergence_while_the_o
     EXPECT_GT(r.evaluations, 1);
     EXPECT_NEAR(4.0, x.a, 1e-5);
     EXPECT_NEAR(2.0, x.b, 1e-5);
+    // the rate test, after a step of size 1 before the start, sees the corner's step shrink to 0 at
+    // once: it too ends the iterations only when the predicted decrease is within maxSettledDecrease
+    s.rateTest = true;
+    s.prevStep2 = 1;
+    s.maxSettledDecrease = -1;
+    x = StillFirstStep::State{0, 0};
+    r = levenbergMarquardt(pb, x, ne, s);
+    EXPECT_TRUE(r.linearStep);
+    EXPECT_NEAR(0.0, x.a, 1e-6);
+    s.maxSettledDecrease = 0.01;
+    x = StillFirstStep::State{0, 0};
+    r = levenbergMarquardt(pb, x, ne, s);
+    EXPECT_EQ(LM_CONVERGED, r.status);
+    EXPECT_NEAR(4.0, x.a, 1e-5);
+    EXPECT_NEAR(2.0, x.b, 1e-5);
 }
 
 TEST(Subpix_LevenbergMarquardt, free_cholesky_solves_the_free_block)
