@@ -616,16 +616,24 @@ static void gradientSums(const GradientInput& in, GradientSums& out)
 #endif
 }
 
-//! the pixels beyond margin of both lines through (cx, cy) (far, in the lanes that hold one), and
-//! whether they are on the positive side of each line
-SUBPIX_CHUNK_INLINE void quadrantMasks(const FloatChunk& pu, const FloatChunk& pv, int cnt, float cx, float cy, float sa,
-                                       float ca, float sb, float cb, float margin, ChunkMask& far, ChunkMask& pa, ChunkMask& pb)
+/** The pixels (u, v, g - ref) a chunk at a time, with the lanes beyond margin of both lines through
+(cx, cy) (far: in the lanes that hold a pixel) and the sides of the lines they are on:
+body(pu, pv, gr, far, pa, pb), pa = a > 0, pb = b > 0. */
+template<typename Body>
+SUBPIX_CHUNK_INLINE void forQuadrantChunks(const float* u, const float* v, const float* g, int n, float cx, float cy,
+                                           float sa, float ca, float sb, float cb, float margin, float ref, Body body)
 {
-    const FloatChunk du = pu - cx, dv = pv - cy;
-    const FloatChunk a = du * sa - dv * ca, b = du * sb - dv * cb;
-    far = (a.abs() >= margin) & (b.abs() >= margin);
-    if (cnt < kChunk) far = far & (validLanes(cnt) > 0.f);
-    pa = a > 0.f; pb = b > 0.f;
+    for (int i0 = 0; i0 < n; i0 += kChunk)
+    {
+        const int cnt = imin(kChunk, n - i0);
+        const FloatChunk pu = loadContiguous(u, i0, n, 0.f), pv = loadContiguous(v, i0, n, 0.f);
+        const FloatChunk gr = loadContiguous(g, i0, n, ref);
+        const FloatChunk du = pu - cx, dv = pv - cy;
+        const FloatChunk a = du * sa - dv * ca, b = du * sb - dv * cb;
+        ChunkMask far = (a.abs() >= margin) & (b.abs() >= margin);
+        if (cnt < kChunk) far = far & (validLanes(cnt) > 0.f);
+        body(pu, pv, gr, far, a > 0.f, b > 0.f);
+    }
 }
 
 template<bool Positions>
@@ -634,21 +642,17 @@ static void quadrantSumsT(const float* u, const float* v, const float* g, int n,
 {
     LaneAcc an[4], ag[4], au[4], av[4];
     const FloatChunk zero = FloatChunk::Zero(), one(1.f);
-    for (int i0 = 0; i0 < n; i0 += kChunk)
-    {
-        const int cnt = imin(kChunk, n - i0);
-        const FloatChunk pu = loadContiguous(u, i0, n, 0.f), pv = loadContiguous(v, i0, n, 0.f);
-        const FloatChunk gr = loadContiguous(g, i0, n, ref);
-        ChunkMask far, pa, pb;
-        quadrantMasks(pu, pv, cnt, cx, cy, sa, ca, sb, cb, margin, far, pa, pb);
-        const ChunkMask q[4] = {far & ~pa & ~pb, far & ~pa & pb, far & pa & ~pb, far & pa & pb};
-        for (int k = 0; k < 4; k++)
-        {
-            const FloatChunk ind = q[k].select(one, zero);
-            an[k].add(ind); ag[k].addProduct(ind, gr);
-            if (Positions) { au[k].addProduct(ind, pu); av[k].addProduct(ind, pv); }
-        }
-    }
+    forQuadrantChunks(u, v, g, n, cx, cy, sa, ca, sb, cb, margin, ref,
+        [&](const FloatChunk& pu, const FloatChunk& pv, const FloatChunk& gr, const ChunkMask& far, const ChunkMask& pa,
+            const ChunkMask& pb) {
+            const ChunkMask q[4] = {far & ~pa & ~pb, far & ~pa & pb, far & pa & ~pb, far & pa & pb};
+            for (int k = 0; k < 4; k++)
+            {
+                const FloatChunk ind = q[k].select(one, zero);
+                an[k].add(ind); ag[k].addProduct(ind, gr);
+                if (Positions) { au[k].addProduct(ind, pu); av[k].addProduct(ind, pv); }
+            }
+        });
     for (int k = 0; k < 4; k++)
     {
         out.n[k] = an[k].sum(); out.g[k] = ag[k].sum();
@@ -661,16 +665,12 @@ static void levelSums(const float* u, const float* v, const float* g, int n, flo
 {
     LaneAcc an, as, ag, asg, agg;
     const FloatChunk zero = FloatChunk::Zero(), one(1.f);
-    for (int i0 = 0; i0 < n; i0 += kChunk)
-    {
-        const int cnt = imin(kChunk, n - i0);
-        const FloatChunk pu = loadContiguous(u, i0, n, 0.f), pv = loadContiguous(v, i0, n, 0.f);
-        const FloatChunk gr = loadContiguous(g, i0, n, ref);
-        ChunkMask far, pa, pb;
-        quadrantMasks(pu, pv, cnt, cx, cy, sa, ca, sb, cb, margin, far, pa, pb);
-        const FloatChunk ind = far.select(one, zero), s = (pa ^ pb).select(-ind, ind), gi = ind * gr;
-        an.add(ind); as.add(s); ag.add(gi); asg.addProduct(s, gr); agg.addProduct(gi, gr);
-    }
+    forQuadrantChunks(u, v, g, n, cx, cy, sa, ca, sb, cb, margin, ref,
+        [&](const FloatChunk&, const FloatChunk&, const FloatChunk& gr, const ChunkMask& far, const ChunkMask& pa,
+            const ChunkMask& pb) {
+            const FloatChunk ind = far.select(one, zero), s = (pa ^ pb).select(-ind, ind), gi = ind * gr;
+            an.add(ind); as.add(s); ag.add(gi); asg.addProduct(s, gr); agg.addProduct(gi, gr);
+        });
     out.n = an.sum(); out.s = as.sum(); out.g = ag.sum(); out.sg = asg.sum(); out.gg = agg.sum();
 }
 
