@@ -16,7 +16,9 @@ static bool residualExplained(const CornerFit& fit, const WindowData& w, const F
     // the gain far beyond the gray levels there are)
     // (not in a window with clipped pixels fitted as they read, too few left uncensored: the
     // clipped levels bias an L-corner's edges by far more than the noise shows)
-    if (!w.clippedAsRead() && fit.rmse <= kResidualFloor * std::min(std::abs(fit.gain), w.halfRange))
+    // (nor in a censored one: the floor's model approximations are those of the visible levels, and
+    // a misfit's levels beyond the clip make a gain that covers any residual)
+    if (!w.clippedAsRead() && !w.censored && fit.rmse <= kResidualFloor * std::min(std::abs(fit.gain), w.halfRange))
         return true;
     if (!(noise > 0)) noise = windowNoise(w);
     const double tau = kResidualNoiseRatio + kResidualNoiseSpread / std::sqrt((double)std::max(fit.pixels, 1));
@@ -52,6 +54,15 @@ static bool levelsExplained(const CornerFit& fit, const WindowData& w)
     return ok || tested < 3;  // too few flat parts to tell: the residual tests decide
 }
 
+//! a censored side's fitted level lies beyond its clipping level by more than kMaxCensoredExcess
+//! times the visible step
+static bool censoredLevelTooFar(const CornerFit& fit, const WindowData& w)
+{
+    const double high = fit.highLevel(), low = fit.lowLevel();
+    return (w.censoredHigh && high - w.clipHigh > kMaxCensoredExcess * std::max(w.clipHigh - low, 0.0)) ||
+           (w.censoredLow && w.clipLow - low > kMaxCensoredExcess * std::max(high - w.clipLow, 0.0));
+}
+
 //! the window has pixels at a clipping level, none censored, and the fit's level on that side is
 //! within kClippedLevelShare of the step from it
 static bool clippedLevel(const CornerFit& fit, const WindowData& w)
@@ -80,7 +91,8 @@ int modelCheck(const CornerFit& fit, const WindowData& w, const FitSettings& s, 
     // (a censored side's level is any level beyond its clipping level)
     const double high = w.censoredHigh ? std::max((double)w.maxValue, fit.highLevel()) : w.maxValue;
     const double low = w.censoredLow ? std::min((double)w.minValue, fit.lowLevel()) : w.minValue;
-    if (std::abs(fit.gain) > kMaxGainOverRange * 0.5 * (high - low) || fit.offset < low || fit.offset > high)
+    if (std::abs(fit.gain) > kMaxGainOverRange * 0.5 * (high - low) || fit.offset < low || fit.offset > high ||
+        censoredLevelTooFar(fit, w))
         return CORNER_MODEL_MISMATCH;
     // a window clipped beyond what censoring can take (too few pixels left uncensored), fitted as it
     // reads: a fitted level at the clipping level is the clipping's, not the corner's (an L-corner's

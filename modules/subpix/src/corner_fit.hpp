@@ -274,6 +274,12 @@ constexpr double kResidualFloor = 0.2;
 //! the fitted gain may exceed half the window's gray-level range by this factor (a blur as wide as
 //! the window hides part of the contrast, by 20 % for sigma = 3 px in an 11 x 11 window)
 constexpr double kMaxGainOverRange = 2.0;
+//! a censored side's fitted level may lie beyond its clipping level by at most this many times the
+//! visible step (from the clipping level to the other level): the window then shows less than 1/9
+//! of the edge's profile. (Markers on grounds 1.2-4x the clip, winSize 5-15, 64 fits: good ones
+//! 0.2-5.1x, the truth at 4x the clip 3.5x; an X-corner faked with a dark quadrant beyond the
+//! window 15x, gain 1733 in a 0-255 window)
+constexpr double kMaxCensoredExcess = 8.0;
 //! the flat parts of the model (for the level test) begin this many sigmas from the edges
 constexpr double kFlatMargin = 2.0;
 //! a quadrant's flat part is tested when it holds at least this many pixels

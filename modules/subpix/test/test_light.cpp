@@ -171,9 +171,11 @@ TEST(Subpix_Light, clipped_highlights_are_censored)
 // (fitted as read), a Tobit minimum at the levels as read (the bright level at the clip), and the
 // model check's level and range tests, which compared a level beyond the clip with the 255 the
 // window reads. Every corner the window fit refines is within 0.35 px now (its deviation ~0.1-0.4 px);
-// at a ground of 1000 (the edges' lower fifth left) within 4 of its own deviations (0.2-0.4 px)
+// at a ground of 1000 (the edges' lower fifth left) within 4 of its own deviations (0.2-0.4 px),
+// and at winSize 7 within 4 of them at every ground
 TEST(Subpix_Light, overexposed_ground_of_a_marker)
 {
+    for (int win : {7, 11})
     for (double ground : {400.0, 600.0, 1000.0})
     {
         int modelFits = 0;
@@ -185,7 +187,7 @@ TEST(Subpix_Light, overexposed_ground_of_a_marker)
             const std::vector<Point2d> t = ms.truth();
             std::vector<Point2f> c = ms.start(1.0, 30 + k);
             Mat res;
-            cornerSubPixModelEx(img, c, Size(11, 11), Size(-1, -1), kCrit, res);
+            cornerSubPixModelEx(img, c, Size(win, win), Size(-1, -1), kCrit, res);
             for (int i = 0; i < 4; i++)
             {
                 const int st = (int)res.at<double>(i, CORNER_COL_STATUS);
@@ -193,11 +195,15 @@ TEST(Subpix_Light, overexposed_ground_of_a_marker)
                 modelFits++;
                 const double e = dist(Point2d(c[i]), t[i]);
                 const double sd = std::sqrt(res.at<double>(i, CORNER_COL_COV_XX) + res.at<double>(i, CORNER_COL_COV_YY));
-                EXPECT_LT(e, ground < 1000 ? 0.35 : 4 * sd) << "ground " << ground << " marker " << k << " corner " << i;
+                // (at winSize 7 the deviation grows with the clipped share: an honest one, within 4 of
+                // it; ground 1000, marker 3, corner 0 was 1.86 px off at 0.29 px, passed by the residual
+                // floor; its X-corner retry 2.99 px off with a level 14x the visible step beyond the clip)
+                EXPECT_LT(e, win == 11 && ground < 1000 ? 0.35 : 4 * sd)
+                    << "winSize " << win << " ground " << ground << " marker " << k << " corner " << i;
                 EXPECT_GT(res.at<double>(i, CORNER_COL_RMSE), 1.0);  // (the noise is 2)
             }
         }
-        EXPECT_GE(modelFits, 14) << "ground " << ground;  // (16 now)
+        EXPECT_GE(modelFits, 14) << "winSize " << win << " ground " << ground;  // (16 now; 15 at 7, 1000)
     }
 }
 
