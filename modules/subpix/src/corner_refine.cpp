@@ -179,12 +179,62 @@ static CornerFit recentred(const Mat& img, Point2d c0, Size win, Size zeroZone, 
     return st.fit;
 }
 
+//! no model explains the window w, or its contrast is within its noise (fit: the failure reported
+//! if this fails too; cell: the corner's cell or 0): the gradient method of cv::cornerSubPix; c1 its corner
+static CornerFit gradientFallback(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
+                                  StageData& scratch, const CornerStart& start, const CornerCell* cell, CornerFit fit,
+                                  int iterations, Point2d& c1)
+{
+    w.load(img, c0, win, zeroZone);  // back to the caller's window (the gradient test is on the pixel grid)
+    // the gradient method of cv::cornerSubPix, where the
+    // gradients show a corner (not one edge, not noise). It keeps its own limit (a point that
+    // moves by more than winSize is reset to the input, which counts as no result) unless
+    // CornerModelParams::maxShift is given.
+    Point2d g;
+    if (s.params.gradientFallback && hasGradientCorner(w) &&
+        gradientCorner(img, c0, win, zeroZone, s.criteria, g) && g != c0 &&
+        (s.params.maxShift <= 0 || std::hypot(g.x - c0.x, g.y - c0.y) <= s.params.maxShift))
+    {
+        // where the caller's window gave no initial values (a strongly blurred L-corner whose apex
+        // is off the window's centre: one broad peak of orientations), the gradient corner as the
+        // start of one more fit, on the window centred there; within maxShift of the caller's corner
+        if (start.fit.type < 0 && loadWindow(img, g, win, zeroZone, s, w, cell))
+        {
+            CornerFit next;
+            fitCorner(w, Point2d(g.x - w.center.x, g.y - w.center.y), s, s.params.cornerType, next, scratch);
+            iterations += next.iterations;
+            Point2d cg = c0;
+            if (next.status < CORNER_FAILED) fitToImage(w, c0, s.maxShift, next, cg);
+            // (the fit's own bound is about the gradient corner)
+            if (next.status < CORNER_FAILED && std::hypot(cg.x - c0.x, cg.y - c0.y) <= s.maxShift)
+            {
+                fit = next;
+                fit.iterations = iterations;
+                c1 = cg;
+                return recentred(img, c0, win, zeroZone, s, w, scratch, cell, fit, c1);
+            }
+        }
+        const double noise = fit.noise;
+        fit = CornerFit();
+        fit.status = CORNER_GRADIENT;
+        fit.type = CORNER_TYPE_GRADIENT;
+        fit.noise = noise;
+        c1 = g;
+    }
+    fit.iterations = iterations;
+    return fit;
+}
+
 CornerFit finishCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
                        StageData& scratch, const CornerStart& start, const std::vector<Neighbour>& neighbours, Point2d& c1)
 {
     CornerFit fit = start.fit;
     c1 = start.c1;
-    if (!start.loaded || fit.status == CORNER_LOW_CONTRAST) return fit;  // CORNER_OUTSIDE, or a flat window
+    if (!start.loaded) return fit;  // CORNER_OUTSIDE
+    // a contrast within the window's noise (or below minContrast): no other model or window will
+    // show more; where the gradients show a corner, cv::cornerSubPix would still move it
+    if (fit.status == CORNER_LOW_CONTRAST)
+        return gradientFallback(img, c0, win, zeroZone, s, w, scratch, start, 0, fit, fit.iterations, c1);
     // where the lines through neighbours on the fitted edges cross the window, the fit again on
     // the corner's cell
     CornerCell cellData;
@@ -235,44 +285,7 @@ CornerFit finishCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, cons
         c1 = start.c1;
         return fit;
     }
-    w.load(img, c0, win, zeroZone);  // back to the caller's window (the gradient test is on the pixel grid)
-    // no model explains the window: the gradient method of cv::cornerSubPix, where the
-    // gradients show a corner (not one edge, not noise). It keeps its own limit (a point that
-    // moves by more than winSize is reset to the input, which counts as no result) unless
-    // CornerModelParams::maxShift is given.
-    Point2d g;
-    if (s.params.gradientFallback && hasGradientCorner(w) &&
-        gradientCorner(img, c0, win, zeroZone, s.criteria, g) && g != c0 &&
-        (s.params.maxShift <= 0 || std::hypot(g.x - c0.x, g.y - c0.y) <= s.params.maxShift))
-    {
-        // where the caller's window gave no initial values (a strongly blurred L-corner whose apex
-        // is off the window's centre: one broad peak of orientations), the gradient corner as the
-        // start of one more fit, on the window centred there; within maxShift of the caller's corner
-        if (start.fit.type < 0 && loadWindow(img, g, win, zeroZone, s, w, cell))
-        {
-            CornerFit next;
-            fitCorner(w, Point2d(g.x - w.center.x, g.y - w.center.y), s, s.params.cornerType, next, scratch);
-            iterations += next.iterations;
-            Point2d cg = c0;
-            if (next.status < CORNER_FAILED) fitToImage(w, c0, s.maxShift, next, cg);
-            // (the fit's own bound is about the gradient corner)
-            if (next.status < CORNER_FAILED && std::hypot(cg.x - c0.x, cg.y - c0.y) <= s.maxShift)
-            {
-                fit = next;
-                fit.iterations = iterations;
-                c1 = cg;
-                return recentred(img, c0, win, zeroZone, s, w, scratch, cell, fit, c1);
-            }
-        }
-        const double noise = fit.noise;
-        fit = CornerFit();
-        fit.status = CORNER_GRADIENT;
-        fit.type = CORNER_TYPE_GRADIENT;
-        fit.noise = noise;
-        c1 = g;
-    }
-    fit.iterations = iterations;
-    return fit;
+    return gradientFallback(img, c0, win, zeroZone, s, w, scratch, start, cell, fit, iterations, c1);
 }
 
 }} // namespace cv::subpix

@@ -105,8 +105,22 @@ TEST(Subpix_BadInput, flat_and_low_contrast_patches)
     RNG rng(1); rng.fill(noise, RNG::NORMAL, 128, 10);
     const int stNoise = refineOne(noise, Point2f(32, 32));
     EXPECT_TRUE(stNoise == CORNER_GRADIENT || stNoise >= CORNER_FAILED) << stNoise;
-    CornerScene sc; sc.gMin = 126; sc.gMax = 129; sc.noise = 1;  // contrast of 3 gray levels
-    EXPECT_EQ(CORNER_LOW_CONTRAST, refineOne(sc.render(), Point2f(31, 33)));
+    // a contrast of 3 gray levels (below minContrast, 1 % of 255): no model fit, but a corner for
+    // the gradient method (cv::cornerSubPix moves it: so does the drop-in); kept without the fallback
+    CornerScene sc; sc.gMin = 126; sc.gMax = 129; sc.noise = 1;
+    const Mat lowc = sc.render();
+    Point2f out;
+    EXPECT_EQ(CORNER_GRADIENT, refineOne(lowc, Point2f(31, 33), Size(10, 10), &out));
+    std::vector<Point2f> cs(1, Point2f(31, 33));
+    cornerSubPix(lowc, cs, Size(10, 10), Size(-1, -1), kCrit);
+    EXPECT_EQ(cs[0], out);
+    EXPECT_NE(Point2f(31, 33), out);
+    CornerModelParams noFallback; noFallback.gradientFallback = false;
+    std::vector<Point2f> c(1, Point2f(31, 33));
+    Mat res;
+    cornerSubPixModelEx(lowc, c, Size(10, 10), Size(-1, -1), kCrit, res, noFallback);
+    EXPECT_EQ(CORNER_LOW_CONTRAST, (int)res.at<double>(0, CORNER_COL_STATUS));
+    EXPECT_EQ(Point2f(31, 33), c[0]);
     Mat fnan(64, 64, CV_32F, Scalar(std::numeric_limits<float>::quiet_NaN()));
     EXPECT_EQ(CORNER_OUTSIDE, refineOne(fnan, Point2f(32, 32)));  // no finite pixel
 }
@@ -218,6 +232,7 @@ TEST(Subpix_BadInput, table_of_behaviours)
     Mat lImg = CornerScene::lCorner().render(), blob(64, 64, CV_32F);
     for (int y = 0; y < 64; y++) for (int x = 0; x < 64; x++) blob.at<float>(y, x) = (float)(60 + 150 * std::exp(-((x - 31.2) * (x - 31.2) + (y - 32.7) * (y - 32.7)) / 18.0));
     CornerModelParams forceX; forceX.cornerType = CORNER_TYPE_X; forceX.gradientFallback = false;
+    CornerModelParams noFallback; noFallback.gradientFallback = false;
     const Point2f lStart((float)CornerScene::lCorner().truth().x + 0.5f, (float)CornerScene::lCorner().truth().y - 0.4f);
     MarkerScene ms;
     ms.sc.noise = 2;
@@ -250,7 +265,8 @@ TEST(Subpix_BadInput, table_of_behaviours)
         {"corner outside the image", [&](std::vector<Point2f>& c, Mat& r) { c[0] = Point2f(-3, 30); refine(img, Size(10, 10), Size(-1, -1), def)(c, r); }, false, CORNER_OUTSIDE},
         {"corner at (0, 0): 3/4 of the window outside", [&](std::vector<Point2f>& c, Mat& r) { c[0] = Point2f(0, 0); refine(img, Size(10, 10), Size(-1, -1), def)(c, r); }, false, CORNER_OUTSIDE},
         {"flat patch", [&](std::vector<Point2f>& c, Mat& r) { c[0] = Point2f(32, 32); refine(flat, Size(10, 10), Size(-1, -1), def)(c, r); }, false, CORNER_DEGENERATE},
-        {"contrast of 3 gray levels", [&](std::vector<Point2f>& c, Mat& r) { c[0] = Point2f(31, 33); refine(lowc, Size(10, 10), Size(-1, -1), def)(c, r); }, false, CORNER_LOW_CONTRAST},
+        {"contrast of 3 gray levels", [&](std::vector<Point2f>& c, Mat& r) { c[0] = Point2f(31, 33); refine(lowc, Size(10, 10), Size(-1, -1), def)(c, r); }, false, CORNER_GRADIENT},
+        {"contrast of 3 gray levels, gradientFallback = false", [&](std::vector<Point2f>& c, Mat& r) { c[0] = Point2f(31, 33); refine(lowc, Size(10, 10), Size(-1, -1), noFallback)(c, r); }, false, CORNER_LOW_CONTRAST},
         {"single edge, no corner", [&](std::vector<Point2f>& c, Mat& r) { c[0] = Point2f(32, 32); refine(edge, Size(10, 10), Size(-1, -1), def)(c, r); }, false, CORNER_DEGENERATE},
         {"all pixels NaN", [&](std::vector<Point2f>& c, Mat& r) { c[0] = Point2f(32, 32); refine(nanImg, Size(10, 10), Size(-1, -1), def)(c, r); }, false, CORNER_OUTSIDE},
         {"L-corner with cornerType = CORNER_TYPE_X and gradientFallback = false", [&](std::vector<Point2f>& c, Mat& r) { c[0] = lStart; refine(lImg, Size(10, 10), Size(-1, -1), forceX)(c, r); }, false, CORNER_MODEL_MISMATCH},

@@ -74,8 +74,8 @@ The fit of one window (paper Sec. 3.2–3.3, with a schedule of its own):
    standard deviation of its covariance above 0.5 px: a minimum of a window whose centre is far
    from the corner) is repeated from it on the window centred there, and the fit with the smaller
    covariance is kept;
-6. gradient fallback: a window that no model explains but whose gradients are not those of a
-   single edge is refined by cv::cornerSubPix itself (#CORNER_GRADIENT, the same point as
+6. gradient fallback: a window that no model explains, or whose contrast is within its noise
+   (#CORNER_LOW_CONTRAST), but whose gradients are not those of a single edge is refined by cv::cornerSubPix itself (#CORNER_GRADIENT, the same point as
    cv::cornerSubPix, its own shift limit), so the drop-in is never worse than cv::cornerSubPix;
    where the caller's window gave no initial values at all (a strongly blurred L-corner whose
    apex is off the window's centre shows one broad peak of orientations), the model is fitted
@@ -175,10 +175,10 @@ enum CornerStatus
     CORNER_CONVERGED    = 0,  //!< converged: the coarse stage's last step moved the corner by less than max(criteria.epsilon, 0.005 px) (or the steps shrank fast enough) and the final step was taken (see @ref subpix), or the last Levenberg–Marquardt step moved it by less than criteria.epsilon; and the model explains the window (see #CORNER_MODEL_MISMATCH)
     CORNER_MAX_ITER     = 1,  //!< refined, but criteria.maxCount iterations were reached before convergence
     CORNER_CLIPPED      = 2,  //!< refined from a window clipped by the image border (fewer pixels)
-    CORNER_GRADIENT     = 3,  //!< refined by the gradient method of cv::cornerSubPix: no corner model explains the window (CornerModelParams::gradientFallback)
+    CORNER_GRADIENT     = 3,  //!< refined by the gradient method of cv::cornerSubPix: no corner model explains the window, or its contrast is below what a model fit needs (CornerModelParams::gradientFallback)
     CORNER_FAILED       = 16, //!< first failure code; corners with status >= CORNER_FAILED keep their input position
     CORNER_DIVERGED     = 16, //!< the fit moved farther than the window allows (CornerModelParams::maxShift)
-    CORNER_LOW_CONTRAST = 17, //!< flat patch or gain below CornerModelParams::minContrast / minSNR
+    CORNER_LOW_CONTRAST = 17, //!< flat patch or gain below CornerModelParams::minContrast / minSNR, and the gradient fallback was off or found no corner
     CORNER_DEGENERATE   = 18, //!< no two distinct edge directions (single edge, shear outside ~26°..154°), and no gradient corner either
     CORNER_OUTSIDE      = 19, //!< corner not finite, outside the image, or too little of its window inside
     CORNER_MODEL_MISMATCH = 20 //!< no corner model explains the window (residual well above the window's own noise level, blur below the pixel's, or the corner at the maxShift boundary) and the gradient fallback was off or failed
@@ -279,7 +279,7 @@ struct CV_EXPORTS_W_SIMPLE CornerModelParams
     CV_PROP_RW bool   curvedEdges;     //!< exact model only: also fit each edge as a parabola \f$\chi + c\,t^2\f$ through the corner (9 parameters, for strong lens distortion), kept when it lowers the cost significantly (\f$\chi^2_2\f$, p = 0.001)
     CV_PROP_RW bool   useThreads;      //!< refine the corners in parallel (cv::parallel_for_); results do not depend on it
     CV_PROP_RW int    cornerType;      //!< #CornerType to fit: #CORNER_TYPE_AUTO (X or L per corner), #CORNER_TYPE_X or #CORNER_TYPE_L
-    CV_PROP_RW bool   gradientFallback; //!< refine the corners no model explains by the gradient method of cv::cornerSubPix (#CORNER_GRADIENT); false: keep them (#CORNER_MODEL_MISMATCH)
+    CV_PROP_RW bool   gradientFallback; //!< refine the corners no model explains, or of too low a contrast for a fit, by the gradient method of cv::cornerSubPix (#CORNER_GRADIENT); false: keep them (#CORNER_MODEL_MISMATCH, #CORNER_LOW_CONTRAST)
     /** The calibrated lens, for corners whose edges the lens distortion bends (see @ref subpix, "Known lens"):
     the 3×3 camera matrix of the image the corners are in. Empty (the default): no lens, the
     edges are fitted straight in the image. */
