@@ -71,7 +71,8 @@ struct Errors
 
 //! a random pose of a target of the given size (mm) centred in front of the camera, and a render
 struct View { Mat image, rvec, tvec; };
-View renderView(RNG& rng, const Mat& pattern, double cell, double psf, double noise)
+//! (the target's white at gMax, the ground around it too; clipped at 255 by the 8 bits)
+View renderView(RNG& rng, const Mat& pattern, double cell, double psf, double noise, double gMax = 220)
 {
     const double w = pattern.cols * cell, h = pattern.rows * cell;
     for (;;)
@@ -87,8 +88,8 @@ View renderView(RNG& rng, const Mat& pattern, double cell, double psf, double no
         if ((roi & Rect(Point(), kImage)) != roi) continue;
         View v;
         v.rvec = Mat(r); v.tvec = t;
-        Mat f, full(kImage, CV_32F, Scalar(220));
-        renderPlanarTarget(f, roi, camera(), noArray(), v.rvec, v.tvec, pattern, cell, 30, 220, psf, 8);
+        Mat f, full(kImage, CV_32F, Scalar(gMax));
+        renderPlanarTarget(f, roi, camera(), noArray(), v.rvec, v.tvec, pattern, cell, 30, gMax, psf, 8);
         f.copyTo(full(roi));
         Mat n(full.size(), CV_32F);
         rng.fill(n, RNG::NORMAL, 0, noise);
@@ -188,6 +189,98 @@ std::string markerTable(int trials)
     return o.str();
 }
 
+// ---- the markers on an overexposed ground: the outer corners are L-corners whose bright side is
+// clipped; a model fit there must be right or say it is not (its status, or its covariance)
+const double kGrounds[] = {300, 400, 600, 1000, 2500};
+const int kClipWins[] = {5, 7, 11, 15};
+//! a fit is "off" when it is more than this (px) and more than kOffDeviations of its own standard
+//! deviations from the truth: a wrong answer that neither its status nor its covariance tells
+const double kOffPx = 0.5, kOffDeviations = 4;
+
+//! the RMS of the errors within kOffPx and the count beyond it
+struct ErrorSum
+{
+    double s2 = 0;
+    int n = 0, fail = 0;
+    void add(double e) { if (e > kOffPx) fail++; else { s2 += e * e; n++; } }
+    std::string rms() const { char b[40]; snprintf(b, sizeof(b), "%.4f | %d", n ? std::sqrt(s2 / n) : 0.0, fail); return b; }
+};
+
+std::string overexposedTable(int trials)
+{
+    const Ptr<aruco::Dictionary> dict = aruco::getPredefinedDictionary(aruco::DICT_4X4_50);
+    std::vector<Point> origins;
+    const Mat pattern = markerPattern(dict, origins);
+    const double psf = 1.5, noise = 2;
+    std::ostringstream o;
+    o << "#### Marker corners on an overexposed ground\n\nThe four markers above, their white (the ground and the bits) "
+         "rendered at 300–2500 gray levels and clipped at 255 by the 8 bits (black 30, σ_f = " << psf << " px, σ_n = " << noise
+      << "); " << trials << " views per ground, the same views for every winSize. The 16 outer corners (L-corners whose bright "
+         "side is clipped) from the truth + U(−1, 1) px, refined by cv::cornerSubPix and by cornerSubPixModelEx (default "
+         "parameters, eps 1e-4, 100 iterations). RMS of the errors within 0.5 px, and fail: the corners beyond; for "
+         "cornerSubPixModel the drop-in's output, whatever its status. Of its corners: model fits (a status below "
+         "CORNER_FAILED, an X- or L-model), of them off (more than 0.5 px and more than 4 of their own standard deviations, "
+         "CORNER_COL_COV_*, from the truth: a wrong answer that neither status nor covariance tells) and the largest "
+         "model-fit error; the gradient fallback (CORNER_GRADIENT, cv::cornerSubPix's point); kept (a failure status, the "
+         "input kept).\n\n"
+         "| ground | winSize | cv::cornerSubPix RMS | fail | cornerSubPixModel RMS | fail | model fits | off | largest model-fit error | gradient fallback | kept |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (double ground : kGrounds)
+    {
+        RNG rng(515151);
+        std::vector<View> views;
+        std::vector<std::vector<Point2d> > truths;
+        std::vector<std::vector<Point2f> > starts;
+        for (int k = 0; k < trials; k++)
+        {
+            views.push_back(renderView(rng, pattern, kMarkerCell, psf, noise, ground));
+            std::vector<Point2d> t;
+            std::vector<Point2f> c0;
+            for (const Point& c : origins)
+                for (Point d : {Point(0, 0), Point(kMarkerCells, 0), Point(kMarkerCells, kMarkerCells), Point(0, kMarkerCells)})
+                {
+                    t.push_back(project(views.back(), Point3d((c.x + d.x) * kMarkerCell, (c.y + d.y) * kMarkerCell, 0)));
+                    c0.push_back(Point2f((float)(t.back().x + rng.uniform(-1.0, 1.0)), (float)(t.back().y + rng.uniform(-1.0, 1.0))));
+                }
+            truths.push_back(t);
+            starts.push_back(c0);
+        }
+        for (int win : kClipWins)
+        {
+            ErrorSum csp, model;
+            int fits = 0, off = 0, gradient = 0, kept = 0;
+            double largest = 0;
+            for (int k = 0; k < trials; k++)
+            {
+                std::vector<Point2f> a = starts[k], b = starts[k];
+                cornerSubPix(views[k].image, a, Size(win, win), Size(-1, -1), kCrit);
+                Mat res;
+                cornerSubPixModelEx(views[k].image, b, Size(win, win), Size(-1, -1), kCrit, res);
+                for (size_t i = 0; i < a.size(); i++)
+                {
+                    const Point2d t = truths[k][i];
+                    csp.add(std::hypot(a[i].x - t.x, a[i].y - t.y));
+                    const double e = std::hypot(b[i].x - t.x, b[i].y - t.y);
+                    model.add(e);
+                    const int st = (int)res.at<double>((int)i, CORNER_COL_STATUS);
+                    if (st >= CORNER_FAILED) { kept++; continue; }
+                    if (res.at<double>((int)i, CORNER_COL_TYPE) == CORNER_TYPE_GRADIENT) { gradient++; continue; }
+                    fits++;
+                    largest = std::max(largest, e);
+                    const double sd = std::sqrt(res.at<double>((int)i, CORNER_COL_COV_XX) + res.at<double>((int)i, CORNER_COL_COV_YY));
+                    off += e > kOffPx && e > kOffDeviations * sd;
+                }
+            }
+            char buf[200];
+            snprintf(buf, sizeof(buf), "| %.0f | %d | %s | %s | %d | %d | %.2f | %d | %d |\n", ground, win, csp.rms().c_str(),
+                     model.rms().c_str(), fits, off, largest, gradient, kept);
+            o << buf;
+        }
+        std::cerr << "." << std::flush;
+    }
+    return o.str();
+}
+
 // ---- a ChArUco board: 6 x 5 squares of 8 cells, markers of 6 cells (DICT_4X4_50), 4 mm cells
 const Size kSquares(6, 5);
 const int kSquareCells = 8;
@@ -248,7 +341,8 @@ std::string charucoTable(int trials)
 std::string markerStudy(int trials)
 {
     std::string s = "### ArUco and ChArUco (rendered exactly)\n\nRegenerate: `subpix_bench markers --trials " +
-                    std::to_string(trials) + "`\n\n" + markerTable(trials) + "\n" + charucoTable(trials);
+                    std::to_string(trials) + "`\n\n" + markerTable(trials) + "\n" + charucoTable(trials) + "\n" +
+                    overexposedTable(trials);
     std::cerr << "\n";
     return s;
 }

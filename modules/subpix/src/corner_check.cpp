@@ -9,6 +9,14 @@
 
 namespace cv { namespace subpix {
 
+bool residualWithinNoise(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise)
+{
+    if (!(noise > 0)) noise = windowNoise(w);
+    const double tau = kResidualNoiseRatio + kResidualNoiseSpread / std::sqrt((double)std::max(fit.pixels, 1));
+    const double level = std::max(std::max(noise, s.quantNoise), kNoiseFloorShare * 2 * std::abs(fit.gain));
+    return fit.rmse <= tau * level;
+}
+
 //! the fit's RMSE is what the window's noise explains (or below kResidualFloor of the gain)
 static bool residualExplained(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise)
 {
@@ -16,14 +24,15 @@ static bool residualExplained(const CornerFit& fit, const WindowData& w, const F
     // the gain far beyond the gray levels there are)
     // (not in a window with clipped pixels fitted as they read, too few left uncensored: the
     // clipped levels bias an L-corner's edges by far more than the noise shows)
-    // (nor in a censored one: the floor's model approximations are those of the visible levels, and
-    // a misfit's levels beyond the clip make a gain that covers any residual)
-    if (!w.clippedAsRead() && !w.censored && fit.rmse <= kResidualFloor * std::min(std::abs(fit.gain), w.halfRange))
+    if (!w.clippedAsRead() && fit.rmse <= kResidualFloor * std::min(std::abs(fit.gain), w.halfRange))
         return true;
-    if (!(noise > 0)) noise = windowNoise(w);
-    const double tau = kResidualNoiseRatio + kResidualNoiseSpread / std::sqrt((double)std::max(fit.pixels, 1));
-    const double level = std::max(std::max(noise, s.quantNoise), kNoiseFloorShare * 2 * std::abs(fit.gain));
-    return fit.rmse <= tau * level;
+    return residualWithinNoise(fit, w, s, noise);
+}
+
+//! +1 for the quadrants q (quadrantLevels) at the model's level kappa + lambda, -1 for those at kappa - lambda
+static double quadrantSign(const CornerFit& fit, int q)
+{
+    return fit.type == CORNER_TYPE_L ? (q == 3 ? 1.0 : -1.0) : (q == 0 || q == 3 ? 1.0 : -1.0);
 }
 
 //! the gray levels where the fitted model is flat (farther than kFlatMargin sigmas, at least 1.5 px,
@@ -41,7 +50,7 @@ static bool levelsExplained(const CornerFit& fit, const WindowData& w)
     for (int q = 0; q < 4; q++)
     {
         if (n[q] < kMinFlatPixels) continue;
-        const double s = fit.type == CORNER_TYPE_L ? (q == 3 ? 1.0 : -1.0) : (q == 0 || q == 3 ? 1.0 : -1.0);
+        const double s = quadrantSign(fit, q);
         const double du = planes ? su[q] / n[q] - fit.x : 0.0, dv = planes ? sv[q] / n[q] - fit.y : 0.0;
         const double K = fit.offset + fit.offsetU * du + fit.offsetV * dv, L = fit.gain + fit.gainU * du + fit.gainV * dv;
         // (beyond a censored clipping level the window reads the clipping level)
@@ -54,13 +63,20 @@ static bool levelsExplained(const CornerFit& fit, const WindowData& w)
     return ok || tested < 3;  // too few flat parts to tell: the residual tests decide
 }
 
-//! a censored side's fitted level lies beyond its clipping level by more than kMaxCensoredExcess
-//! times the visible step
-static bool censoredLevelTooFar(const CornerFit& fit, const WindowData& w)
+//! in a censored window, every quadrant whose fitted level lies on the visible side of the clipping
+//! levels shows at least kMinVisiblePixels uncensored pixels kVisibleMargin inside both its edges
+static bool quadrantsVisible(const CornerFit& fit, const WindowData& w)
 {
-    const double high = fit.highLevel(), low = fit.lowLevel();
-    return (w.censoredHigh && high - w.clipHigh > kMaxCensoredExcess * std::max(w.clipHigh - low, 0.0)) ||
-           (w.censoredLow && w.clipLow - low > kMaxCensoredExcess * std::max(high - w.clipLow, 0.0));
+    if (!w.censored) return true;
+    double n[4], sum[4];
+    quadrantLevels(w, fit.x, fit.y, fit.alpha, fit.beta, kVisibleMargin, n, sum, true);
+    for (int q = 0; q < 4; q++)
+    {
+        const double level = fit.offset + quadrantSign(fit, q) * fit.gain;
+        const bool beyondClip = (w.censoredHigh && level >= w.clipHigh) || (w.censoredLow && level <= w.clipLow);
+        if (!beyondClip && n[q] < kMinVisiblePixels) return false;
+    }
+    return true;
 }
 
 //! the window has pixels at a clipping level, none censored, and the fit's level on that side is
@@ -91,13 +107,16 @@ int modelCheck(const CornerFit& fit, const WindowData& w, const FitSettings& s, 
     // (a censored side's level is any level beyond its clipping level)
     const double high = w.censoredHigh ? std::max((double)w.maxValue, fit.highLevel()) : w.maxValue;
     const double low = w.censoredLow ? std::min((double)w.minValue, fit.lowLevel()) : w.minValue;
-    if (std::abs(fit.gain) > kMaxGainOverRange * 0.5 * (high - low) || fit.offset < low || fit.offset > high ||
-        censoredLevelTooFar(fit, w))
+    if (std::abs(fit.gain) > kMaxGainOverRange * 0.5 * (high - low) || fit.offset < low || fit.offset > high)
         return CORNER_MODEL_MISMATCH;
     // a window clipped beyond what censoring can take (too few pixels left uncensored), fitted as it
     // reads: a fitted level at the clipping level is the clipping's, not the corner's (an L-corner's
     // edges move by a pixel and more toward the ground's side)
     if (clippedLevel(fit, w))
+        return CORNER_MODEL_MISMATCH;
+    // a censored window shows every quadrant whose level it could show: a misfit can put one where
+    // the window reads only the clip (an X-corner whose second dark quadrant is the clipped ground)
+    if (!quadrantsVisible(fit, w))
         return CORNER_MODEL_MISMATCH;
     // the gain plane changes the gain within the window by less than kMaxGainVariation of it
     if (std::abs(fit.gainU) * w.halfW + std::abs(fit.gainV) * w.halfH > kMaxGainVariation * std::abs(fit.gain))

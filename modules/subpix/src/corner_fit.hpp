@@ -274,12 +274,13 @@ constexpr double kResidualFloor = 0.2;
 //! the fitted gain may exceed half the window's gray-level range by this factor (a blur as wide as
 //! the window hides part of the contrast, by 20 % for sigma = 3 px in an 11 x 11 window)
 constexpr double kMaxGainOverRange = 2.0;
-//! a censored side's fitted level may lie beyond its clipping level by at most this many times the
-//! visible step (from the clipping level to the other level): the window then shows less than 1/9
-//! of the edge's profile. (Markers on grounds 1.2-4x the clip, winSize 5-15, 64 fits: good ones
-//! 0.2-5.1x, the truth at 4x the clip 3.5x; an X-corner faked with a dark quadrant beyond the
-//! window 15x, gain 1733 in a 0-255 window)
-constexpr double kMaxCensoredExcess = 8.0;
+//! in a censored window each quadrant whose fitted level is on the visible side of the clip shows
+//! at least kMinVisiblePixels uncensored pixels kVisibleMargin (px) inside both its edges (on the grid
+//! the model check uses). An X-corner fitted to a marker's clipped L-corner put its second dark
+//! quadrant on the clipped ground at the window's rim, 2.4-3.2 px off, CONVERGED: 0 such pixels
+//! there; the L-fits of markers on grounds 1.2-10x the clip: 11-39
+constexpr int kMinVisiblePixels = 4;
+constexpr double kVisibleMargin = 0.5;
 //! the flat parts of the model (for the level test) begin this many sigmas from the edges
 constexpr double kFlatMargin = 2.0;
 //! a quadrant's flat part is tested when it holds at least this many pixels
@@ -374,6 +375,9 @@ inline float immerkaerResponse(const float* r0, const float* r1, const float* r2
 //! the noise level s from the |responses| of Immerkaer's operator: median / (0.6745 * 6), robust to
 //! the pixels near an apex (0 for none; reorders resp)
 double noiseFromResponses(std::vector<float>& resp);
+//! the fit's RMSE within kResidualNoiseRatio + kResidualNoiseSpread / sqrt(N) of the window's noise
+//! level; noise is estimated (windowNoise) when 0
+bool residualWithinNoise(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise);
 //! fit.status, or CORNER_MODEL_MISMATCH when the fit does not explain the window; noise is
 //! estimated (windowNoise) when 0 and needed
 int modelCheck(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise);

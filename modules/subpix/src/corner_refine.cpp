@@ -12,16 +12,22 @@ namespace cv { namespace subpix {
 
 /** p1: the initial values p0 with the level of the clipped side raised beyond the clipping level
 (kRaisedLevelShare of the step to the other level), when the censored window w has pixels clipped on
-one side only and the fit left that level at it or beyond it by at most kClippedLevelShare of that step */
-static bool raisedStart(const WindowData& w, const CornerFit& fit, const double* p0, double* p1)
+one side only and the fit left that level at it or beyond it by at most kClippedLevelShare of that step,
+or farther beyond it with a residual above the window's noise (residualWithinNoise) */
+static bool raisedStart(const WindowData& w, const FitSettings& s, const CornerFit& fit, const double* p0, double* p1)
 {
     const bool upper = w.censoredHigh;
     if (upper == w.censoredLow) return false;  // (none, or both sides)
     const double fitHigh = fit.highLevel(), fitLow = fit.lowLevel();
-    // (a level below the clipping level is the flat pixels'; one far beyond it, the edges')
-    if (upper ? fitHigh < w.censorHigh || fitHigh > w.censorHigh + kClippedLevelShare * (w.censorHigh - fitLow)
-              : fitLow > w.censorLow || fitLow < w.censorLow - kClippedLevelShare * (fitHigh - w.censorLow))
-        return false;
+    // (a level below the clipping level is the flat pixels')
+    if (upper ? fitHigh < w.censorHigh : fitLow > w.censorLow) return false;
+    // one far beyond it is the edges', unless the fit does not explain the window within its noise
+    // (a Tobit minimum of lower gain and blur: a marker's corner on a ground of 4x the clip, 1.86 px
+    // off, its RMSE 2.3x the noise, passed by the residual floor)
+    const bool atClip = upper ? fitHigh <= w.censorHigh + kClippedLevelShare * (w.censorHigh - fitLow)
+                              : fitLow >= w.censorLow - kClippedLevelShare * (fitHigh - w.censorLow);
+    double noise = 0;
+    if (!atClip && residualWithinNoise(fit, w, s, noise)) return false;
     double hi = p0[P_OFFSET] + std::abs(p0[P_GAIN]), lo = p0[P_OFFSET] - std::abs(p0[P_GAIN]);
     if (upper) hi = w.censorHigh + kRaisedLevelShare * (w.censorHigh - lo);
     else lo = w.censorLow - kRaisedLevelShare * (hi - w.censorLow);
@@ -55,7 +61,7 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int ty
     }
     fitModel(w, offset, s, type, p0, out, scratch);
     double p1[NPARAMS];
-    if (out.status < CORNER_FAILED && raisedStart(w, out, p0, p1))
+    if (out.status < CORNER_FAILED && raisedStart(w, s, out, p0, p1))
     {
         CornerFit raised;
         fitModel(w, offset, s, type, p1, raised, scratch);

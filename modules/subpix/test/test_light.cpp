@@ -196,14 +196,51 @@ TEST(Subpix_Light, overexposed_ground_of_a_marker)
                 const double e = dist(Point2d(c[i]), t[i]);
                 const double sd = std::sqrt(res.at<double>(i, CORNER_COL_COV_XX) + res.at<double>(i, CORNER_COL_COV_YY));
                 // (at winSize 7 the deviation grows with the clipped share: an honest one, within 4 of
-                // it; ground 1000, marker 3, corner 0 was 1.86 px off at 0.29 px, passed by the residual
-                // floor; its X-corner retry 2.99 px off with a level 14x the visible step beyond the clip)
+                // it; ground 1000, marker 3, corner 0 was 1.86 px off at 0.29 px, a minimum of lower
+                // gain and blur passed by the residual floor, RMSE 2.3x the noise: now fitted again
+                // from the raised start)
                 EXPECT_LT(e, win == 11 && ground < 1000 ? 0.35 : 4 * sd)
                     << "winSize " << win << " ground " << ground << " marker " << k << " corner " << i;
                 EXPECT_GT(res.at<double>(i, CORNER_COL_RMSE), 1.0);  // (the noise is 2)
             }
         }
         EXPECT_GE(modelFits, 14) << "winSize " << win << " ground " << ground;  // (16 now; 15 at 7, 1000)
+    }
+}
+
+// a dark square's corner on a ground of 400 and 600 (clipped at 255), 11 x 11 windows: three of the
+// scenes below (k 83, 138, 277) were fitted as X-corners CONVERGED 1.4-2.5 px off (deviations
+// 0.04-0.13 px), the second dark quadrant put on the clipped ground at the window's rim, where the
+// window reads only the clip. Every model fit is an L-corner within 0.5 px or 4 of its deviations
+TEST(Subpix_Light, clipped_L_corner_is_not_an_X_corner)
+{
+    std::vector<int> scenes;
+    for (int k = 0; k < 40; k++) scenes.push_back(k);
+    for (int k : {83, 138, 277}) scenes.push_back(k);
+    for (double ground : {400.0, 600.0})
+    {
+        int lFits = 0;
+        for (int k : scenes)
+        {
+            CornerScene sc = CornerScene::lCorner();
+            sc.gMin = 30; sc.gMax = ground; sc.psf = 1.5; sc.noise = 2;
+            sc.rotation = 0.1 + 0.37 * k; sc.shearDeg = 60 + 7 * (k % 9);
+            sc.corner = Point2d(31.3 + 0.13 * (k % 5), 32.6 - 0.11 * (k % 4));
+            const Mat img = sc.render(500 + k);
+            const Point2d t = sc.truth();
+            RNG rng(900 + k);
+            std::vector<Point2f> c(1, Point2f((float)(t.x + rng.uniform(-1.0, 1.0)), (float)(t.y + rng.uniform(-1.0, 1.0))));
+            Mat res;
+            cornerSubPixModelEx(img, c, Size(5, 5), Size(-1, -1), kCrit, res);
+            const int type = (int)res.at<double>(0, CORNER_COL_TYPE);
+            if (res.at<double>(0, CORNER_COL_STATUS) >= CORNER_FAILED || type == CORNER_TYPE_GRADIENT) continue;
+            EXPECT_EQ(CORNER_TYPE_L, type) << "ground " << ground << " scene " << k;
+            lFits += type == CORNER_TYPE_L;
+            const double e = dist(Point2d(c[0]), t);
+            const double sd = std::sqrt(res.at<double>(0, CORNER_COL_COV_XX) + res.at<double>(0, CORNER_COL_COV_YY));
+            EXPECT_TRUE(e < 0.5 || e < 4 * sd) << "ground " << ground << " scene " << k << ": " << e << " px off, deviation " << sd;
+        }
+        EXPECT_GE(lFits, 20) << "ground " << ground;
     }
 }
 

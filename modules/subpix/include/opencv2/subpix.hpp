@@ -123,10 +123,11 @@ few gray levels) are not biased by the clipped or by the truncated noise. The co
 the censored likelihood. The initial values and the gradient test still see every pixel; a censored
 fit that leaves the clipped side's level at the clipping level (the likelihood has a minimum there,
 near the levels as read) is repeated from the same start with that level raised beyond it, and the
-fit of lower cost is kept. The model check takes a censored side's fitted level as any level beyond
-its clipping level, up to 8 times the visible step (from the clipping level to the other level)
-beyond it, and in a censored window the RMSE must be within the noise's bound (not the 20 % of the
-contrast: a misfit's level far beyond the clip makes a contrast that covers any residual). A window where fewer than a tenth of the pixels (or 25) would be left
+fit of lower cost is kept; so is one whose level lies farther beyond the clip with a residual above
+the window's noise (a minimum of lower gain and blur). The model check takes a censored side's
+fitted level as any level beyond its clipping level, and wants every quadrant whose fitted level is
+on the visible side of the clip to show uncensored pixels (4, 0.5 px inside both edges: an X-corner
+fitted to a clipped L-corner puts its second dark quadrant where the window reads only the clip). A window where fewer than a tenth of the pixels (or 25) would be left
 uncensored is fitted as it reads; there a fitted level at the clipping level is the clipping's, not
 the corner's (#CORNER_MODEL_MISMATCH: an L-corner on an overexposed ground moves by a pixel and more).
 
