@@ -277,9 +277,10 @@ constexpr double kMaxGainOverRange = 2.0;
 //! in a censored window each quadrant whose fitted level is on the visible side of the clip shows
 //! at least kMinVisiblePixels uncensored pixels kVisibleMargin (px) inside both its edges (on the grid
 //! the model check uses). An X-corner fitted to a marker's clipped L-corner put its second dark
-//! quadrant on the clipped ground at the window's rim, 2.4-3.2 px off, CONVERGED: 0 such pixels
-//! there; the L-fits of markers on grounds 1.2-10x the clip: 11-39
-constexpr int kMinVisiblePixels = 4;
+//! quadrant on the clipped ground at the window's rim, 1.4-3.2 px off, CONVERGED: 0 such pixels
+//! there; the L-fits of markers on grounds 1.2-10x the clip: 11-39; X-corners of the left*.jpg
+//! photos in 7 x 7 windows: some 2-3 (at 4 the calibration's RMS there went 0.1705 -> 0.1754 px)
+constexpr int kMinVisiblePixels = 2;
 constexpr double kVisibleMargin = 0.5;
 //! the flat parts of the model (for the level test) begin this many sigmas from the edges
 constexpr double kFlatMargin = 2.0;

@@ -13,8 +13,10 @@ namespace cv { namespace subpix {
 /** p1: the initial values p0 with the level of the clipped side raised beyond the clipping level
 (kRaisedLevelShare of the step to the other level), when the censored window w has pixels clipped on
 one side only and the fit left that level at it or beyond it by at most kClippedLevelShare of that step,
-or farther beyond it with a residual above the window's noise (residualWithinNoise) */
-static bool raisedStart(const WindowData& w, const FitSettings& s, const CornerFit& fit, const double* p0, double* p1)
+or farther beyond it with a residual above the window's noise (residualWithinNoise; noise: the
+window's, estimated when 0 and needed) */
+static bool raisedStart(const WindowData& w, const FitSettings& s, const CornerFit& fit, const double* p0, double* p1,
+                        double& noise)
 {
     const bool upper = w.censoredHigh;
     if (upper == w.censoredLow) return false;  // (none, or both sides)
@@ -26,7 +28,6 @@ static bool raisedStart(const WindowData& w, const FitSettings& s, const CornerF
     // off, its RMSE 2.3x the noise, passed by the residual floor)
     const bool atClip = upper ? fitHigh <= w.censorHigh + kClippedLevelShare * (w.censorHigh - fitLow)
                               : fitLow >= w.censorLow - kClippedLevelShare * (fitHigh - w.censorLow);
-    double noise = 0;
     if (!atClip && residualWithinNoise(fit, w, s, noise)) return false;
     double hi = p0[P_OFFSET] + std::abs(p0[P_GAIN]), lo = p0[P_OFFSET] - std::abs(p0[P_GAIN]);
     if (upper) hi = w.censorHigh + kRaisedLevelShare * (w.censorHigh - lo);
@@ -60,8 +61,8 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int ty
         offset = w.toFit(offset);
     }
     fitModel(w, offset, s, type, p0, out, scratch);
-    double p1[NPARAMS];
-    if (out.status < CORNER_FAILED && raisedStart(w, s, out, p0, p1))
+    double p1[NPARAMS], noise = 0;  // (the window's noise level: of the window, not of the fit)
+    if (out.status < CORNER_FAILED && raisedStart(w, s, out, p0, p1, noise))
     {
         CornerFit raised;
         fitModel(w, offset, s, type, p1, raised, scratch);
@@ -70,7 +71,6 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int ty
         else out.iterations = raised.iterations;
     }
     out.initAlpha = p0[P_ALPHA]; out.initBeta = p0[P_BETA]; out.initSigma = p0[P_SIGMA];
-    double noise = 0;
     out.status = modelCheck(out, w, s, noise);
     out.noise = noise;
 }
@@ -192,10 +192,9 @@ static CornerFit gradientFallback(const Mat& img, Point2d c0, Size win, Size zer
                                   int iterations, Point2d& c1)
 {
     w.load(img, c0, win, zeroZone);  // back to the caller's window (the gradient test is on the pixel grid)
-    // the gradient method of cv::cornerSubPix, where the
-    // gradients show a corner (not one edge, not noise). It keeps its own limit (a point that
-    // moves by more than winSize is reset to the input, which counts as no result) unless
-    // CornerModelParams::maxShift is given.
+    // the gradient method of cv::cornerSubPix, where the gradients show a corner (not one edge,
+    // not noise). It keeps its own limit (a point that moves by more than winSize is reset to the
+    // input, which counts as no result) unless CornerModelParams::maxShift is given.
     Point2d g;
     if (s.params.gradientFallback && hasGradientCorner(w) &&
         gradientCorner(img, c0, win, zeroZone, s.criteria, g) && g != c0 &&
