@@ -46,7 +46,7 @@ check "--charuco: EXACT RMS ($ch_exact) below cornerSubPix ($ch_csp) and interpo
 "$BUILD/perf/subpix_bench" features --data "$SRC/samples/data" --out "$work/features.md" > /dev/null 2>&1; rc=$?
 check "features study: a row per photo and window" "[ $rc -eq 0 ] && [ \$(grep -c '^| [a-z0-9]*\.\(jpg\|png\) |' '$work/features.md') -eq 8 ]"
 "$BUILD/perf/subpix_bench" markers --trials 1 --out "$work/markers.md" > /dev/null 2>&1; rc=$?
-check "markers study runs and writes both tables" "[ $rc -eq 0 ] && grep -q 'NONE + cornerSubPixModel' '$work/markers.md' && grep -q '+ cornerSubPixModel' '$work/markers.md'"
+check "markers study runs and writes its three tables" "[ $rc -eq 0 ] && grep -q 'NONE + cornerSubPixModel' '$work/markers.md' && grep -q '+ cornerSubPixModel' '$work/markers.md' && [ \$(grep -c '^| [0-9]* | [0-9]* | [0-9.]* | [0-9]* | [0-9.]* |' '$work/markers.md') -eq 20 ]"
 "$BUILD/perf/subpix_bench" robustness --trials 2 --out "$work/robustness.md" > /dev/null 2>&1; rc=$?
 check "robustness study: a row per condition" "[ $rc -eq 0 ] && [ \$(grep -c '^| [a-zJ][a-zA-Z0-9 ,=%/.]* | 0\.' '$work/robustness.md') -eq 12 ]"
 exit $fail
