@@ -125,6 +125,17 @@ Mat markerPattern(const Ptr<aruco::Dictionary>& dict, std::vector<Point>& origin
     return p;
 }
 
+//! the true corners of the markers at origins in the view, ids 0..3, each clockwise from the
+//! top-left of the marker image
+std::vector<Point2d> markerCorners(const View& v, const std::vector<Point>& origins)
+{
+    std::vector<Point2d> truth;
+    for (const Point& c : origins)
+        for (Point d : {Point(0, 0), Point(kMarkerCells, 0), Point(kMarkerCells, kMarkerCells), Point(0, kMarkerCells)})
+            truth.push_back(project(v, Point3d((c.x + d.x) * kMarkerCell, (c.y + d.y) * kMarkerCell, 0)));
+    return truth;
+}
+
 const char* kRefineName[] = {"CORNER_REFINE_NONE", "CORNER_REFINE_SUBPIX", "CORNER_REFINE_CONTOUR", "CORNER_REFINE_APRILTAG"};
 
 std::string markerTable(int trials)
@@ -152,10 +163,7 @@ std::string markerTable(int trials)
         for (int k = 0; k < trials; k++)
         {
             const View v = renderView(rng, pattern, kMarkerCell, cond[0], cond[1]);
-            std::vector<Point2d> truth;  // ids 0..3, corners clockwise from the top-left of the marker image
-            for (const Point& c : origins)
-                for (Point d : {Point(0, 0), Point(kMarkerCells, 0), Point(kMarkerCells, kMarkerCells), Point(0, kMarkerCells)})
-                    truth.push_back(project(v, Point3d((c.x + d.x) * kMarkerCell, (c.y + d.y) * kMarkerCell, 0)));
+            const std::vector<Point2d> truth = markerCorners(v, origins);
             for (int m = 0; m < 8; m++)
             {
                 Ptr<aruco::DetectorParameters> prm = aruco::DetectorParameters::create();
@@ -234,14 +242,13 @@ std::string overexposedTable(int trials)
         for (int k = 0; k < trials; k++)
         {
             views.push_back(renderView(rng, pattern, kMarkerCell, psf, noise, ground));
-            std::vector<Point2d> t;
+            const std::vector<Point2d> t = markerCorners(views.back(), origins);
             std::vector<Point2f> c0;
-            for (const Point& c : origins)
-                for (Point d : {Point(0, 0), Point(kMarkerCells, 0), Point(kMarkerCells, kMarkerCells), Point(0, kMarkerCells)})
-                {
-                    t.push_back(project(views.back(), Point3d((c.x + d.x) * kMarkerCell, (c.y + d.y) * kMarkerCell, 0)));
-                    c0.push_back(Point2f((float)(t.back().x + rng.uniform(-1.0, 1.0)), (float)(t.back().y + rng.uniform(-1.0, 1.0))));
-                }
+            for (const Point2d& p : t)
+            {
+                const double dy = rng.uniform(-1.0, 1.0), dx = rng.uniform(-1.0, 1.0);  // (y first: the tables' draws)
+                c0.push_back(Point2f((float)(p.x + dx), (float)(p.y + dy)));
+            }
             truths.push_back(t);
             starts.push_back(c0);
         }
