@@ -72,7 +72,9 @@ struct Errors
 //! a random pose of a target of the given size (mm) centred in front of the camera, and a render
 struct View { Mat image, rvec, tvec; };
 //! (the target's white at gMax, the ground around it too; clipped at 255 by the 8 bits)
-View renderView(RNG& rng, const Mat& pattern, double cell, double psf, double noise, double gMax = 220)
+//! a random pose of the pattern (cell size cell) that keeps it and 20 px around it in the image;
+//! that roi
+Rect drawPose(RNG& rng, const Mat& pattern, double cell, View& v)
 {
     const double w = pattern.cols * cell, h = pattern.rows * cell;
     for (;;)
@@ -86,16 +88,47 @@ View renderView(RNG& rng, const Mat& pattern, double cell, double psf, double no
         projectPoints(box, Mat(r), t, camera(), noArray(), img);
         const Rect roi = boundingRect(std::vector<Point2f>(img.begin(), img.end())) + Size(40, 40) - Point(20, 20);
         if ((roi & Rect(Point(), kImage)) != roi) continue;
-        View v;
         v.rvec = Mat(r); v.tvec = t;
-        Mat f, full(kImage, CV_32F, Scalar(gMax));
-        renderPlanarTarget(f, roi, camera(), noArray(), v.rvec, v.tvec, pattern, cell, 30, gMax, psf, 8);
-        f.copyTo(full(roi));
-        Mat n(full.size(), CV_32F);
-        rng.fill(n, RNG::NORMAL, 0, noise);
-        Mat(full + n).convertTo(v.image, CV_8U);
-        return v;
+        return roi;
     }
+}
+
+//! a view of the pattern (black 30, white gMax) at a random pose, 8x8 supersampling, noise, 8 bits
+View renderView(RNG& rng, const Mat& pattern, double cell, double psf, double noise, double gMax = 220)
+{
+    View v;
+    const Rect roi = drawPose(rng, pattern, cell, v);
+    Mat f, full(kImage, CV_32F, Scalar(gMax));
+    renderPlanarTarget(f, roi, camera(), noArray(), v.rvec, v.tvec, pattern, cell, 30, gMax, psf, 8);
+    f.copyTo(full(roi));
+    Mat n(full.size(), CV_32F);
+    rng.fill(n, RNG::NORMAL, 0, noise);
+    Mat(full + n).convertTo(v.image, CV_8U);
+    return v;
+}
+
+//! renderView's view at each white level of grounds (the same pose and noise), rendered once at
+//! 16x16 supersampling: at 8x8 the staircase of the supersamples leaves 0.1-0.2 % of the contrast,
+//! which an edge seen only in the tail of its step (a ground far beyond the clip) turns into a
+//! corner 0.13 px off without noise (ground 1000: 0.003 px at 16x16)
+std::vector<View> renderViews(RNG& rng, const Mat& pattern, double cell, double psf, double noise,
+                              const std::vector<double>& grounds)
+{
+    View v;
+    const Rect roi = drawPose(rng, pattern, cell, v);
+    Mat f, unit(kImage, CV_32F, Scalar(1));  // (black 0, white 1: the render is linear in the levels)
+    renderPlanarTarget(f, roi, camera(), noArray(), v.rvec, v.tvec, pattern, cell, 0, 1, psf, 16);
+    f.copyTo(unit(roi));
+    Mat n(unit.size(), CV_32F);
+    rng.fill(n, RNG::NORMAL, 0, noise);
+    std::vector<View> views;
+    for (double g : grounds)
+    {
+        View w = v;
+        Mat(30 + (g - 30) * unit + n).convertTo(w.image, CV_8U);
+        views.push_back(w);
+    }
+    return views;
 }
 
 Point2d project(const View& v, Point3d X)
@@ -223,7 +256,9 @@ std::string overexposedTable(int trials)
     std::ostringstream o;
     o << "#### Marker corners on an overexposed ground\n\nThe four markers above, their white (the ground and the bits) "
          "rendered at 300–2500 gray levels and clipped at 255 by the 8 bits (black 30, σ_f = " << psf << " px, σ_n = " << noise
-      << "); " << trials << " views per ground, the same views for every winSize. The 16 outer corners (L-corners whose bright "
+      << ", 16×16 supersampling: at 8×8 the supersamples' staircase leaves 0.1–0.2 % of the contrast, which an edge seen only in "
+         "the tail of its step turns into a corner 0.13 px off without noise); " << trials << " views, the same views, poses and "
+         "noise for every ground and winSize. The 16 outer corners (L-corners whose bright "
          "side is clipped) from the truth + U(−1, 1) px, refined by cv::cornerSubPix and by cornerSubPixModelEx (default "
          "parameters, eps 1e-4, 100 iterations). RMS of the errors within 0.5 px, and fail: the corners beyond; for "
          "cornerSubPixModel the drop-in's output, whatever its status. Of its corners: model fits (a status below "
@@ -233,25 +268,28 @@ std::string overexposedTable(int trials)
          "input kept).\n\n"
          "| ground | winSize | cv::cornerSubPix RMS | fail | cornerSubPixModel RMS | fail | model fits | off | largest model-fit error | gradient fallback | kept |\n"
          "|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for (double ground : kGrounds)
+    // (the same views for every ground: one render per view)
+    const std::vector<double> grounds(std::begin(kGrounds), std::end(kGrounds));
+    std::vector<std::vector<View> > views;  // [trial][ground]
+    std::vector<std::vector<Point2d> > truths;
+    std::vector<std::vector<Point2f> > starts;
+    RNG rng(515151);
+    for (int k = 0; k < trials; k++)
     {
-        RNG rng(515151);
-        std::vector<View> views;
-        std::vector<std::vector<Point2d> > truths;
-        std::vector<std::vector<Point2f> > starts;
-        for (int k = 0; k < trials; k++)
+        views.push_back(renderViews(rng, pattern, kMarkerCell, psf, noise, grounds));
+        const std::vector<Point2d> t = markerCorners(views.back()[0], origins);
+        std::vector<Point2f> c0;
+        for (const Point2d& p : t)
         {
-            views.push_back(renderView(rng, pattern, kMarkerCell, psf, noise, ground));
-            const std::vector<Point2d> t = markerCorners(views.back(), origins);
-            std::vector<Point2f> c0;
-            for (const Point2d& p : t)
-            {
-                const double dy = rng.uniform(-1.0, 1.0), dx = rng.uniform(-1.0, 1.0);  // (y first: the tables' draws)
-                c0.push_back(Point2f((float)(p.x + dx), (float)(p.y + dy)));
-            }
-            truths.push_back(t);
-            starts.push_back(c0);
+            const double dy = rng.uniform(-1.0, 1.0), dx = rng.uniform(-1.0, 1.0);  // (y first: the tables' draws)
+            c0.push_back(Point2f((float)(p.x + dx), (float)(p.y + dy)));
         }
+        truths.push_back(t);
+        starts.push_back(c0);
+    }
+    for (size_t gi = 0; gi < grounds.size(); gi++)
+    {
+        const double ground = grounds[gi];
         for (int win : kClipWins)
         {
             ErrorSum csp, model;
@@ -259,10 +297,11 @@ std::string overexposedTable(int trials)
             double largest = 0;
             for (int k = 0; k < trials; k++)
             {
+                const Mat& image = views[k][gi].image;
                 std::vector<Point2f> a = starts[k], b = starts[k];
-                cornerSubPix(views[k].image, a, Size(win, win), Size(-1, -1), kCrit);
+                cornerSubPix(image, a, Size(win, win), Size(-1, -1), kCrit);
                 Mat res;
-                cornerSubPixModelEx(views[k].image, b, Size(win, win), Size(-1, -1), kCrit, res);
+                cornerSubPixModelEx(image, b, Size(win, win), Size(-1, -1), kCrit, res);
                 for (size_t i = 0; i < a.size(); i++)
                 {
                     const Point2d t = truths[k][i];

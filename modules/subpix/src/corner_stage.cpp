@@ -348,6 +348,71 @@ static void fitResult(const WindowData& w, Point2d offset, const FitSettings& s,
     out.shift = std::sqrt((p[P_X] - offset.x) * (p[P_X] - offset.x) + (p[P_Y] - offset.y) * (p[P_Y] - offset.y));
 }
 
+//! ridgeDeviation moves the clipped level in steps of this factor on the step between the fitted
+//! levels, up to kRidgeMaxFactor times it and down to the clipping level: an edge seen in the lower
+//! tail of its step
+constexpr double kRidgeFactor = 1.25;
+constexpr double kRidgeMaxFactor = 8.0;
+//! the fits within this many residual variances of the fit's cost bound its position's deviation
+//! (the 4-sigma region of a chi^2 with one degree of freedom)
+constexpr double kRidgeMaxChi2 = 16.0;
+
+namespace {
+
+/** A censored fit whose clipped level lies beyond the clipping level has seen that side's edges only
+in the tail of their step: lower steps with sharper edges, or higher ones with wider, explain the
+pixels nearly as well, and the corner moves with them (a ridge of gain, blur and position that the
+covariance at the minimum does not show: markers on grounds of 4-10x the clip, 1-2.5 px off, their
+deviation 0.3-0.5 px, CONVERGED). The profile likelihood along it: the fit again with the step between
+the levels held at kRidgeFactor^k times its value (the level of the visible side held, the rest free,
+each from the one before), up and down while within kRidgeMaxChi2 residual variances of the fit's cost;
+each fit j, Delta_j variances above it with its corner moved by d_j, makes the position's deviation
+along d_j at least |d_j| / sqrt(max(Delta_j, 1)). */
+void ridgeDeviation(const WindowData& w, StageData& sd, const FitSettings& s, int shape, const PixelQuadrature& quad,
+                    Point2d offset, int maxIters, const FitState& fs, CornerFit& out)
+{
+    const bool upper = w.censoredHigh;
+    if (upper == w.censoredLow) return;  // (none, or both sides)
+    const double* p = fs.p;
+    const double step = 2 * std::abs(p[P_GAIN]);  // (at the window centre, as the levels are set)
+    const double low = p[P_OFFSET] - 0.5 * step, high = p[P_OFFSET] + 0.5 * step;
+    if (upper ? !(high > w.censorHigh) : !(low < w.censorLow)) return;  // (the clipped level is the pixels')
+    const double var = fs.ne.variance(freeCount(fs.free));
+    if (!(var > 0)) return;
+    Matx22d C(out.covXX, out.covXY, out.covXY, out.covYY);
+    for (double factor : {kRidgeFactor, 1.0 / kRidgeFactor})
+    {
+        double q[NPARAMS];
+        std::copy(p, p + NPARAMS, q);
+        for (double f = factor; f <= kRidgeMaxFactor && f >= 1.0 / kRidgeMaxFactor; f *= factor)
+        {
+            // the step f times the fit's, from the last fit's visible level
+            const double g = f * p[P_GAIN], half = std::abs(q[P_GAIN]);
+            const double visible = upper ? q[P_OFFSET] - half : q[P_OFFSET] + half;
+            const double level = upper ? visible + 2 * std::abs(g) : visible - 2 * std::abs(g);
+            if (upper ? level <= w.censorHigh : level >= w.censorLow) break;  // (no longer beyond the clip)
+            q[P_GAIN_U] *= g / q[P_GAIN]; q[P_GAIN_V] *= g / q[P_GAIN];
+            q[P_GAIN] = g;
+            q[P_OFFSET] = 0.5 * (visible + level);
+            Normal ne;
+            const Stage st = lmStage(w, sd, s, shape, quad, offset, maxIters, s.eps, q, ne, fs.free & ~(1u << P_GAIN));
+            out.iterations += st.iterations;
+            const double delta = (ne.cost - fs.ne.cost) / var;
+            if ((st.status != CORNER_CONVERGED && st.status != CORNER_MAX_ITER) || !(delta <= kRidgeMaxChi2)) break;
+            const Vec2d d(q[P_X] - p[P_X], q[P_Y] - p[P_Y]);
+            const double len = std::sqrt(d.dot(d));
+            if (!(len > 0)) continue;
+            // the deviation along d at least the profile's: C += (s^2 - u^T C u) u u^T
+            const Vec2d u = d * (1.0 / len);
+            const double s2 = len * len / std::max(delta, 1.0), cur = u.dot(C * u);
+            if (s2 > cur) C += (s2 - cur) * (u * u.t());
+        }
+    }
+    out.covXX = C(0, 0); out.covXY = 0.5 * (C(0, 1) + C(1, 0)); out.covYY = C(1, 1);
+}
+
+} // namespace
+
 /** The schedule: a coarse stage on a quarter of the pixels (every other row and column) until the
 corner moves by less than kCoarseEps, or the steps shrink fast enough that the move they leave is
 (the rate test, LMSettings::rateTest), its first step on the tanh form (tanhStep); then the final
@@ -399,6 +464,7 @@ void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int sha
         curvatureTest(w, sd, s, shape, quad, offset, fineIters, fs);
     out.iterations = fs.iterations;
     fitResult(w, offset, s, shape, sd.n, fs, out);
+    if (out.status < CORNER_FAILED && sd.x.n > 0) ridgeDeviation(w, sd, s, shape, quad, offset, fineIters, fs, out);
 }
 
 }} // namespace cv::subpix

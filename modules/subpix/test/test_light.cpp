@@ -208,6 +208,49 @@ TEST(Subpix_Light, overexposed_ground_of_a_marker)
     }
 }
 
+// a marker's outer corners on grounds of 4x and 10x the clip, 16x16 supersampling (at 8x8 the render's
+// staircase leaves 0.1-0.2 % of the contrast, which an edge seen in the tail of its step turns into
+// 0.13 px without noise), 20 noise draws per scene: a clipped side's edges seen in their tail only
+// leave a ridge of gain, blur and position, which the deviation must show (ridgeDeviation). Of the
+// model fits at most 1 beyond 3 of their deviations (a Gaussian error: 0.3 % at worst, 1.1 of 368);
+// with the covariance at the minimum only, 4
+TEST(Subpix_Light, clipped_edge_deviation_covers_the_ridge)
+{
+    int fits = 0, beyond = 0;
+    for (double ground : {1000.0, 2500.0})
+        for (int k = 0; k < 4; k++)
+        {
+            MarkerScene ms(7 + k);
+            ms.sc.gMin = 30; ms.sc.gMax = ground; ms.sc.supersample = 16;
+            ms.sc.rotation = 0.3 + 0.41 * k; ms.sc.corner += Point2d(0.37 * k, 0.23 * k);
+            const Mat f = ms.renderFloat();
+            const std::vector<Point2d> t = ms.truth();
+            for (int d = 0; d < 20; d++)
+            {
+                Mat n(f.size(), CV_32F), img;
+                RNG rng(1000 * k + d);
+                rng.fill(n, RNG::NORMAL, 0, 2.0);
+                Mat(f + n).convertTo(img, CV_8U);
+                std::vector<Point2f> c = ms.start(1.0, 30 + d);
+                Mat res;
+                cornerSubPixModelEx(img, c, Size(7, 7), Size(-1, -1), kCrit, res);
+                for (int i = 0; i < 4; i++)
+                {
+                    if (res.at<double>(i, CORNER_COL_STATUS) >= CORNER_FAILED || res.at<double>(i, CORNER_COL_TYPE) == CORNER_TYPE_GRADIENT)
+                        continue;
+                    fits++;
+                    const double e = dist(Point2d(c[i]), t[i]);
+                    const double sd = std::sqrt(res.at<double>(i, CORNER_COL_COV_XX) + res.at<double>(i, CORNER_COL_COV_YY));
+                    EXPECT_TRUE(e < 0.5 || e < 5 * sd) << "ground " << ground << " scene " << k << " draw " << d << " corner " << i
+                                                       << ": " << e << " px off, deviation " << sd;
+                    beyond += e > 3 * sd;
+                }
+            }
+        }
+    EXPECT_GE(fits, 300);
+    EXPECT_LE(beyond, 1) << "of " << fits << " model fits";  // (0 of 368 now)
+}
+
 // a dark square's corner on a ground of 400 and 600 (clipped at 255), 11 x 11 windows: three of the
 // scenes below (k 83, 138, 277) were fitted as X-corners CONVERGED 1.4-2.5 px off (deviations
 // 0.04-0.13 px), the second dark quadrant put on the clipped ground at the window's rim, where the

@@ -142,12 +142,18 @@ struct MarkerScene
     {
         return {project(1 / 8.0, 1 / 8.0), project(7 / 8.0, 1 / 8.0), project(7 / 8.0, 7 / 8.0), project(1 / 8.0, 7 / 8.0)};
     }
-    //! rendering + seeded Gaussian noise, at the scene's depth
-    Mat render(uint64 seed = 1) const
+    //! the exact rendering (CV_32F, no noise)
+    Mat renderFloat() const
     {
         Mat img;
         renderPlanarTarget(img, Rect(Point(), sc.size), sc.camera(), noArray(), sc.rvec(), sc.tvec(), pattern, 1 / 8.0,
                            sc.gMin, sc.gMax, sc.psf, sc.supersample);
+        return img;
+    }
+    //! rendering + seeded Gaussian noise, at the scene's depth
+    Mat render(uint64 seed = 1) const
+    {
+        Mat img = renderFloat();
         if (sc.noise > 0)
         {
             Mat n(img.size(), CV_32F);
