@@ -353,14 +353,19 @@ static void fitResult(const WindowData& w, Point2d offset, const FitSettings& s,
 //! tail of its step
 constexpr double kRidgeFactor = 1.25;
 constexpr double kRidgeMaxFactor = 8.0;
+//! ridgeDeviation looks at fits whose clipped level lies beyond the clip by at least this share of
+//! the step between the levels (the protocol's corners whose bright level is at the clip, 0.91-1.09x
+//! their bound, took 15 % longer at 31 x 31 with the scan; markers on a ground of 1.2x the clip,
+//! 0.17 of the step, were within 4 of their deviations without it)
+constexpr double kRidgeMinExcess = 0.25;
 //! the fits within this many residual variances of the fit's cost bound its position's deviation
 //! (the 4-sigma region of a chi^2 with one degree of freedom)
 constexpr double kRidgeMaxChi2 = 16.0;
 
 namespace {
 
-/** A censored fit whose clipped level lies beyond the clipping level has seen that side's edges only
-in the tail of their step: lower steps with sharper edges, or higher ones with wider, explain the
+/** A censored fit whose clipped level lies beyond the clipping level by kRidgeMinExcess of the step or
+more has seen the edges to the clipped side only in the lower part of their step: lower steps with sharper edges, or higher ones with wider, explain the
 pixels nearly as well, and the corner moves with them (a ridge of gain, blur and position that the
 covariance at the minimum does not show: markers on grounds of 4-10x the clip, 1-2.5 px off, their
 deviation 0.3-0.5 px, CONVERGED). The profile likelihood along it: the fit again with the step between
@@ -376,7 +381,7 @@ void ridgeDeviation(const WindowData& w, StageData& sd, const FitSettings& s, in
     const double* p = fs.p;
     const double step = 2 * std::abs(p[P_GAIN]);  // (at the window centre, as the levels are set)
     const double low = p[P_OFFSET] - 0.5 * step, high = p[P_OFFSET] + 0.5 * step;
-    if (upper ? !(high > w.censorHigh) : !(low < w.censorLow)) return;  // (the clipped level is the pixels')
+    if (upper ? !(high - w.censorHigh > kRidgeMinExcess * step) : !(w.censorLow - low > kRidgeMinExcess * step)) return;
     const double var = fs.ne.variance(freeCount(fs.free));
     if (!(var > 0)) return;
     Matx22d C(out.covXX, out.covXY, out.covXY, out.covYY);
