@@ -365,10 +365,10 @@ constexpr double kRidgeMaxChi2 = 16.0;
 namespace {
 
 /** A censored fit whose clipped level lies beyond the clipping level by kRidgeMinExcess of the step or
-more has seen the edges to the clipped side only in the lower part of their step: lower steps with sharper edges, or higher ones with wider, explain the
-pixels nearly as well, and the corner moves with them (a ridge of gain, blur and position that the
-covariance at the minimum does not show: markers on grounds of 4-10x the clip, 1-2.5 px off, their
-deviation 0.3-0.5 px, CONVERGED). The profile likelihood along it: the fit again with the step between
+more has seen the edges to the clipped side only in the lower part of their step: lower steps with
+sharper edges, or higher ones with wider, explain the pixels nearly as well, and the corner moves with
+them (a ridge of gain, blur and position that the covariance at the minimum does not show: markers on
+grounds of 2.4-10x the clip, 0.6-2.5 px off, their deviation 0.2-0.5 px, CONVERGED). The profile likelihood along it: the fit again with the step between
 the levels held at kRidgeFactor^k times its value (the level of the visible side held, the rest free,
 each from the one before), up and down while within kRidgeMaxChi2 residual variances of the fit's cost;
 each fit j, Delta_j variances above it with its corner moved by d_j, makes the position's deviation
