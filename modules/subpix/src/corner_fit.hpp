@@ -88,6 +88,8 @@ struct WindowData
     //! half step (0.5 for integer depths: 255 is any gray level from 254.5 up)
     bool censored = false;
     bool censoredHigh = false, censoredLow = false;          // censored pixels at the upper / lower level
+    //! the side of the only clipping level with censored pixels: +1 upper, -1 lower, 0 for none or both
+    int clippedSide() const { return censoredHigh == censoredLow ? 0 : censoredHigh ? 1 : -1; }
     std::vector<float> ku, kv, kval, kcu, kcv, kcval;        // the uncensored pixels (all, coarse grid)
     std::vector<float> xu, xv, xside, xcu, xcv, xcside;      // the censored ones; side +1 upper, -1 lower
     float clipLow = -std::numeric_limits<float>::infinity(); // the clipping levels censor() was given

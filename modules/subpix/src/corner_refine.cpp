@@ -18,8 +18,8 @@ window's, estimated when 0 and needed) */
 static bool raisedStart(const WindowData& w, const FitSettings& s, const CornerFit& fit, const double* p0, double* p1,
                         double& noise)
 {
-    const bool upper = w.censoredHigh;
-    if (upper == w.censoredLow) return false;  // (none, or both sides)
+    if (w.clippedSide() == 0) return false;  // (none, or both sides)
+    const bool upper = w.clippedSide() > 0;
     const double fitHigh = fit.highLevel(), fitLow = fit.lowLevel();
     // (a level below the clipping level is the flat pixels')
     if (upper ? fitHigh < w.censorHigh : fitLow > w.censorLow) return false;

@@ -368,16 +368,16 @@ namespace {
 more has seen the edges to the clipped side only in the lower part of their step: lower steps with
 sharper edges, or higher ones with wider, explain the pixels nearly as well, and the corner moves with
 them (a ridge of gain, blur and position that the covariance at the minimum does not show: markers on
-grounds of 2.4-10x the clip, 0.6-2.5 px off, their deviation 0.2-0.5 px, CONVERGED). The profile likelihood along it: the fit again with the step between
-the levels held at kRidgeFactor^k times its value (the level of the visible side held, the rest free,
-each from the one before), up and down while within kRidgeMaxChi2 residual variances of the fit's cost;
-each fit j, Delta_j variances above it with its corner moved by d_j, makes the position's deviation
-along d_j at least |d_j| / sqrt(max(Delta_j, 1)). */
+grounds of 2.4-10x the clip, 0.6-2.5 px off, their deviation 0.2-0.5 px, CONVERGED). The profile
+likelihood along it: the fit again with the step between the levels held at kRidgeFactor^k times its
+value (the level of the visible side held, the rest free, each from the one before), up and down while
+within kRidgeMaxChi2 residual variances of the fit's cost; each fit j, Delta_j variances above it with
+its corner moved by d_j, makes the position's deviation along d_j at least |d_j| / sqrt(max(Delta_j, 1)). */
 void ridgeDeviation(const WindowData& w, StageData& sd, const FitSettings& s, int shape, const PixelQuadrature& quad,
                     Point2d offset, int maxIters, const FitState& fs, CornerFit& out)
 {
-    const bool upper = w.censoredHigh;
-    if (upper == w.censoredLow) return;  // (none, or both sides)
+    if (w.clippedSide() == 0) return;  // (none, or both sides)
+    const bool upper = w.clippedSide() > 0;
     const double* p = fs.p;
     const double step = 2 * std::abs(p[P_GAIN]);  // (at the window centre, as the levels are set)
     const double low = p[P_OFFSET] - 0.5 * step, high = p[P_OFFSET] + 0.5 * step;
