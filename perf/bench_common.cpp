@@ -230,7 +230,7 @@ Trial makeFisheyeTrial(RNG& rng, double psf, double noise, double theta)
 //! Cramér–Rao bound of the radial position error (sqrt of trace of the 2x2 block of F^-1), exact
 //! model with pixel integration, all 7 parameters unknown (9 with the two edge curvatures, at
 //! curvature 0; 11 with the slopes of the illumination planes, at slope 0), noise variance noise^2 + 1/12.
-double crlb(const Trial& tr, double psf, double noise, bool curved, int win, bool planes, bool censored)
+double crlb(const Trial& tr, double psf, double noise, bool curved, int win, bool planes, bool censored, Matx22d* cov)
 {
     const Point c(cvRound(tr.init.x), cvRound(tr.init.y));
     // X: the quadrant ccw from alpha to beta is dark, lambda = (gMax - gMin)/2; L: the wedge is dark
@@ -241,8 +241,11 @@ double crlb(const Trial& tr, double psf, double noise, bool curved, int win, boo
     prm.illumination = planes ? CORNER_LIGHT_PLANES : CORNER_LIGHT_UNIFORM;
     prm.pixelQuadrature = 4;  // the renders are pixel-integrated
     if (censored) { prm.censorClipped = true; prm.clipLow = 0.5; prm.clipHigh = 254.5; }
-    return cornerPositionCRLB(Point2d(tr.truth.x - c.x, tr.truth.y - c.y), tr.alpha, tr.beta, std::max(psf, 0.05), gain,
-                              0.5 * (tr.gMax + tr.gMin), std::sqrt(noise * noise + 1.0 / 12), Size(win, win), prm);
+    Mat C;
+    const double b = cornerPositionCRLB(Point2d(tr.truth.x - c.x, tr.truth.y - c.y), tr.alpha, tr.beta, std::max(psf, 0.05),
+                                        gain, 0.5 * (tr.gMax + tr.gMin), std::sqrt(noise * noise + 1.0 / 12), Size(win, win), prm, C);
+    if (cov) *cov = C.empty() ? Matx22d() : Matx22d(C);
+    return b;
 }
 
 //! refines tr.init with cornerSubPixModelEx and the given parameters; false when it reports a failure
@@ -301,6 +304,38 @@ double pct(std::vector<double> v, double p)
     if (v.empty()) return 0;
     std::sort(v.begin(), v.end());
     return v[std::min(v.size() - 1, (size_t)std::floor(p * (v.size() - 1) + 0.5))];
+}
+
+double gaussianTail(const Matx22d& C, double r)
+{
+    const double det = cv::determinant(C);
+    if (!(C(0, 0) > 0 && det > 0)) return 0;
+    // in polar coordinates the radial integral is closed: P = 1 / (2 pi sqrt(det)) * integral over theta of
+    // exp(-r^2 q / 2) / q, q = u^T C^-1 u for the unit direction u (midpoint rule: the integrand is smooth and periodic)
+    const Matx22d Ci = C.inv();
+    const int kSteps = 720;
+    double p = 0;
+    for (int k = 0; k < kSteps; k++)
+    {
+        const double t = (k + 0.5) * 2 * CV_PI / kSteps, u = std::cos(t), v = std::sin(t);
+        const double q = Ci(0, 0) * u * u + 2 * Ci(0, 1) * u * v + Ci(1, 1) * v * v;
+        p += std::exp(-0.5 * r * r * q) / q;
+    }
+    return p / (kSteps * std::sqrt(det));
+}
+
+Vec2d bootstrap95(int n, const std::function<double(const std::vector<int>&)>& stat)
+{
+    const int kResamples = 2000;
+    RNG rng(20261218);
+    std::vector<double> s(kResamples);
+    std::vector<int> idx(n);
+    for (double& v : s)
+    {
+        for (int& i : idx) i = rng.uniform(0, n);
+        v = stat(idx);
+    }
+    return Vec2d(pct(s, 0.025), pct(s, 0.975));
 }
 
 double rmsError(const std::vector<Point2f>& a, const std::vector<Point2f>& truth, Point2f shift)

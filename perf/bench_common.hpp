@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -116,8 +117,9 @@ Camera fisheyeCamera();
 Trial makeFisheyeTrial(RNG& rng, double psf, double noise, double theta);
 //! Cramér–Rao bound of the radial position error of a trial (cv::cornerPositionCRLB)
 //! (censored: 8-bit data, levels below 0.5 or above 254.5 censored, as clipping leaves them)
+//! (cov: the bound's 2x2 position covariance)
 double crlb(const Trial& tr, double psf, double noise, bool curved = false, int win = kWin, bool planes = false,
-            bool censored = false);
+            bool censored = false, Matx22d* cov = 0);
 //! refines tr.init with cornerSubPixModelEx and the given parameters; false when it reports a failure
 bool refineWith(const Trial& tr, const CornerModelParams& prm, Point2d& out);
 //! refines tr.init with a method; false when the method reports a failure
@@ -142,6 +144,11 @@ const Diagnostics& diagnostics();
 double medianOf(std::vector<double> v);
 //! the p-quantile of v, nearest rank (rounded)
 double pct(std::vector<double> v, double p);
+//! P(|e| > r) for a zero-mean Gaussian e with the 2x2 covariance C (0 when C is not positive definite)
+double gaussianTail(const Matx22d& C, double r);
+//! the 2.5 % and 97.5 % points of stat over 2000 bootstrap resamples of its n trials (a fixed seed):
+//! stat gets the resampled trials' indices
+Vec2d bootstrap95(int n, const std::function<double(const std::vector<int>&)>& stat);
 //! RMS distance of a to truth (a shifted by shift)
 double rmsError(const std::vector<Point2f>& a, const std::vector<Point2f>& truth, Point2f shift = Point2f());
 

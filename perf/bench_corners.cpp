@@ -20,27 +20,33 @@ std::string lcorners(int trials)
          "(CORNER_TYPE_AUTO); \"as L\" counts the trials it fitted with the L-model, \"grad\" those it handed to the "
          "gradient fallback. Failures: error > 0.5 px or a reported failure, left out of the RMS.\n\n";
     o << "\"fail at CRLB\" is the number of failures an unbiased estimator at the bound would have: the sum over the "
-         "trials of exp(−0.5² / b²), b the trial's own bound, for an isotropic Gaussian error of RMS b (the poses and gray "
-         "levels of a cell give each trial its own bound, and the failures come from the larger ones). \"d² > 13.8\": converged model fits "
-         "whose error lies outside the 99.9 % ellipse of their own reported covariance (CORNER_COL_COV_*; χ² with 2 degrees "
-         "of freedom), the fits that claim more than they have: a covariance that tells the error has 0.1 % of the trials "
-         "there.\n\n";
-    o << "| win | σ_f | σ_n | CRLB | fail at CRLB | cv::cornerSubPix RMS | ×CRLB | fail | cornerSubPixModel RMS | p95 | ×CRLB | fail | d² > 13.8 | as L | grad |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "trials of P(|e| > 0.5 px) for a Gaussian error e with the trial's own bound as its covariance (the poses and gray "
+         "levels of a cell give each trial its own bound, and the failures come from the larger ones). The bound limits the "
+         "variance, not the tail: where it predicts failures, no estimator has none. \"(95 %)\": the bootstrap interval "
+         "of the ratio over the cell's trials (2000 resamples: one trial with a large bound moves a cell of 300 trials by 5 %). \"all "
+         "fits\": the RMS of every trial the model refined, its errors > 0.5 px included, ÷ the CRLB (the estimator's "
+         "efficiency with its tail). \"reported\": failures the model reported itself (input kept). \"d² > 13.8\": "
+         "converged model fits whose error lies outside the 99.9 % ellipse of their own reported covariance "
+         "(CORNER_COL_COV_*; χ² with 2 degrees of freedom), the fits that claim more than they have: a covariance that "
+         "tells the error has 0.1 % of the trials there.\n\n";
+    o << "| win | σ_f | σ_n | CRLB | fail at CRLB | cv::cornerSubPix RMS | ×CRLB | fail | cornerSubPixModel RMS | p95 | ×CRLB (95 %) | all fits ×CRLB | fail | reported | d² > 13.8 | as L | grad |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     RNG rng(20260102);
     for (int win : {5, 15})
         for (double psf : {0.5, 1.0, 1.5, 2.0, 3.0})
             for (double noise : {2.0, 5.0, 10.0, 20.0})
             {
                 Stats sg, sm;
-                double c2 = 0, failAtBound = 0;
-                int asL = 0, grad = 0, overconfident = 0;
+                std::vector<double> b2(trials), em2(trials, -1.0);  // em2: the model's squared error, -1 when it failed
+                double failAtBound = 0, all2 = 0;
+                int asL = 0, grad = 0, overconfident = 0, reported = 0, refined = 0;
                 for (int k = 0; k < trials; k++)
                 {
                     const Trial tr = makeTrial(rng, psf, noise, Mat(), 0, true);
-                    const double b = crlb(tr, psf, noise, false, win);
-                    c2 += b * b;
-                    failAtBound += std::exp(-0.25 / (b * b));  // (b = 0, a degenerate bound: 0)
+                    Matx22d cb;
+                    const double b = crlb(tr, psf, noise, false, win, false, false, &cb);
+                    b2[k] = b * b;
+                    failAtBound += gaussianTail(cb, 0.5);
                     std::vector<Point2f> c(1, Point2f((float)tr.init.x, (float)tr.init.y)), g = c;
                     cornerSubPix(tr.image, g, Size(win, win), Size(-1, -1), kCrit);
                     Mat res;
@@ -50,15 +56,26 @@ std::string lcorners(int trials)
                     const double eg = std::hypot(g[0].x - tr.truth.x, g[0].y - tr.truth.y);
                     const double em = std::hypot(c[0].x - tr.truth.x, c[0].y - tr.truth.y);
                     if (eg > 0.5) sg.failures++; else sg.err.push_back(eg);
-                    if (st >= CORNER_FAILED || em > 0.5) sm.failures++; else sm.err.push_back(em);
+                    if (st >= CORNER_FAILED) reported++;
+                    else { all2 += em * em; refined++; }
+                    if (st >= CORNER_FAILED || em > 0.5) sm.failures++; else { sm.err.push_back(em); em2[k] = em * em; }
                     if (st < CORNER_FAILED && st != CORNER_GRADIENT)
                         overconfident += mahalanobis2(res, Point2d(c[0].x - tr.truth.x, c[0].y - tr.truth.y)) > 13.8;
                 }
+                double c2 = 0;
+                for (double v : b2) c2 += v;
                 const double cr = std::sqrt(c2 / trials);
-                char buf[320];
-                snprintf(buf, sizeof(buf), "| %d | %.1f | %.0f | %.4f | %.1f | %.4f | %.2f | %d | %.4f | %.4f | %.2f | %d | %d | %d | %d |\n",
-                         win, psf, noise, cr, failAtBound, sg.rms(), sg.rms() / cr, sg.failures,
-                         sm.rms(), sm.p95(), sm.rms() / cr, sm.failures, overconfident, asL, grad);
+                // the ratio of the kept errors' RMS to the bound's RMS over a resample of the trials
+                const Vec2d ci = bootstrap95(trials, [&](const std::vector<int>& idx) {
+                    double e = 0, bb = 0; int n = 0;
+                    for (int i : idx) { bb += b2[i]; if (em2[i] >= 0) { e += em2[i]; n++; } }
+                    return n ? std::sqrt(e / n) / std::sqrt(bb / idx.size()) : 0.0;
+                });
+                char buf[400];
+                snprintf(buf, sizeof(buf), "| %d | %.1f | %.0f | %.4f | %.1f | %.4f | %.2f | %d | %.4f | %.4f | %.2f (%.2f–%.2f) | %.2f | %d | %d | %d | %d | %d |\n",
+                         win, psf, noise, cr, failAtBound, sg.rms(), sg.rms() / cr, sg.failures, sm.rms(), sm.p95(),
+                         sm.rms() / cr, ci[0], ci[1], refined ? std::sqrt(all2 / refined) / cr : 0.0, sm.failures, reported,
+                         overconfident, asL, grad);
                 o << buf;
                 std::cerr << "." << std::flush;
             }

@@ -66,7 +66,7 @@ int main(int argc, char** argv)
         else if (what == "pnp") emit(pnp(trials > 0 ? trials : 500), out);
         else if (what == "pose") emit(pose(trials > 0 ? trials : 50), out);
         else if (what == "plot") return plots(outdir.empty() ? std::string("doc/results") : outdir);
-        else if (what == "lcorner") emit(lcorners(trials > 0 ? trials : 300), out);
+        else if (what == "lcorner") emit(lcorners(trials > 0 ? trials : 500), out);
         else if (what == "markers") emit(markerStudy(trials > 0 ? trials : 30), out);
         else if (what == "robustness") emit(robustness(trials > 0 ? trials : 100), out);
         else if (what == "neighbours") emit(neighbours(trials > 0 ? trials : 3), out);

@@ -14,7 +14,7 @@ mkdir -p "$OUT"
 "$BUILD/perf/subpix_bench" pose --trials 200 --out "$OUT/pose.md" >/dev/null
 SRC=$(bash "$REPO/scripts/fetch_opencv.sh")
 # corners that are not X-corners: L-corners, general features on photos, ArUco and ChArUco
-"$BUILD/perf/subpix_bench" lcorner --trials "${LCORNER_TRIALS:-300}" --out "$OUT/lcorner.md" >/dev/null  # (300: at 100 one trial moves a cell by 6 %)
+"$BUILD/perf/subpix_bench" lcorner --trials "${LCORNER_TRIALS:-500}" --out "$OUT/lcorner.md" >/dev/null  # (500: at 100 one trial moves a cell by 6 %, at 300 by 5 %)
 "$BUILD/perf/subpix_bench" robustness --trials "${TRIALS:-100}" --out "$OUT/robustness.md" >/dev/null
 "$BUILD/perf/subpix_bench" neighbours --trials 3 --out "$OUT/neighbours.md" >/dev/null
 bash "$REPO/scripts/window_sweep.sh" > "$OUT/window_sweep.md"
