@@ -158,6 +158,12 @@ constexpr double kMinCensorNoise = 1e-3;
 //! the fit keeps the blur above this (px): below it the model has collapsed onto the pixel grid
 //! (a step that goes there is rejected; the model check's kMinSampledSigma rejects below 0.2 px)
 constexpr double kMinSigma = 0.1;
+//! ... and above this (px) on the coarse grid (every other pixel of every other row): a sharper
+//! edge falls between its samples, and the grid's cost has minima the window's has not (an L-corner
+//! at sigma_f 0.5 with edges 5.6 and 0.6 degrees off the pixel grid, 31 x 31: the coarse stage went
+//! from sigma 0.70 to 0.41 and the corner 0.66 px off, RMSE 22.2 where the fit's minimum has 20.1,
+//! sigma_n 20, CONVERGED); the fine stage frees it down to kMinSigma
+constexpr double kCoarseMinSigma = 0.5;
 
 struct FitSettings
 {

@@ -65,6 +65,7 @@ struct CornerProblem
     Point2d offset;
     double maxSigma;  // the blur stays below the window's half-size
     int model;        // CornerModelType
+    double minSigma;  // and above kMinSigma (kCoarseMinSigma on the coarse grid)
 
     bool set(CornerModel& f, const State& x) const { return f.set(model, x.p, s.params.tanhRho, shape); }
     bool accumulate(const State& x, Normal& ne) const
@@ -89,7 +90,7 @@ struct CornerProblem
     }
     bool admissible(const State& x, const Vec& d) const
     {
-        return d.allFinite() && x.p[P_SIGMA] > kMinSigma && x.p[P_SIGMA] < maxSigma;
+        return d.allFinite() && x.p[P_SIGMA] > minSigma && x.p[P_SIGMA] < maxSigma;
     }
     //! the corner's move
     double stepSize2(const State&, const Vec& d) const { return d[P_X] * d[P_X] + d[P_Y] * d[P_Y]; }
@@ -132,7 +133,8 @@ Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shap
               Point2d offset, int maxIters, double eps, double* p, Normal& ne, unsigned free,
               bool fromStart = false)
 {
-    const CornerProblem pb{s, sd, quad, shape, free, offset, (double)std::max(w.halfW, w.halfH), s.params.model};
+    const CornerProblem pb{s, sd, quad, shape, free, offset, (double)std::max(w.halfW, w.halfH), s.params.model,
+                           sd.coarse ? kCoarseMinSigma : kMinSigma};
     CornerProblem::State x;
     std::copy(p, p + NPARAMS, x.p);
     LMSettings lm;
@@ -446,6 +448,7 @@ void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int sha
     if (s.maxIters > 1 || !sparse)
     {
         sd.select(w, sparse);
+        if (sparse) fs.p[P_SIGMA] = std::max(fs.p[P_SIGMA], kCoarseMinSigma);  // (the grid's blur range)
         coarse = lmStage(w, sd, s, shape, quad, offset, sparse ? s.maxIters - 1 : s.maxIters, std::max(s.eps, kCoarseEps), fs.p, fs.ne, fs.free, true);
         if (coarse.status == CORNER_DIVERGED || coarse.status == CORNER_DEGENERATE)
         {

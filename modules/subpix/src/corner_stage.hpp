@@ -36,6 +36,7 @@ struct StageData
     const float* val = 0;
     int n = 0;
     CensoredSet x = kNoCensoredPixels;  // the censored pixels (WindowData::censor)
+    bool coarse = false;                 // the pixels are the coarse grid
     // the quadrature path's pixel averages, and the kernels' scratch
     std::vector<float> C, dC[NGEOM];
     BatchWorkspace ws;
@@ -53,6 +54,7 @@ struct StageData
         const PixelSet px = w.fitPixels(coarse);
         u = px.u; v = px.v; val = px.g; n = px.n;
         x = w.censoredPixels(coarse);
+        this->coarse = coarse;
     }
 
 private:

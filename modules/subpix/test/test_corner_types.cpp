@@ -200,6 +200,44 @@ TEST(Subpix_CornerTypes, uncertain_fit_is_repeated_on_the_window_centred_at_it)
     }
 }
 
+TEST(Subpix_CornerTypes, sharp_corners_on_the_pixel_grid_reach_the_windows_minimum)
+{
+    // sharp corners (sigma_f 0.5 px) with their edges within 6 degrees of the pixel grid, strong
+    // noise, 31 x 31 windows: on the coarse grid (every other pixel) such an edge falls between the
+    // samples, and its stage sharpened the blur to 0.41 px with the corner 0.6 px off (a minimum of
+    // the grid's cost, not of the window's: RMSE 22.2 where the window's minimum has 20.1, sigma_n
+    // 20), CONVERGED. With the grid's blur kept above kCoarseMinSigma every fit stays within 4
+    // of its own deviations and 0.4 px.
+    const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-4);
+    int fitted = 0, off = 0;
+    for (int k = 0; k < 48; k++)
+    {
+        CornerScene sc = k % 2 ? CornerScene::lCorner() : CornerScene();
+        sc.rotation = -0.1 + 0.2 * ((k * 7) % 12) / 11.0;
+        sc.shearDeg = 87 + (k % 7);
+        sc.psf = 0.5;
+        sc.gMin = 60; sc.gMax = 195;
+        sc.noise = 20;
+        sc.corner = Point2d(31.1 + 0.13 * (k % 6), 32.2 + 0.11 * (k % 5));
+        const Mat img = sc.render(300 + k);
+        const Point2d t = sc.truth();
+        std::vector<Point2f> c(1, Point2f((float)(t.x + 0.8 * std::cos(2.1 * k)), (float)(t.y + 0.8 * std::sin(1.3 * k))));
+        Mat res;
+        cornerSubPixModelEx(img, c, Size(15, 15), Size(-1, -1), crit, res);
+        if (res.at<double>(0, CORNER_COL_STATUS) >= CORNER_FAILED || res.at<double>(0, CORNER_COL_TYPE) == CORNER_TYPE_GRADIENT)
+            continue;
+        fitted++;
+        const Point2d e = Point2d(c[0]) - t;
+        const double sd = std::sqrt(res.at<double>(0, CORNER_COL_COV_XX) + res.at<double>(0, CORNER_COL_COV_YY));
+        const bool wrong = cv::norm(e) > 0.4 || cv::norm(e) > 4 * sd;
+        off += wrong;
+        EXPECT_FALSE(wrong) << "scene " << k << ": " << e << " px off, deviation " << sd << ", sigma "
+                            << res.at<double>(0, CORNER_COL_SIGMA) << ", rmse " << res.at<double>(0, CORNER_COL_RMSE);
+    }
+    EXPECT_GE(fitted, 44);
+    EXPECT_EQ(0, off);
+}
+
 TEST(Subpix_CornerTypes, strongly_blurred_L_corner_is_fitted_from_the_gradient_corner)
 {
     // a wedge blurred by 3 px in an 11 x 11 window, the caller's corner up to 1 px off: around an
