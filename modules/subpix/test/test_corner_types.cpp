@@ -159,13 +159,11 @@ TEST(Subpix_CornerTypes, blurred_L_corner_in_a_small_window_is_fitted_near_the_t
         sc.corner = Point2d(31.3 + 0.11 * (k % 5), 32.6 - 0.09 * (k % 4));
         const Mat img = sc.render(100 + k);
         const Point2d t = sc.truth();
-        std::vector<Point2f> c(1, Point2f((float)(t.x + 0.9 * std::cos(1.3 * k)), (float)(t.y + 0.9 * std::sin(1.7 * k))));
         Mat res;
-        cornerSubPixModelEx(img, c, Size(5, 5), Size(-1, -1), crit, res);
-        if (res.at<double>(0, CORNER_COL_STATUS) >= CORNER_FAILED || res.at<double>(0, CORNER_COL_TYPE) == CORNER_TYPE_GRADIENT)
-            continue;
+        const Point2d c = refineOne(img, Point2d(Point2f((float)(t.x + 0.9 * std::cos(1.3 * k)), (float)(t.y + 0.9 * std::sin(1.7 * k)))), 5, crit, res);
+        if (!isModelFit(res)) continue;
         fitted++;
-        const double e = cv::norm(Point2d(c[0]) - t);
+        const double e = cv::norm(c - t);
         far += e > 1.5;
         EXPECT_LT(e, 1.5) << "trial " << k << ": type " << res.at<double>(0, CORNER_COL_TYPE) << ", rmse " << res.at<double>(0, CORNER_COL_RMSE);
     }
@@ -221,13 +219,10 @@ TEST(Subpix_CornerTypes, sharp_corners_on_the_pixel_grid_reach_the_windows_minim
         sc.corner = Point2d(31.1 + 0.13 * (k % 6), 32.2 + 0.11 * (k % 5));
         const Mat img = sc.render(300 + k);
         const Point2d t = sc.truth();
-        std::vector<Point2f> c(1, Point2f((float)(t.x + 0.8 * std::cos(2.1 * k)), (float)(t.y + 0.8 * std::sin(1.3 * k))));
         Mat res;
-        cornerSubPixModelEx(img, c, Size(15, 15), Size(-1, -1), crit, res);
-        if (res.at<double>(0, CORNER_COL_STATUS) >= CORNER_FAILED || res.at<double>(0, CORNER_COL_TYPE) == CORNER_TYPE_GRADIENT)
-            continue;
+        const Point2d e = refineOne(img, t + Point2d(0.8 * std::cos(2.1 * k), 0.8 * std::sin(1.3 * k)), 15, crit, res) - t;
+        if (!isModelFit(res)) continue;
         fitted++;
-        const Point2d e = Point2d(c[0]) - t;
         const double sd = std::sqrt(res.at<double>(0, CORNER_COL_COV_XX) + res.at<double>(0, CORNER_COL_COV_YY));
         const bool wrong = cv::norm(e) > 0.4 || cv::norm(e) > 4 * sd;
         off += wrong;

@@ -190,8 +190,7 @@ TEST(Subpix_Light, overexposed_ground_of_a_marker)
             cornerSubPixModelEx(img, c, Size(win, win), Size(-1, -1), kCrit, res);
             for (int i = 0; i < 4; i++)
             {
-                const int st = (int)res.at<double>(i, CORNER_COL_STATUS);
-                if (st >= CORNER_FAILED || res.at<double>(i, CORNER_COL_TYPE) == CORNER_TYPE_GRADIENT) continue;
+                if (!isModelFit(res, i)) continue;
                 modelFits++;
                 const double e = dist(Point2d(c[i]), t[i]);
                 const double sd = std::sqrt(res.at<double>(i, CORNER_COL_COV_XX) + res.at<double>(i, CORNER_COL_COV_YY));
@@ -236,7 +235,7 @@ TEST(Subpix_Light, clipped_edge_deviation_covers_the_ridge)
                 cornerSubPixModelEx(img, c, Size(7, 7), Size(-1, -1), kCrit, res);
                 for (int i = 0; i < 4; i++)
                 {
-                    if (res.at<double>(i, CORNER_COL_STATUS) >= CORNER_FAILED || res.at<double>(i, CORNER_COL_TYPE) == CORNER_TYPE_GRADIENT)
+                    if (!isModelFit(res, i))
                         continue;
                     fits++;
                     const double e = dist(Point2d(c[i]), t[i]);
@@ -272,14 +271,14 @@ TEST(Subpix_Light, clipped_L_corner_is_not_an_X_corner)
             const Mat img = sc.render(500 + k);
             const Point2d t = sc.truth();
             RNG rng(900 + k);
-            std::vector<Point2f> c(1, Point2f((float)(t.x + rng.uniform(-1.0, 1.0)), (float)(t.y + rng.uniform(-1.0, 1.0))));
+            const Point2f start((float)(t.x + rng.uniform(-1.0, 1.0)), (float)(t.y + rng.uniform(-1.0, 1.0)));
             Mat res;
-            cornerSubPixModelEx(img, c, Size(5, 5), Size(-1, -1), kCrit, res);
+            const Point2d c = refineOne(img, Point2d(start), 5, kCrit, res);
+            if (!isModelFit(res)) continue;
             const int type = (int)res.at<double>(0, CORNER_COL_TYPE);
-            if (res.at<double>(0, CORNER_COL_STATUS) >= CORNER_FAILED || type == CORNER_TYPE_GRADIENT) continue;
             EXPECT_EQ(CORNER_TYPE_L, type) << "ground " << ground << " scene " << k;
             lFits += type == CORNER_TYPE_L;
-            const double e = dist(Point2d(c[0]), t);
+            const double e = dist(c, t);
             const double sd = std::sqrt(res.at<double>(0, CORNER_COL_COV_XX) + res.at<double>(0, CORNER_COL_COV_YY));
             EXPECT_TRUE(e < 0.5 || e < 4 * sd) << "ground " << ground << " scene " << k << ": " << e << " px off, deviation " << sd;
         }

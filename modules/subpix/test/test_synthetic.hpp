@@ -178,6 +178,21 @@ struct MarkerScene
 
 inline double dist(Point2d a, Point2d b) { return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y)); }
 
+//! row i of a cornerSubPixModelEx result is a model fit: refined (status below CORNER_FAILED) by the
+//! X- or L-model, not by the gradient fallback
+inline bool isModelFit(const Mat& res, int i = 0)
+{
+    return res.at<double>(i, CORNER_COL_STATUS) < CORNER_FAILED && res.at<double>(i, CORNER_COL_TYPE) != CORNER_TYPE_GRADIENT;
+}
+
+//! cornerSubPixModelEx on one corner from start (default parameters); the refined corner, its result row in res
+inline Point2d refineOne(const Mat& img, Point2d start, int winSize, const TermCriteria& crit, Mat& res)
+{
+    std::vector<Point2f> c(1, Point2f((float)start.x, (float)start.y));
+    cornerSubPixModelEx(img, c, Size(winSize, winSize), Size(-1, -1), crit, res);
+    return Point2d(c[0]);
+}
+
 }} // namespace
 
 #endif
