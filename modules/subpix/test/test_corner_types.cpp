@@ -200,7 +200,7 @@ TEST(Subpix_CornerTypes, uncertain_fit_is_repeated_on_the_window_centred_at_it)
 
 TEST(Subpix_CornerTypes, sharp_corners_on_the_pixel_grid_reach_the_windows_minimum)
 {
-    // sharp corners (sigma_f 0.5 px) with their edges within 6 degrees of the pixel grid, strong
+    // sharp corners (sigma_f 0.5 px) with their edges within 9 degrees of the pixel grid, strong
     // noise, 31 x 31 windows: on the coarse grid (every other pixel) such an edge falls between the
     // samples, and its stage sharpened the blur to 0.41 px with the corner 0.6 px off (a minimum of
     // the grid's cost, not of the window's: RMSE 22.2 where the window's minimum has 20.1, sigma_n
