@@ -57,6 +57,8 @@ The fit of one window (paper Sec. 3.2–3.3, with a schedule of its own):
    enough that the move they leave is (a step s at the rate q of the previous one leaves
    s q / (1 - q)); its first step (the exact model's X-corner, from 7×7) is taken on the tanh form,
    whose pass costs less, and kept when the exact cost after it is below the tanh form's before it;
+   on that grid the blur stays above 0.5 px (a sharper edge falls between its samples, and the grid's
+   cost has minima the window's has not), the next stage frees it;
 3. final step: one Gauss–Newton step on all pixels of the window from the coarse solution
    (Levenberg–Marquardt iterations instead when it would move the corner by more than 0.25 px);
    windows up to 15×15 (whose every other row and column hold fewer than 50 pixels) run the coarse
