@@ -448,7 +448,7 @@ void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int sha
     if (s.maxIters > 1 || !sparse)
     {
         sd.select(w, sparse);
-        if (sparse) fs.p[P_SIGMA] = std::max(fs.p[P_SIGMA], kCoarseMinSigma);  // (the grid's blur range)
+        if (sd.coarse) fs.p[P_SIGMA] = std::max(fs.p[P_SIGMA], kCoarseMinSigma);  // (the grid's blur range: CornerProblem::minSigma)
         coarse = lmStage(w, sd, s, shape, quad, offset, sparse ? s.maxIters - 1 : s.maxIters, std::max(s.eps, kCoarseEps), fs.p, fs.ne, fs.free, true);
         if (coarse.status == CORNER_DIVERGED || coarse.status == CORNER_DEGENERATE)
         {
