@@ -7,6 +7,9 @@
 #   8. OpenCV 5.1.0 in-tree (from its PyPI sdist): opencv_test_subpix, perf sanity, the Python tests
 #      and the main job (scripts/test_opencv_versions.sh 5.1.0; SUBPIX_CI_VERSIONS="" skips it,
 #      SUBPIX_CI_VERSIONS="4.14.0 5.1.0" adds others)
+#   9. the pip package (scripts/build_pip.sh, test/test_pip.sh): its wheel, installed in fresh venvs
+#      beside opencv-python 4.x, opencv-contrib-python 5.x and opencv-python 4.6 from PyPI, their
+#      tests and OpenCV's calibrate.py with the drop-in; bit-identical to the in-tree 5.1.0 cv2 of 8
 # Ends with one line "N passed, N failed" counting the groups.
 set -uo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
@@ -43,6 +46,15 @@ step "fuzz smoke (20000 executions per target)" bash "$REPO/scripts/fuzz.sh" 200
 for v in ${SUBPIX_CI_VERSIONS-5.1.0}; do
   step "OpenCV $v in-tree: tests, perf sanity, Python tests, main job" bash "$REPO/scripts/test_opencv_versions.sh" "$v"
 done
+pip_package() {
+  local wheel intree=""
+  wheel=$(bash "$REPO/scripts/build_pip.sh" --no-sdist | tail -n 1) || return 1
+  case " ${SUBPIX_CI_VERSIONS-5.1.0} " in
+    *" 5.1.0 "*) intree=$(SUBPIX_PRINT_TREE=1 SUBPIX_OPENCV_VERSION=5.1.0 bash "$REPO/scripts/build_intree.sh" | tail -n 1) ;;
+  esac
+  bash "$REPO/test/test_pip.sh" "$wheel" $intree
+}
+step "pip package: wheel, fresh venvs beside PyPI's cv2, bit-identity with the in-tree 5.1.0 cv2" pip_package
 echo
 [ ${#failures[@]} -eq 0 ] || echo "failed: ${failures[*]}"
 echo "$passed passed, $failed failed"

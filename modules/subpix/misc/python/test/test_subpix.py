@@ -1,9 +1,18 @@
 #!/usr/bin/env python
-# Python bindings of the subpix module (run by OpenCV's modules/python/test/test.py in-tree).
+# Python bindings of the subpix module: the in-tree cv2's (run by OpenCV's modules/python/test/test.py)
+# or, beside a cv2 without the module (opencv-python from PyPI), the pip package subpix's (pytest).
 import numpy as np
 import cv2 as cv
 
-from tests_common import NewOpenCVTests
+if hasattr(cv, 'cornerSubPixModel'):
+    sp = cv  # the in-tree cv2
+else:
+    import subpix as sp  # the pip package beside any cv2
+try:
+    from tests_common import NewOpenCVTests
+except ImportError:  # outside OpenCV's test runner
+    import unittest
+    NewOpenCVTests = unittest.TestCase
 
 
 def scene(shift=(0.8, -0.6), noise=0.0, seed=1):
@@ -12,7 +21,7 @@ def scene(shift=(0.8, -0.6), noise=0.0, seed=1):
     f, r = 40.0, 0.3
     x, y = 2 * np.cos(r) - 2 * np.sin(r), 2 * np.sin(r) + 2 * np.cos(r)
     K = np.array([[f, 0, 31.3 - f * x], [0, f, 32.6 - f * y], [0, 0, 1]])
-    img = cv.renderChessboard((0, 0, 64, 64), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]),
+    img = sp.renderChessboard((0, 0, 64, 64), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]),
                               (4, 4), 1.0, 40, 210, 1.0, 8)
     rng = np.random.default_rng(seed)
     img = np.clip(np.round(img + rng.normal(0, noise, img.shape)), 0, 255).astype(np.uint8)
@@ -26,47 +35,47 @@ class subpix_test(NewOpenCVTests):
     def test_drop_in_signature(self):
         img, truth, init = scene()
         crit = (cv.TERM_CRITERIA_EPS + cv.TERM_CRITERIA_COUNT, 50, 1e-4)
-        out = cv.cornerSubPixModel(img, init.copy(), (10, 10), (-1, -1), crit)
+        out = sp.cornerSubPixModel(img, init.copy(), (10, 10), (-1, -1), crit)
         self.assertEqual(out.shape, init.shape)
         self.assertLess(np.linalg.norm(out.reshape(2) - truth), 0.01)
 
     def test_extended_results(self):
         img, truth, init = scene(noise=3.0)
-        prm = cv.CornerModelParams()
-        self.assertEqual(prm.model, cv.CORNER_MODEL_EXACT)
-        prm.model = cv.CORNER_MODEL_TANH
+        prm = sp.CornerModelParams()
+        self.assertEqual(prm.model, sp.CORNER_MODEL_EXACT)
+        prm.model = sp.CORNER_MODEL_TANH
         crit = (cv.TERM_CRITERIA_EPS + cv.TERM_CRITERIA_COUNT, 50, 1e-4)
-        corners, res = cv.cornerSubPixModelEx(img, init.copy(), (10, 10), (-1, -1), crit, params=prm)
-        self.assertEqual(res.shape, (1, cv.CORNER_RESULT_COLS))
-        self.assertLess(res[0, cv.CORNER_COL_STATUS], cv.CORNER_FAILED)
-        self.assertGreater(res[0, cv.CORNER_COL_GAIN], 60)
+        corners, res = sp.cornerSubPixModelEx(img, init.copy(), (10, 10), (-1, -1), crit, params=prm)
+        self.assertEqual(res.shape, (1, sp.CORNER_RESULT_COLS))
+        self.assertLess(res[0, sp.CORNER_COL_STATUS], sp.CORNER_FAILED)
+        self.assertGreater(res[0, sp.CORNER_COL_GAIN], 60)
         self.assertLess(np.linalg.norm(corners.reshape(2) - truth), 0.1)
 
     def test_corner_types_and_fallback(self):
         # one dark square (a 1x1 board): its corner (0, 0) at (30.4, 31.7) is an L-corner
         f, r = 40.0, 0.4
         K = np.array([[f, 0, 30.4], [0, f, 31.7], [0, 0, 1]])
-        img = cv.renderChessboard((0, 0, 64, 64), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]),
+        img = sp.renderChessboard((0, 0, 64, 64), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]),
                                   (1, 1), 1.0, 40, 210, 1.0, 8)
         img = np.clip(np.round(img), 0, 255).astype(np.uint8)
         init = np.array([[[30.9, 31.3]]], np.float32)
         crit = (cv.TERM_CRITERIA_EPS + cv.TERM_CRITERIA_COUNT, 50, 1e-4)
-        prm = cv.CornerModelParams()
-        self.assertEqual(prm.cornerType, cv.CORNER_TYPE_AUTO)
+        prm = sp.CornerModelParams()
+        self.assertEqual(prm.cornerType, sp.CORNER_TYPE_AUTO)
         self.assertTrue(prm.gradientFallback)
-        corners, res = cv.cornerSubPixModelEx(img, init.copy(), (8, 8), (-1, -1), crit, params=prm)
-        self.assertEqual(res[0, cv.CORNER_COL_TYPE], cv.CORNER_TYPE_L)
-        self.assertLess(res[0, cv.CORNER_COL_GAIN], 0)  # a dark wedge
+        corners, res = sp.cornerSubPixModelEx(img, init.copy(), (8, 8), (-1, -1), crit, params=prm)
+        self.assertEqual(res[0, sp.CORNER_COL_TYPE], sp.CORNER_TYPE_L)
+        self.assertLess(res[0, sp.CORNER_COL_GAIN], 0)  # a dark wedge
         self.assertLess(np.linalg.norm(corners.reshape(2) - [30.4, 31.7]), 0.02)
         # forced to the X model, it does not explain the window: the gradient method, or kept
-        prm.cornerType = cv.CORNER_TYPE_X
+        prm.cornerType = sp.CORNER_TYPE_X
         prm.gradientFallback = False
-        corners, res = cv.cornerSubPixModelEx(img, init.copy(), (8, 8), (-1, -1), crit, params=prm)
-        self.assertEqual(res[0, cv.CORNER_COL_STATUS], cv.CORNER_MODEL_MISMATCH)
+        corners, res = sp.cornerSubPixModelEx(img, init.copy(), (8, 8), (-1, -1), crit, params=prm)
+        self.assertEqual(res[0, sp.CORNER_COL_STATUS], sp.CORNER_MODEL_MISMATCH)
         np.testing.assert_array_equal(corners, init)
         prm.gradientFallback = True
-        corners, res = cv.cornerSubPixModelEx(img, init.copy(), (8, 8), (-1, -1), crit, params=prm)
-        self.assertEqual(res[0, cv.CORNER_COL_STATUS], cv.CORNER_GRADIENT)
+        corners, res = sp.cornerSubPixModelEx(img, init.copy(), (8, 8), (-1, -1), crit, params=prm)
+        self.assertEqual(res[0, sp.CORNER_COL_STATUS], sp.CORNER_GRADIENT)
         np.testing.assert_array_equal(corners, cv.cornerSubPix(img, init.copy(), (8, 8), (-1, -1), crit))
 
     def test_planar_target_renderer(self):
@@ -74,8 +83,8 @@ class subpix_test(NewOpenCVTests):
         f, r = 40.0, 0.3
         K = np.array([[f, 0, 12.0], [0, f, 9.0], [0, 0, 1]])
         pattern = np.array([[0 if (i + j) % 2 == 0 else 255 for i in range(4)] for j in range(4)], np.uint8)
-        a = cv.renderChessboard((0, 0, 64, 64), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]), (4, 4), 1.0, 40, 210, 1.0, 4)
-        b = cv.renderPlanarTarget((0, 0, 64, 64), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]), pattern, 1.0, 40, 210, 1.0, 4)
+        a = sp.renderChessboard((0, 0, 64, 64), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]), (4, 4), 1.0, 40, 210, 1.0, 4)
+        b = sp.renderPlanarTarget((0, 0, 64, 64), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]), pattern, 1.0, 40, 210, 1.0, 4)
         np.testing.assert_array_equal(a, b)
 
     def test_quad_corners(self):
@@ -85,19 +94,19 @@ class subpix_test(NewOpenCVTests):
         K = np.array([[f, 0, 50.3], [0, f, 20.6], [0, 0, 1]])
         pattern = np.full((8, 8), 255, np.uint8)
         pattern[1:7, 1:7] = 0
-        img = cv.renderPlanarTarget((0, 0, 190, 190), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]),
+        img = sp.renderPlanarTarget((0, 0, 190, 190), K, None, np.array([0, 0, r]), np.array([0, 0, 1.0]),
                                     pattern, 1 / 8.0, 40, 210, 1.5, 8)
         rot = np.array([[np.cos(r), -np.sin(r)], [np.sin(r), np.cos(r)]])
         truth = np.array([f * rot @ np.array(p) / 8 + [50.3, 20.6] for p in [(1, 1), (7, 1), (7, 7), (1, 7)]])
         init = (truth + [[0.8, -0.6], [-0.7, 0.5], [0.6, 0.8], [-0.5, -0.8]]).astype(np.float32).reshape(1, 4, 2)
         crit = (cv.TERM_CRITERIA_EPS + cv.TERM_CRITERIA_COUNT, 100, 1e-6)
-        corners, res = cv.cornerSubPixQuad(img, init.copy(), 5, crit)
+        corners, res = sp.cornerSubPixQuad(img, init.copy(), 5, crit)
         self.assertEqual(corners.shape, init.shape)
-        self.assertEqual(res.shape, (4, cv.CORNER_RESULT_COLS))
-        self.assertTrue(np.all(res[:, cv.CORNER_COL_STATUS] == cv.CORNER_CONVERGED))
+        self.assertEqual(res.shape, (4, sp.CORNER_RESULT_COLS))
+        self.assertTrue(np.all(res[:, sp.CORNER_COL_STATUS] == sp.CORNER_CONVERGED))
         self.assertLess(np.abs(corners.reshape(4, 2) - truth).max(), 0.01)
-        with self.assertRaises(cv.error):
-            cv.cornerSubPixQuad(img, init[:, :3].copy(), 5, crit)
+        with self.assertRaises(sp.error):
+            sp.cornerSubPixQuad(img, init[:, :3].copy(), 5, crit)
 
     def test_neighbouring_corners(self):
         # 12 px squares, winSize 11: the neighbours' edges are inside every window; passed in one
@@ -105,18 +114,18 @@ class subpix_test(NewOpenCVTests):
         f, z = 12.0 * 14, 14.0
         K = np.array([[f, 0, 96.0], [0, f, 84.0], [0, 0, 1]])
         rvec, tvec = np.array([0.05, -0.08, 0.1]), np.array([-6.0, -5.0, z])
-        img = cv.renderChessboard((0, 0, 192, 168), K, None, rvec, tvec, (12, 10), 1.0, 30, 220, 1.0, 4)
-        truth = cv.projectChessboardCorners(K, None, rvec, tvec, (12, 10), 1.0).reshape(-1, 2)
+        img = sp.renderChessboard((0, 0, 192, 168), K, None, rvec, tvec, (12, 10), 1.0, 30, 220, 1.0, 4)
+        truth = sp.projectChessboardCorners(K, None, rvec, tvec, (12, 10), 1.0).reshape(-1, 2)
         rng = np.random.default_rng(12)
         img = np.clip(np.round(img + rng.normal(0, 3, img.shape)), 0, 255).astype(np.uint8)
         init = (truth + rng.uniform(-1, 1, truth.shape)).astype(np.float32).reshape(-1, 1, 2)
         crit = (cv.TERM_CRITERIA_EPS + cv.TERM_CRITERIA_COUNT, 100, 1e-4)
-        prm = cv.CornerModelParams()
+        prm = sp.CornerModelParams()
         self.assertTrue(prm.neighbourCells)
         rms = []
         for cells in (True, False):
             prm.neighbourCells = cells
-            corners, res = cv.cornerSubPixModelEx(img, init.copy(), (11, 11), (-1, -1), crit, params=prm)
+            corners, res = sp.cornerSubPixModelEx(img, init.copy(), (11, 11), (-1, -1), crit, params=prm)
             rms.append(np.sqrt(np.mean(np.sum((corners.reshape(-1, 2) - truth) ** 2, axis=1))))
         self.assertLess(rms[0], 0.02)
         self.assertLess(rms[0], 0.6 * rms[1])
@@ -130,38 +139,38 @@ class subpix_test(NewOpenCVTests):
         lit = img.astype(np.float64) + 1.2 * (xx - truth[0]) - 0.9 * (yy - truth[1]) + rng.normal(0, 2, img.shape)
         lit = np.clip(np.round(lit), 0, 255).astype(np.uint8)
         crit = (cv.TERM_CRITERIA_EPS + cv.TERM_CRITERIA_COUNT, 100, 1e-4)
-        prm = cv.CornerModelParams()
-        self.assertEqual(prm.illumination, cv.CORNER_LIGHT_AUTO)
+        prm = sp.CornerModelParams()
+        self.assertEqual(prm.illumination, sp.CORNER_LIGHT_AUTO)
         self.assertTrue(prm.censorClipped)
-        corners, res = cv.cornerSubPixModelEx(lit, init.copy(), (15, 15), (-1, -1), crit, params=prm)
+        corners, res = sp.cornerSubPixModelEx(lit, init.copy(), (15, 15), (-1, -1), crit, params=prm)
         err = np.linalg.norm(corners.reshape(2) - truth)
         self.assertLess(err, 0.03)
-        self.assertAlmostEqual(res[0, cv.CORNER_COL_OFFSET_U], 1.2, delta=0.15)
-        self.assertAlmostEqual(res[0, cv.CORNER_COL_OFFSET_V], -0.9, delta=0.15)
-        prm.illumination = cv.CORNER_LIGHT_UNIFORM
-        corners_u, _ = cv.cornerSubPixModelEx(lit, init.copy(), (15, 15), (-1, -1), crit, params=prm)
+        self.assertAlmostEqual(res[0, sp.CORNER_COL_OFFSET_U], 1.2, delta=0.15)
+        self.assertAlmostEqual(res[0, sp.CORNER_COL_OFFSET_V], -0.9, delta=0.15)
+        prm.illumination = sp.CORNER_LIGHT_UNIFORM
+        corners_u, _ = sp.cornerSubPixModelEx(lit, init.copy(), (15, 15), (-1, -1), crit, params=prm)
         self.assertGreater(np.linalg.norm(corners_u.reshape(2) - truth), 3 * err)
-        prm = cv.CornerModelParams()
+        prm = sp.CornerModelParams()
         prm.clipLow, prm.clipHigh = 200.0, 100.0
-        with self.assertRaises(cv.error):
-            cv.cornerSubPixModelEx(lit, init.copy(), (15, 15), (-1, -1), crit, params=prm)
+        with self.assertRaises(sp.error):
+            sp.cornerSubPixModelEx(lit, init.copy(), (15, 15), (-1, -1), crit, params=prm)
 
     def test_position_crlb(self):
         # the bound of the default model, its covariance, and how it scales with the noise
-        b, cov = cv.cornerPositionCRLB((0.2, -0.1), 0.4, 2.0, 1.5, 90.0, 120.0, 5.0, (7, 7))
+        b, cov = sp.cornerPositionCRLB((0.2, -0.1), 0.4, 2.0, 1.5, 90.0, 120.0, 5.0, (7, 7))
         self.assertGreater(b, 0.01)
         self.assertLess(b, 0.1)
         self.assertAlmostEqual(b * b, cov[0, 0] + cov[1, 1], places=12)
-        b2, _ = cv.cornerPositionCRLB((0.2, -0.1), 0.4, 2.0, 1.5, 90.0, 120.0, 10.0, (7, 7))
+        b2, _ = sp.cornerPositionCRLB((0.2, -0.1), 0.4, 2.0, 1.5, 90.0, 120.0, 10.0, (7, 7))
         self.assertAlmostEqual(b2, 2 * b, places=10)
-        with self.assertRaises(cv.error):
-            cv.cornerPositionCRLB((0, 0), 0.4, 2.0, 0.0, 90.0, 120.0, 5.0, (7, 7))
+        with self.assertRaises(sp.error):
+            sp.cornerPositionCRLB((0, 0), 0.4, 2.0, 0.0, 90.0, 120.0, 5.0, (7, 7))
 
     def test_bad_input_raises(self):
         img, truth, init = scene()
         crit = (cv.TERM_CRITERIA_COUNT, 10, 0)
-        with self.assertRaises(cv.error):
-            cv.cornerSubPixModel(img, init.copy(), (1, 1), (-1, -1), crit)
+        with self.assertRaises(sp.error):
+            sp.cornerSubPixModel(img, init.copy(), (1, 1), (-1, -1), crit)
 
 
     def test_known_lens(self):
@@ -176,9 +185,9 @@ class subpix_test(NewOpenCVTests):
         t = 160 * ray - R @ np.array([60.0, 60.0, 0])
         rvec = cv.Rodrigues(R)[0]
         K = np.array([[400.0, 0, 640], [0, 400, 480], [0, 0, 1]])
-        truth = cv.projectChessboardCorners(K, D, rvec, t, (6, 6), 20.0, fisheye=True).reshape(-1, 2)[12]
+        truth = sp.projectChessboardCorners(K, D, rvec, t, (6, 6), 20.0, fisheye=True).reshape(-1, 2)[12]
         o = np.round(truth).astype(int) - 40
-        img = cv.renderChessboard((int(o[0]), int(o[1]), 81, 81), K, D, rvec, t, (6, 6), 20.0, 40, 210, 1.0, 16, fisheye=True)
+        img = sp.renderChessboard((int(o[0]), int(o[1]), 81, 81), K, D, rvec, t, (6, 6), 20.0, 40, 210, 1.0, 16, fisheye=True)
         Kp = K.copy()
         Kp[0, 2] -= o[0]
         Kp[1, 2] -= o[1]
@@ -186,20 +195,20 @@ class subpix_test(NewOpenCVTests):
         init = np.array([[truth - o + (0.6, -0.4)]], np.float32)
         err = []
         for lens in (False, True):
-            prm = cv.CornerModelParams()
+            prm = sp.CornerModelParams()
             if lens:
                 prm.cameraMatrix = Kp
                 prm.distCoeffs = D
                 prm.fisheye = True
-            c, res = cv.cornerSubPixModelEx(img, init.copy(), (12, 12), (-1, -1), crit, params=prm)
-            self.assertEqual(res[0, cv.CORNER_COL_STATUS], cv.CORNER_CONVERGED)
+            c, res = sp.cornerSubPixModelEx(img, init.copy(), (12, 12), (-1, -1), crit, params=prm)
+            self.assertEqual(res[0, sp.CORNER_COL_STATUS], sp.CORNER_CONVERGED)
             err.append(np.linalg.norm(c.reshape(2) - (truth - o)))
         self.assertGreater(err[0], 0.02)
         self.assertLess(err[1], 0.1 * err[0])
-        prm = cv.CornerModelParams()
+        prm = sp.CornerModelParams()
         prm.distCoeffs = D  # no camera matrix
-        with self.assertRaises(cv.error):
-            cv.cornerSubPixModelEx(img, init.copy(), (12, 12), (-1, -1), crit, params=prm)
+        with self.assertRaises(sp.error):
+            sp.cornerSubPixModelEx(img, init.copy(), (12, 12), (-1, -1), crit, params=prm)
 
     def test_weights_and_weighted_pnp(self):
         K = np.array([[800, 0, 320], [0, 800, 240], [0, 0, 1]], np.float64)
@@ -209,14 +218,17 @@ class subpix_test(NewOpenCVTests):
         img[5] += 30.0  # an outlier
         rmse = np.ones(54)
         rmse[5] = 10.0  # its fit is poor
-        w = cv.cornerWeights(rmse)
+        w = sp.cornerWeights(rmse)
         self.assertEqual(w[5, 0], 0.0)
         self.assertEqual(w.sum(), 53)
-        ok, r, t = cv.solvePnPWeighted(obj, img, K, None, w)
+        ok, r, t = sp.solvePnPWeighted(obj, img, K, None, w)
         self.assertTrue(ok)
         self.assertLess(np.linalg.norm(r.reshape(3) - rvec), 1e-8)
         self.assertLess(np.linalg.norm(t.reshape(3) - tvec), 1e-8)
 
 
 if __name__ == '__main__':
-    NewOpenCVTests.bootstrap()
+    if sp is cv:
+        NewOpenCVTests.bootstrap()
+    else:
+        unittest.main()

@@ -1,0 +1,647 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// The subpix Python package: the module's API with the names, argument order, defaults, keyword
+// names and return conventions of OpenCV's cv2 bindings, over a private, statically linked OpenCV
+// (no symbol of it is visible outside this extension, so it loads beside any cv2).
+#include <opencv2/core.hpp>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/subpix.hpp>
+
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/tuple.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <initializer_list>
+#include <utility>
+#include <string>
+#include <vector>
+
+namespace nb = nanobind;
+using namespace nb::literals;
+
+namespace subpix_py {
+
+//! numpy, imported on first use (the package imports without it until an array is converted)
+static nb::object numpy()
+{
+    // (a reference kept to the end of the process: a static nb::object would be released after
+    // the interpreter's finalisation)
+    static PyObject* np = nullptr;
+    if (!np) np = nb::module_::import_("numpy").release().ptr();
+    return nb::borrow(np);
+}
+
+/** An array argument as cv2 converts it (OpenCV's modules/python/src2/cv2_convert.cpp):
+ - None is an empty matrix;
+ - anything numpy.asarray accepts, of dtype uint8 / int8 / uint16 / int16 / int32 / float32 /
+   float64 (bool as uint8);
+ - a 3-D array (rows, cols, cn) with cn <= CV_CN_MAX is a cn-channel matrix, a 2-D one a
+   1-channel one, a 1-D one a column;
+ - memory is shared when the elements of a row are contiguous and rows are evenly spaced
+   (slices of rows and columns included), else copied. */
+struct Array
+{
+    nb::object owner;          //!< the numpy array the matrix views (or the copy made of the argument)
+    cv::Mat mat;
+    bool shared = false;       //!< mat views the caller's own array (results are written into it)
+    bool writable = false;
+    const uchar* data0 = nullptr;
+    std::string error;         //!< why the argument is no array (raised as TypeError by checked())
+};
+
+static int depthOf(const std::string& typestr)
+{
+    // typestr: byte order, kind, size ("<f4", "|u1")
+    if (typestr.size() < 3) return -1;
+    char kind = typestr[1];
+    int size = std::atoi(typestr.c_str() + 2);
+    if (kind == 'u' && size == 1) return CV_8U;
+    if (kind == 'b' && size == 1) return CV_8U;
+    if (kind == 'i' && size == 1) return CV_8S;
+    if (kind == 'u' && size == 2) return CV_16U;
+    if (kind == 'i' && size == 2) return CV_16S;
+    if (kind == 'i' && size == 4) return CV_32S;
+    if (kind == 'f' && size == 4) return CV_32F;
+    if (kind == 'f' && size == 8) return CV_64F;
+    return -1;
+}
+
+//! converts obj; false when it is no array of a supported type and shape (the caller says which)
+static bool toArray(nb::handle obj, Array& out, std::string& why)
+{
+    out = Array();
+    if (obj.is_none()) return true;
+    nb::object np = numpy();
+    if (PyFloat_Check(obj.ptr()) || PyLong_Check(obj.ptr()))
+    {
+        // a number: as cv2, a 4x1 CV_64F matrix (the value, then zeros)
+        double v = nb::cast<double>(obj);
+        out.mat = cv::Mat::zeros(4, 1, CV_64F);
+        out.mat.at<double>(0) = v;
+        out.data0 = out.mat.data;
+        return true;
+    }
+    nb::object a;
+    try { a = np.attr("asarray")(obj); }
+    catch (const nb::python_error& e) { why = e.what(); return false; }
+    bool copied = !a.is(obj);  // a list, a tuple, or an array-like that numpy converted
+    nb::dict ai = nb::cast<nb::dict>(a.attr("__array_interface__"));
+    std::string typestr = nb::cast<std::string>(ai["typestr"]);
+    if (typestr[0] == '>') { why = "big-endian arrays are not supported"; return false; }
+    int depth = depthOf(typestr);
+    if (depth < 0)
+    {
+        why = "unsupported dtype " + nb::cast<std::string>(nb::str(a.attr("dtype")))
+            + " (uint8, int8, uint16, int16, int32, float32 or float64)";
+        return false;
+    }
+    nb::tuple shape = nb::cast<nb::tuple>(ai["shape"]);
+    int ndim = (int)shape.size();
+    if (ndim > 3) { why = "more than 3 dimensions"; return false; }
+    if (ndim == 0)
+    {
+        a = a.attr("reshape")(1);  // a numpy scalar: one element
+        ai = nb::cast<nb::dict>(a.attr("__array_interface__"));
+        shape = nb::cast<nb::tuple>(ai["shape"]);
+        ndim = 1;
+    }
+    std::vector<int64_t> dims(ndim), strides(ndim);
+    size_t esz = CV_ELEM_SIZE1(depth);
+    for (int i = 0; i < ndim; i++) dims[i] = nb::cast<int64_t>(shape[i]);
+    nb::handle st = ai["strides"];
+    for (int i = ndim - 1; i >= 0; i--)
+        strides[i] = st.is_none() ? (i == ndim - 1 ? (int64_t)esz : strides[i + 1] * dims[i + 1])
+                                  : nb::cast<int64_t>(nb::cast<nb::tuple>(st)[i]);
+    // channels: the third dimension; the elements of a row (and its channels) must be contiguous
+    int cn = 1;
+    if (ndim == 3)
+    {
+        if (dims[2] < 1 || dims[2] > CV_CN_MAX) { why = "the third dimension (channels) must be 1.." + std::to_string(CV_CN_MAX); return false; }
+        cn = (int)dims[2];
+    }
+    int64_t rows = ndim >= 1 ? dims[0] : 1, cols = ndim >= 2 ? dims[1] : 1;
+    bool rowContiguous = true;
+    if (ndim == 3 && dims[2] > 1 && strides[2] != (int64_t)esz) rowContiguous = false;
+    if (ndim >= 2 && dims[1] > 1 && strides[1] != (int64_t)esz * cn) rowContiguous = false;
+    if (ndim == 1 && dims[0] > 1 && strides[0] != (int64_t)esz) rowContiguous = false;
+    int64_t rowStep = ndim >= 2 ? strides[0] : (int64_t)esz;
+    if (ndim >= 2 && rows > 1 && rowStep < (int64_t)(cols * cn * esz)) rowContiguous = false;
+    if (!rowContiguous)
+    {
+        a = np.attr("ascontiguousarray")(a);
+        copied = true;
+        ai = nb::cast<nb::dict>(a.attr("__array_interface__"));
+        rowStep = (int64_t)(cols * cn * esz);
+    }
+    nb::tuple data = nb::cast<nb::tuple>(ai["data"]);
+    uchar* ptr = (uchar*)(uintptr_t)nb::cast<uint64_t>(data[0]);
+    bool readonly = nb::cast<bool>(data[1]);
+    int type = CV_MAKETYPE(depth, cn);
+    if (rows == 0 || cols == 0) out.mat = cv::Mat((int)rows, (int)cols, type);
+    else out.mat = cv::Mat((int)rows, (int)cols, type, ptr, ndim >= 2 ? (size_t)rowStep : cv::Mat::AUTO_STEP);
+    out.owner = a;
+    out.shared = !copied;
+    out.writable = !readonly;
+    out.data0 = out.mat.data;
+    return true;
+}
+
+//! a new numpy array viewing (and keeping) the matrix's data; None for an empty matrix (as cv2)
+static nb::object fromMat(const cv::Mat& m)
+{
+    if (m.empty()) return nb::none();
+    CV_Assert(m.dims == 2);
+    cv::Mat* keep = new cv::Mat(m);
+    nb::capsule owner(keep, [](void* p) noexcept { delete static_cast<cv::Mat*>(p); });
+    int cn = m.channels();
+    size_t shape[3] = {(size_t)m.rows, (size_t)m.cols, (size_t)cn};
+    int64_t esz = (int64_t)m.elemSize1();
+    int64_t strides[3] = {(int64_t)m.step[0] / esz, (int64_t)cn, 1};
+    nb::dlpack::dtype dt;
+    switch (m.depth())
+    {
+    case CV_8U:  dt = nb::dtype<uint8_t>(); break;
+    case CV_8S:  dt = nb::dtype<int8_t>(); break;
+    case CV_16U: dt = nb::dtype<uint16_t>(); break;
+    case CV_16S: dt = nb::dtype<int16_t>(); break;
+    case CV_32S: dt = nb::dtype<int32_t>(); break;
+    case CV_32F: dt = nb::dtype<float>(); break;
+    case CV_64F: dt = nb::dtype<double>(); break;
+    default: CV_Error(cv::Error::StsUnsupportedFormat, "unsupported matrix depth for numpy");
+    }
+    nb::ndarray<nb::numpy> arr(keep->data, cn > 1 ? 3 : 2, shape, owner, strides, dt);
+    return arr.cast();
+}
+
+//! an output (or input-output) argument after the call: the caller's own array when the result was
+//! written into it, else a new array (cv2's convention)
+static nb::object result(const Array& a)
+{
+    if (a.shared && a.writable && a.mat.data == a.data0 && !a.mat.empty()) return a.owner;
+    return fromMat(a.mat);
+}
+
+//! an output argument: the caller's array is written into only when it is shared and writable
+static cv::Mat& outputMat(Array& a)
+{
+    if (a.shared && !a.writable)
+    {
+        a.mat = a.mat.clone();
+        a.shared = false;
+    }
+    return a.mat;
+}
+
+//! A numpy array returned (cv2's return values: arrays, None for an empty one)
+struct Out
+{
+    nb::object obj;
+};
+
+}  // namespace subpix_py
+
+// ---- type casters: arrays and OpenCV's small value types from Python objects, as cv2 takes them
+namespace nanobind { namespace detail {
+
+template <> struct type_caster<subpix_py::Array>
+{
+    NB_TYPE_CASTER(subpix_py::Array, const_name("numpy.typing.ArrayLike"))
+    bool from_python(handle src, uint8_t, cleanup_list*) noexcept
+    {
+        // (always accepted: a failed conversion is raised with the argument's name by checked())
+        try
+        {
+            std::string why;
+            if (!subpix_py::toArray(src, value, why)) value.error = why.empty() ? "not an array" : why;
+        }
+        catch (const std::exception& e) { value = subpix_py::Array(); value.error = e.what(); }
+        PyErr_Clear();
+        return true;
+    }
+    static handle from_cpp(const subpix_py::Array& a, rv_policy, cleanup_list*) noexcept
+    {
+        return subpix_py::result(a).release();
+    }
+};
+
+template <> struct type_caster<subpix_py::Out>
+{
+    NB_TYPE_CASTER(subpix_py::Out, const_name("numpy.typing.NDArray[typing.Any]"))
+    bool from_python(handle, uint8_t, cleanup_list*) noexcept { return false; }
+    static handle from_cpp(const subpix_py::Out& o, rv_policy, cleanup_list*) noexcept
+    {
+        return o.obj.is_valid() ? o.obj.inc_ref() : none().release();
+    }
+};
+
+//! a sequence of n numbers (a tuple, a list, a 1-D array); integers when Int
+template <typename T, size_t N>
+static bool numbers(handle src, T (&v)[N])
+{
+    if (!PySequence_Check(src.ptr()) || PyUnicode_Check(src.ptr())) return false;
+    Py_ssize_t n = PySequence_Size(src.ptr());
+    if (n != (Py_ssize_t)N) { PyErr_Clear(); return false; }
+    for (size_t i = 0; i < N; i++)
+    {
+        PyObject* item = PySequence_GetItem(src.ptr(), (Py_ssize_t)i);
+        if (!item) { PyErr_Clear(); return false; }
+        bool ok;
+        if (std::is_integral<T>::value)
+        {
+            PyObject* idx = PyNumber_Index(item);  // ints and numpy integers, not floats (as cv2)
+            ok = idx != nullptr;
+            if (ok) { long long x = PyLong_AsLongLong(idx); ok = !PyErr_Occurred(); v[i] = (T)x; Py_DECREF(idx); }
+        }
+        else
+        {
+            double x = PyFloat_AsDouble(item);
+            ok = !(x == -1.0 && PyErr_Occurred());
+            v[i] = (T)x;
+        }
+        Py_DECREF(item);
+        if (!ok) { PyErr_Clear(); return false; }
+    }
+    return true;
+}
+
+template <> struct type_caster<cv::Size>
+{
+    NB_TYPE_CASTER(cv::Size, const_name("tuple[int, int]"))
+    bool from_python(handle src, uint8_t, cleanup_list*) noexcept
+    {
+        int v[2];
+        if (!numbers(src, v)) return false;
+        value = cv::Size(v[0], v[1]);
+        return true;
+    }
+    static handle from_cpp(const cv::Size& s, rv_policy, cleanup_list*) noexcept
+    {
+        return make_tuple(s.width, s.height).release();
+    }
+};
+
+template <> struct type_caster<cv::Rect>
+{
+    NB_TYPE_CASTER(cv::Rect, const_name("tuple[int, int, int, int]"))
+    bool from_python(handle src, uint8_t, cleanup_list*) noexcept
+    {
+        int v[4];
+        if (!numbers(src, v)) return false;
+        value = cv::Rect(v[0], v[1], v[2], v[3]);
+        return true;
+    }
+    static handle from_cpp(const cv::Rect& r, rv_policy, cleanup_list*) noexcept
+    {
+        return make_tuple(r.x, r.y, r.width, r.height).release();
+    }
+};
+
+template <> struct type_caster<cv::Point2d>
+{
+    NB_TYPE_CASTER(cv::Point2d, const_name("tuple[float, float]"))
+    bool from_python(handle src, uint8_t, cleanup_list*) noexcept
+    {
+        double v[2];
+        if (!numbers(src, v)) return false;
+        value = cv::Point2d(v[0], v[1]);
+        return true;
+    }
+    static handle from_cpp(const cv::Point2d& p, rv_policy, cleanup_list*) noexcept
+    {
+        return make_tuple(p.x, p.y).release();
+    }
+};
+
+//! (type, maxCount, epsilon), as cv2
+template <> struct type_caster<cv::TermCriteria>
+{
+    NB_TYPE_CASTER(cv::TermCriteria, const_name("tuple[int, int, float]"))
+    bool from_python(handle src, uint8_t, cleanup_list*) noexcept
+    {
+        double v[3];
+        if (!numbers(src, v)) return false;
+        if (v[0] != (int)v[0] || v[1] != (int)v[1]) return false;
+        value = cv::TermCriteria((int)v[0], (int)v[1], v[2]);
+        return true;
+    }
+    static handle from_cpp(const cv::TermCriteria& t, rv_policy, cleanup_list*) noexcept
+    {
+        return make_tuple(t.type, t.maxCount, t.epsilon).release();
+    }
+};
+
+}}  // namespace nanobind::detail
+
+namespace subpix_py {
+
+//! raises TypeError("<name>: <why>") for the first argument that was no array
+static void checked(std::initializer_list<std::pair<const Array*, const char*>> args)
+{
+    for (const auto& a : args)
+        if (!a.first->error.empty())
+            throw nb::type_error((std::string(a.second) + ": " + a.first->error).c_str());
+}
+
+//! the C++ call, without the GIL (other Python threads run while corners are refined)
+template <typename F>
+static void released(F&& f)
+{
+    nb::gil_scoped_release unlock;
+    f();
+}
+
+static void translate(const std::exception_ptr& p, void* payload)
+{
+    try { std::rethrow_exception(p); }
+    catch (const cv::Exception& e)
+    {
+        // subpix.error with cv2.error's attributes: code, err, func, file, line, msg
+        nb::handle type((PyObject*)payload);
+        nb::object exc = type(nb::str(e.what()));
+        exc.attr("code") = (int)e.code;  // (an enum in 5.x, an int in 4.x)
+        exc.attr("err") = e.err;
+        exc.attr("func") = e.func;
+        exc.attr("file") = e.file;
+        exc.attr("line") = e.line;
+        exc.attr("msg") = e.msg;
+        PyErr_SetObject(type.ptr(), exc.ptr());
+    }
+}
+
+static const cv::CornerModelParams& defaultParams()
+{
+    static const cv::CornerModelParams p;
+    return p;
+}
+
+}  // namespace subpix_py
+
+using subpix_py::Array;
+using subpix_py::Out;
+using subpix_py::released;
+using subpix_py::result;
+using subpix_py::outputMat;
+
+//! an array argument: None is accepted (an empty matrix, as cv2's noArray())
+static auto A(const char* name) { return nb::arg(name).none(); }
+
+NB_MODULE(_subpix, m)
+{
+    m.doc() = "Sub-pixel corners at the Cramér–Rao bound (OpenCV's subpix module) with cv2's API.";
+
+    // (the module holds the exception type; the translator borrows it)
+    PyObject* error = PyErr_NewExceptionWithDoc(
+        "subpix.error", "A failed check of the module (OpenCV's cv::Exception), with the attributes of cv2.error: "
+        "code, err, func, file, line, msg.", PyExc_Exception, nullptr);
+    m.attr("error") = nb::steal(error);
+    nb::register_exception_translator(subpix_py::translate, error);
+
+    m.attr("__version__") = SUBPIX_VERSION;
+    m.attr("opencv_version") = CV_VERSION;  // the private OpenCV inside the package
+
+    // ---- constants (cv2 exposes the module's enums as integers of these names)
+#define SUBPIX_CONST(name) m.attr(#name) = (int)cv::name
+    SUBPIX_CONST(CORNER_MODEL_TANH); SUBPIX_CONST(CORNER_MODEL_EXACT);
+    SUBPIX_CONST(CORNER_CONVERGED); SUBPIX_CONST(CORNER_MAX_ITER); SUBPIX_CONST(CORNER_CLIPPED);
+    SUBPIX_CONST(CORNER_GRADIENT); SUBPIX_CONST(CORNER_FAILED); SUBPIX_CONST(CORNER_DIVERGED);
+    SUBPIX_CONST(CORNER_LOW_CONTRAST); SUBPIX_CONST(CORNER_DEGENERATE); SUBPIX_CONST(CORNER_OUTSIDE);
+    SUBPIX_CONST(CORNER_MODEL_MISMATCH);
+    SUBPIX_CONST(CORNER_TYPE_AUTO); SUBPIX_CONST(CORNER_TYPE_X); SUBPIX_CONST(CORNER_TYPE_L);
+    SUBPIX_CONST(CORNER_TYPE_GRADIENT);
+    SUBPIX_CONST(CORNER_COL_STATUS); SUBPIX_CONST(CORNER_COL_RMSE); SUBPIX_CONST(CORNER_COL_SIGMA);
+    SUBPIX_CONST(CORNER_COL_ALPHA); SUBPIX_CONST(CORNER_COL_BETA); SUBPIX_CONST(CORNER_COL_GAIN);
+    SUBPIX_CONST(CORNER_COL_OFFSET); SUBPIX_CONST(CORNER_COL_ITERATIONS); SUBPIX_CONST(CORNER_COL_COV_XX);
+    SUBPIX_CONST(CORNER_COL_COV_XY); SUBPIX_CONST(CORNER_COL_COV_YY); SUBPIX_CONST(CORNER_COL_SHIFT);
+    SUBPIX_CONST(CORNER_COL_CURV_A); SUBPIX_CONST(CORNER_COL_CURV_B); SUBPIX_CONST(CORNER_COL_TYPE);
+    SUBPIX_CONST(CORNER_COL_NOISE); SUBPIX_CONST(CORNER_COL_OFFSET_U); SUBPIX_CONST(CORNER_COL_OFFSET_V);
+    SUBPIX_CONST(CORNER_COL_GAIN_U); SUBPIX_CONST(CORNER_COL_GAIN_V); SUBPIX_CONST(CORNER_RESULT_COLS);
+    SUBPIX_CONST(CORNER_LIGHT_UNIFORM); SUBPIX_CONST(CORNER_LIGHT_AUTO); SUBPIX_CONST(CORNER_LIGHT_PLANES);
+    SUBPIX_CONST(CORNER_WEIGHTS_BOXPLOT); SUBPIX_CONST(CORNER_WEIGHTS_INFORMATION);
+#undef SUBPIX_CONST
+    // cv2's criteria flags, so that a script needs no cv2 for them
+    m.attr("TERM_CRITERIA_COUNT") = (int)cv::TermCriteria::COUNT;
+    m.attr("TERM_CRITERIA_MAX_ITER") = (int)cv::TermCriteria::MAX_ITER;
+    m.attr("TERM_CRITERIA_EPS") = (int)cv::TermCriteria::EPS;
+
+    // ---- CornerModelParams, the fields of cv2.CornerModelParams
+    using P = cv::CornerModelParams;
+    nb::class_<P>(m, "CornerModelParams", "Options of cornerSubPixModelEx(); the defaults are cornerSubPixModel()'s.")
+        .def(nb::init<>())
+        .def_rw("model", &P::model, "CORNER_MODEL_EXACT (default) or CORNER_MODEL_TANH (the paper's approximation)")
+        .def_rw("initialSigma", &P::initialSigma, "starting blur (px); <= 0: estimated from the window")
+        .def_rw("tanhRho", &P::tanhRho, "rho of the tanh model, erf(x) ~ tanh(rho x)")
+        .def_rw("pixelQuadrature", &P::pixelQuadrature, "1: model at pixel centres; 2..4: n x n Gauss-Legendre points per pixel")
+        .def_rw("lmDamping", &P::lmDamping, "initial Levenberg-Marquardt damping, relative to diag(J^T J)")
+        .def_rw("lmMaxRejects", &P::lmMaxRejects, "rejected steps in a row before the fit stops")
+        .def_rw("maxShift", &P::maxShift, "largest distance from the input corner (px); <= 0: half the smaller side of winSize, at least 2")
+        .def_rw("minContrast", &P::minContrast, "smallest gain accepted (gray levels); <= 0: 1% of the integer depth's range")
+        .def_rw("minSNR", &P::minSNR, "smallest gain / residual noise accepted")
+        .def_rw("curvedEdges", &P::curvedEdges, "also fit each edge as a parabola (strong lens distortion)")
+        .def_rw("useThreads", &P::useThreads, "refine the corners in parallel; the results do not depend on it")
+        .def_rw("cornerType", &P::cornerType, "CORNER_TYPE_AUTO, CORNER_TYPE_X or CORNER_TYPE_L")
+        .def_rw("gradientFallback", &P::gradientFallback, "refine what no model explains by cv::cornerSubPix's method (CORNER_GRADIENT)")
+        .def_prop_rw("cameraMatrix",
+            [](const P& p) { return Out{subpix_py::fromMat(p.cameraMatrix.clone())}; },
+            [](P& p, Array a) { subpix_py::checked({{&a, "cameraMatrix"}}); p.cameraMatrix = a.mat.clone(); },
+            nb::for_setter(nb::arg("value").none()),
+            "3x3 camera matrix of the image (the calibrated lens); None: edges straight in the image")
+        .def_prop_rw("distCoeffs",
+            [](const P& p) { return Out{subpix_py::fromMat(p.distCoeffs.clone())}; },
+            [](P& p, Array a) { subpix_py::checked({{&a, "distCoeffs"}}); p.distCoeffs = a.mat.clone(); },
+            nb::for_setter(nb::arg("value").none()),
+            "distortion of cv2.projectPoints (or cv2.fisheye's k1..k4 when fisheye)")
+        .def_rw("fisheye", &P::fisheye, "distCoeffs are cv2.fisheye's")
+        .def_rw("illumination", &P::illumination, "CORNER_LIGHT_UNIFORM, CORNER_LIGHT_AUTO (default) or CORNER_LIGHT_PLANES")
+        .def_rw("censorClipped", &P::censorClipped, "pixels at the clipping levels are censored observations (Tobit)")
+        .def_rw("clipLow", &P::clipLow, "censoring level; clipLow = clipHigh = 0: the depth's limits")
+        .def_rw("clipHigh", &P::clipHigh, "see clipLow")
+        .def_rw("neighbourCells", &P::neighbourCells, "the call's other corners bound each corner's window");
+
+    // ---- functions (signatures of the cv2 bindings: required inputs first, then the optional
+    // outputs and defaulted arguments in their C++ order)
+    m.def("cornerSubPixModel",
+        [](Array image, Array corners, cv::Size winSize, cv::Size zeroZone, cv::TermCriteria criteria) {
+            subpix_py::checked({{&image, "image"}, {&corners, "corners"}});
+            cv::Mat& c = outputMat(corners);
+            released([&] { cv::cornerSubPixModel(image.mat, c, winSize, zeroZone, criteria); });
+            return Out{result(corners)};
+        },
+        A("image"), A("corners"), "winSize"_a, "zeroZone"_a, "criteria"_a,
+        "cornerSubPixModel(image, corners, winSize, zeroZone, criteria) -> corners\n\n"
+        "Refines corner locations by fitting a blurred-corner model: a drop-in for cv2.cornerSubPix\n"
+        "(same arguments, same meaning). An array of the corners (float32 or float64, (N, 1, 2) or\n"
+        "(N, 2)) is refined in place and returned, as by cv2; a list, a strided or read-only array is\n"
+        "copied. image: 1, 3 or 4 channels (BGR/BGRA), uint8, uint16, float32 or\n"
+        "float64. winSize: half the window's side (at least 2). A corner that cannot be refined keeps\n"
+        "its input position; cornerSubPixModelEx() says why.");
+
+    m.def("cornerSubPixModelEx",
+        [](Array image, Array corners, cv::Size winSize, cv::Size zeroZone, cv::TermCriteria criteria,
+           Array results, const cv::CornerModelParams& params) {
+            subpix_py::checked({{&image, "image"}, {&corners, "corners"}, {&results, "results"}});
+            cv::Mat& c = outputMat(corners);
+            cv::Mat& r = outputMat(results);
+            released([&] { cv::cornerSubPixModelEx(image.mat, c, winSize, zeroZone, criteria, r, params); });
+            return std::make_tuple(Out{result(corners)}, Out{result(results)});
+        },
+        A("image"), A("corners"), "winSize"_a, "zeroZone"_a, "criteria"_a, A("results") = nb::none(),
+        "params"_a = subpix_py::defaultParams(),
+        "cornerSubPixModelEx(image, corners, winSize, zeroZone, criteria[, results[, params]]) -> corners, results\n\n"
+        "As cornerSubPixModel(), with options (CornerModelParams) and a row of results per corner:\n"
+        "an (N, CORNER_RESULT_COLS) float64 array, columns CORNER_COL_* (status, fit RMSE, blur,\n"
+        "edge angles, gain, offset, iterations, 2x2 position covariance, shift, curvatures, type,\n"
+        "noise, illumination slopes). Corners with status >= CORNER_FAILED keep their input.");
+
+    m.def("cornerSubPixQuad",
+        [](Array image, Array corners, int halfWidth, cv::TermCriteria criteria, Array results,
+           const cv::CornerModelParams& params) {
+            subpix_py::checked({{&image, "image"}, {&corners, "corners"}, {&results, "results"}});
+            cv::Mat& c = outputMat(corners);
+            cv::Mat& r = outputMat(results);
+            released([&] { cv::cornerSubPixQuad(image.mat, c, halfWidth, criteria, r, params); });
+            return std::make_tuple(Out{result(corners)}, Out{result(results)});
+        },
+        A("image"), A("corners"), "halfWidth"_a, "criteria"_a, A("results") = nb::none(),
+        "params"_a = subpix_py::defaultParams(),
+        "cornerSubPixQuad(image, corners, halfWidth, criteria[, results[, params]]) -> corners, results\n\n"
+        "Refines the four corners of quadrilaterals with straight edges (ArUco / AprilTag outlines,\n"
+        "squares) by fitting their four blurred edges whole. corners: 4*M points, four consecutive\n"
+        "ones a convex quadrilateral (as cv2.aruco's markers). halfWidth: pixels within this distance\n"
+        "of an edge are fitted (px, at least 2). results: a row per corner as cornerSubPixModelEx's.");
+
+    m.def("cornerPositionCRLB",
+        [](cv::Point2d corner, double alpha, double beta, double sigma, double gain, double offset,
+           double noiseSigma, cv::Size winSize, const cv::CornerModelParams& params, Array covariance) {
+            subpix_py::checked({{&covariance, "covariance"}});
+            cv::Mat& cov = outputMat(covariance);
+            double bound = 0;
+            released([&] {
+                bound = cv::cornerPositionCRLB(corner, alpha, beta, sigma, gain, offset, noiseSigma, winSize, params, cov);
+            });
+            return std::make_tuple(bound, Out{result(covariance)});
+        },
+        "corner"_a, "alpha"_a, "beta"_a, "sigma"_a, "gain"_a, "offset"_a, "noiseSigma"_a, "winSize"_a,
+        "params"_a = subpix_py::defaultParams(), A("covariance") = nb::none(),
+        "cornerPositionCRLB(corner, alpha, beta, sigma, gain, offset, noiseSigma, winSize[, params[, covariance]]) -> retval, covariance\n\n"
+        "The Cramer-Rao lower bound of the corner position (px, RMS radial) for the model\n"
+        "cornerSubPixModelEx() fits, with all its parameters unknown, over the window of winSize at\n"
+        "white noise noiseSigma; covariance: the 2x2 position block of the inverse Fisher information.\n"
+        "corner: relative to the centre of the window's central pixel.");
+
+    m.def("cornerWeights",
+        [](Array results, Array weights, int method, double whisker) {
+            subpix_py::checked({{&results, "results"}, {&weights, "weights"}});
+            cv::Mat& w = outputMat(weights);
+            released([&] { cv::cornerWeights(results.mat, w, method, whisker); });
+            return Out{result(weights)};
+        },
+        A("results"), A("weights") = nb::none(), "method"_a = (int)cv::CORNER_WEIGHTS_BOXPLOT, "whisker"_a = 1.5,
+        "cornerWeights(results[, weights[, method[, whisker]]]) -> weights\n\n"
+        "Per-corner weights from the fit results (paper Eq. 12: the boxplot self-check of the fit\n"
+        "RMSE): the (N, CORNER_RESULT_COLS) results of cornerSubPixModelEx() or N RMSE values.\n"
+        "method: CORNER_WEIGHTS_BOXPLOT (0/1) or CORNER_WEIGHTS_INFORMATION. Returns (N, 1) float64.");
+
+    m.def("solvePnPWeighted",
+        [](Array objectPoints, Array imagePoints, Array cameraMatrix, Array distCoeffs, Array weights,
+           Array rvec, Array tvec, bool useExtrinsicGuess, cv::TermCriteria criteria) {
+            subpix_py::checked({{&objectPoints, "objectPoints"}, {&imagePoints, "imagePoints"}, {&cameraMatrix, "cameraMatrix"}, {&distCoeffs, "distCoeffs"}, {&weights, "weights"}, {&rvec, "rvec"}, {&tvec, "tvec"}});
+            cv::Mat& r = outputMat(rvec);
+            cv::Mat& t = outputMat(tvec);
+            bool ok = false;
+            released([&] {
+                ok = cv::solvePnPWeighted(objectPoints.mat, imagePoints.mat, cameraMatrix.mat, distCoeffs.mat,
+                                          weights.mat, r, t, useExtrinsicGuess, criteria);
+            });
+            return std::make_tuple(ok, Out{result(rvec)}, Out{result(tvec)});
+        },
+        A("objectPoints"), A("imagePoints"), A("cameraMatrix"), A("distCoeffs"), A("weights"),
+        A("rvec") = nb::none(), A("tvec") = nb::none(), "useExtrinsicGuess"_a = false,
+        "criteria"_a = cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-12),
+        "solvePnPWeighted(objectPoints, imagePoints, cameraMatrix, distCoeffs, weights[, rvec[, tvec[, useExtrinsicGuess[, criteria]]]]) -> retval, rvec, tvec\n\n"
+        "Pose from weighted 3D-2D correspondences minimising the object-space collinearity error\n"
+        "(paper Eq. 13-15). weights: None (all 1), N scalars (cornerWeights()) or N 2x2 covariances\n"
+        "(N x 4). retval False (rvec, tvec as given) when too few points have weight or none is found.");
+
+    m.def("renderChessboard",
+        [](cv::Rect roi, Array cameraMatrix, Array distCoeffs, Array rvec, Array tvec, cv::Size boardSquares,
+           double squareSize, double gMin, double gMax, double psfSigma, Array image, int supersample, bool fisheye) {
+            subpix_py::checked({{&cameraMatrix, "cameraMatrix"}, {&distCoeffs, "distCoeffs"}, {&rvec, "rvec"}, {&tvec, "tvec"}, {&image, "image"}});
+            cv::Mat& img = outputMat(image);
+            released([&] {
+                cv::renderChessboard(img, roi, cameraMatrix.mat, distCoeffs.mat, rvec.mat, tvec.mat, boardSquares,
+                                     squareSize, gMin, gMax, psfSigma, supersample, fisheye);
+            });
+            return Out{result(image)};
+        },
+        "roi"_a, A("cameraMatrix"), A("distCoeffs"), A("rvec"), A("tvec"), "boardSquares"_a, "squareSize"_a,
+        "gMin"_a, "gMax"_a, "psfSigma"_a, A("image") = nb::none(), "supersample"_a = 8, "fisheye"_a = false,
+        "renderChessboard(roi, cameraMatrix, distCoeffs, rvec, tvec, boardSquares, squareSize, gMin, gMax, psfSigma[, image[, supersample[, fisheye]]]) -> image\n\n"
+        "Renders a chessboard of boardSquares squares seen by a pinhole camera with lens distortion\n"
+        "(pixel-integrated, supersampled, Gaussian PSF psfSigma): float32 pixels roi (x, y, w, h) of\n"
+        "the image, no noise. The exact ground truth: projectChessboardCorners().");
+
+    m.def("renderPlanarTarget",
+        [](cv::Rect roi, Array cameraMatrix, Array distCoeffs, Array rvec, Array tvec, Array pattern,
+           double cellSize, double gMin, double gMax, double psfSigma, Array image, int supersample, bool fisheye) {
+            subpix_py::checked({{&cameraMatrix, "cameraMatrix"}, {&distCoeffs, "distCoeffs"}, {&rvec, "rvec"}, {&tvec, "tvec"}, {&pattern, "pattern"}, {&image, "image"}});
+            cv::Mat& img = outputMat(image);
+            released([&] {
+                cv::renderPlanarTarget(img, roi, cameraMatrix.mat, distCoeffs.mat, rvec.mat, tvec.mat, pattern.mat,
+                                       cellSize, gMin, gMax, psfSigma, supersample, fisheye);
+            });
+            return Out{result(image)};
+        },
+        "roi"_a, A("cameraMatrix"), A("distCoeffs"), A("rvec"), A("tvec"), A("pattern"), "cellSize"_a,
+        "gMin"_a, "gMax"_a, "psfSigma"_a, A("image") = nb::none(), "supersample"_a = 8, "fisheye"_a = false,
+        "renderPlanarTarget(roi, cameraMatrix, distCoeffs, rvec, tvec, pattern, cellSize, gMin, gMax, psfSigma[, image[, supersample[, fisheye]]]) -> image\n\n"
+        "Renders a planar target of square cells (pattern: uint8, 0 dark, else bright; ArUco,\n"
+        "ChArUco, chessboards) exactly as renderChessboard() does.");
+
+    m.def("projectChessboardCorners",
+        [](Array cameraMatrix, Array distCoeffs, Array rvec, Array tvec, cv::Size boardSquares, double squareSize,
+           Array corners, bool fisheye) {
+            subpix_py::checked({{&cameraMatrix, "cameraMatrix"}, {&distCoeffs, "distCoeffs"}, {&rvec, "rvec"}, {&tvec, "tvec"}, {&corners, "corners"}});
+            cv::Mat& c = outputMat(corners);
+            released([&] {
+                cv::projectChessboardCorners(c, cameraMatrix.mat, distCoeffs.mat, rvec.mat, tvec.mat, boardSquares,
+                                             squareSize, fisheye);
+            });
+            return Out{result(corners)};
+        },
+        A("cameraMatrix"), A("distCoeffs"), A("rvec"), A("tvec"), "boardSquares"_a, "squareSize"_a,
+        A("corners") = nb::none(), "fisheye"_a = false,
+        "projectChessboardCorners(cameraMatrix, distCoeffs, rvec, tvec, boardSquares, squareSize[, corners[, fisheye]]) -> corners\n\n"
+        "The inner corners of the board renderChessboard() draws, projected with the same camera:\n"
+        "float64 (N, 1, 2), row by row, in cv2.findChessboardCorners' order.");
+
+    // ---- for python/tests/bench_overhead.py: the C++ call alone, timed in C++ (s per call)
+    m.def("_time_cornerSubPixModel",
+        [](Array image, Array corners, cv::Size winSize, cv::Size zeroZone, cv::TermCriteria criteria, int repeats) {
+            subpix_py::checked({{&image, "image"}, {&corners, "corners"}});
+            cv::Mat init = corners.mat.clone(), work;
+            int64 ticks = 0;
+            released([&] {
+                for (int r = 0; r < repeats; r++)
+                {
+                    init.copyTo(work);  // (a fresh start each time, outside the timed call, as the Python side)
+                    int64 t0 = cv::getTickCount();
+                    cv::cornerSubPixModel(image.mat, work, winSize, zeroZone, criteria);
+                    ticks += cv::getTickCount() - t0;
+                }
+            });
+            return (double)ticks / cv::getTickFrequency() / std::max(repeats, 1);
+        },
+        A("image"), A("corners"), "winSize"_a, "zeroZone"_a, "criteria"_a, "repeats"_a);
+
+    // ---- the private OpenCV's threads (cv2.setNumThreads does not reach it)
+    m.def("setNumThreads", [](int nthreads) { cv::setNumThreads(nthreads); }, "nthreads"_a,
+        "setNumThreads(nthreads) -> None\n\nThreads of this package's parallel loops (its own OpenCV's\n"
+        "cv::setNumThreads; cv2.setNumThreads does not reach it). 0: sequential; < 0: the default.");
+    m.def("getNumThreads", []() { return cv::getNumThreads(); },
+        "getNumThreads() -> int\n\nThreads of this package's parallel loops (see setNumThreads).");
+}
