@@ -156,12 +156,6 @@ static nb::object fromMat(const cv::Mat& m)
 {
     if (m.empty()) return nb::none();
     CV_Assert(m.dims == 2);
-    cv::Mat* keep = new cv::Mat(m);
-    nb::capsule owner(keep, [](void* p) noexcept { delete static_cast<cv::Mat*>(p); });
-    int cn = m.channels();
-    size_t shape[3] = {(size_t)m.rows, (size_t)m.cols, (size_t)cn};
-    int64_t esz = (int64_t)m.elemSize1();
-    int64_t strides[3] = {(int64_t)m.step[0] / esz, (int64_t)cn, 1};
     nb::dlpack::dtype dt;
     switch (m.depth())
     {
@@ -174,7 +168,15 @@ static nb::object fromMat(const cv::Mat& m)
     case CV_64F: dt = nb::dtype<double>(); break;
     default: CV_Error(cv::Error::StsUnsupportedFormat, "unsupported matrix depth for numpy");
     }
-    nb::ndarray<nb::numpy> arr(keep->data, cn > 1 ? 3 : 2, shape, owner, strides, dt);
+    // (a matrix viewing memory it does not own, such as a converted argument's, is copied: the
+    // array returned must own what it views)
+    cv::Mat* keep = new cv::Mat(m.u ? m : m.clone());
+    nb::capsule owner(keep, [](void* p) noexcept { delete static_cast<cv::Mat*>(p); });
+    const cv::Mat& k = *keep;
+    int cn = k.channels();
+    size_t shape[3] = {(size_t)k.rows, (size_t)k.cols, (size_t)cn};
+    int64_t strides[3] = {(int64_t)(k.step[0] / k.elemSize1()), (int64_t)cn, 1};
+    nb::ndarray<nb::numpy> arr(k.data, cn > 1 ? 3 : 2, shape, owner, strides, dt);
     return arr.cast();
 }
 

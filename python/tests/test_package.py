@@ -49,6 +49,9 @@ def test_other_corner_arrays_are_copied_or_shared_as_cv2_does():
     out = sp.cornerSubPixModel(img, lst, (5, 5), (-1, -1), CRIT)
     assert isinstance(out, np.ndarray) and out.shape == (len(lst), 2)
     assert lst == init.reshape(-1, 2).tolist()
+    junk = [np.full(len(lst) * 2, 7.0) for _ in range(100)]  # (the converted copy is gone: out owns its memory)
+    np.testing.assert_allclose(out, ref.reshape(-1, 2), atol=1e-4)  # (refined in float64)
+    del junk
     # a strided view: copied, the viewed array untouched
     big = np.zeros((init.shape[0], 1, 4), np.float32)
     big[:, :, ::2] = init
