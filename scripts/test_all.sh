@@ -10,6 +10,8 @@
 #   9. the pip package (scripts/build_pip.sh, test/test_pip.sh): its wheel, installed in fresh venvs
 #      beside opencv-python 4.x, opencv-contrib-python 5.x and opencv-python 4.6 from PyPI, their
 #      tests and OpenCV's calibrate.py with the drop-in; bit-identical to the in-tree 5.1.0 cv2 of 8
+#  10. Java: OpenCV 5.1.0 in-tree with its Java bindings, the module's Java tests (scripts/test_java.sh;
+#      its static objects are those of 9's private OpenCV: mostly ccache hits after it)
 # Ends with one line "N passed, N failed" counting the groups.
 set -uo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
@@ -55,6 +57,7 @@ pip_package() {
   bash "$REPO/test/test_pip.sh" "$wheel" $intree
 }
 step "pip package: wheel, fresh venvs beside PyPI's cv2, bit-identity with the in-tree 5.1.0 cv2" pip_package
+step "Java: OpenCV 5.1.0 with Java bindings, the module's Java tests" bash "$REPO/scripts/test_java.sh"
 echo
 [ ${#failures[@]} -eq 0 ] || echo "failed: ${failures[*]}"
 echo "$passed passed, $failed failed"

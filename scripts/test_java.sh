@@ -9,6 +9,8 @@ set -euo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
 bash "$REPO/scripts/install_deps.sh" openjdk-17-jdk-headless ant ant-optional >&2
 export SUBPIX_OPENCV_VERSION=5.1.0
+# Debian's JDK (CMake's FindJNI looks there first)
+export JAVA_HOME=${JAVA_HOME:-/usr/lib/jvm/java-17-openjdk-amd64}
 SRC=$(bash "$REPO/scripts/fetch_opencv.sh")
 if [ -n "${SUBPIX_CACHE:-}" ]; then CACHE=$SUBPIX_CACHE
 elif [ "$(id -u)" = 0 ]; then CACHE=/var/cache/subpix
@@ -16,7 +18,7 @@ else CACHE=${XDG_CACHE_HOME:-$HOME/.cache}/subpix; fi
 OPTS=(
   -DCMAKE_BUILD_TYPE=Release
   # imgcodecs: OpenCV's Java test harness reads images with it
-  -DBUILD_LIST=core,imgproc,imgcodecs,flann,geometry,java,subpix
+  -DBUILD_LIST=core,imgproc,imgcodecs,flann,geometry,java,java_bindings_generator,subpix
   -DBUILD_SHARED_LIBS=OFF -DBUILD_JAVA=ON -DBUILD_FAT_JAVA_LIB=ON -DBUILD_TESTS=ON -DBUILD_PERF_TESTS=OFF
   -DOPENCV_BUILD_TEST_MODULES_LIST=subpix
   -DBUILD_EXAMPLES=OFF -DBUILD_opencv_apps=OFF -DBUILD_DOCS=OFF -DBUILD_opencv_python3=OFF -DBUILD_opencv_python2=OFF
@@ -42,8 +44,7 @@ echo "[subpix] built in $((SECONDS - t0)) s: $(ls "$BUILD"/bin/opencv-*.jar) and
 # the generated class holds every function of the module
 for f in cornerSubPixModel cornerSubPixModelEx cornerSubPixQuad cornerWeights solvePnPWeighted cornerPositionCRLB \
          renderChessboard renderPlanarTarget projectChessboardCorners; do
-  grep -q "public static .* $f(" "$BUILD/java/src/org/opencv/subpix/Subpix.java" ||
-    grep -rq "public static .* $f(" "$BUILD"/modules/java_bindings_generator/gen/java/org/opencv/subpix/ 2>/dev/null ||
+  grep -q "public static .* $f(" "$BUILD/modules/java_bindings_generator/gen/java/org/opencv/subpix/Subpix.java" ||
     { echo "Subpix.$f missing from the generated Java class" >&2; exit 1; }
 done
 # the module's tests only (opencv.test.package), through OpenCV's harness

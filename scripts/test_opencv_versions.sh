@@ -3,7 +3,8 @@
 # opencv_test_subpix and opencv_perf_subpix (sanity), the Python tests of its cv2, and the main job
 # (the samples built on their own against that build tree, on that version's samples/data photos).
 #   bash scripts/test_opencv_versions.sh [--doc] [VERSION ...]   (default: 4.6.0 4.10.0 4.14.0 5.1.0)
-# --doc writes doc/results/opencv_versions.md (a row per version). Exits non-zero when a version fails.
+# --doc writes doc/results/opencv_versions.md (a row per version). Exits non-zero when a version fails
+# (a warning of the compiler in the module's sources included).
 set -uo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
 doc=0
@@ -30,6 +31,9 @@ for v in "${versions[@]}"; do
   cold=$(grep -m1 'fresh=1' "$times" 2>/dev/null | sed -E 's/.*configure_s=([0-9]+) build_s=([0-9]+).*/\1 s + \2 s/')
   warm=$(tail -n 1 "$times" | sed -E 's/.*configure_s=([0-9]+) build_s=([0-9]+).*/\1 s + \2 s/')
   ok=1
+  # a warning in the module's own sources (those this build compiled, with the version's flags) fails it
+  warn=$(grep -E "modules/subpix/[^ ]*:[0-9]+:[0-9]+: warning:" "$log/build.txt" | sed -E 's/^.*(modules\/subpix)/\1/' | sort -u)
+  if [ -n "$warn" ]; then echo "$warn"; echo "FAIL: $(echo "$warn" | wc -l) warnings in the module's sources"; ok=0; fi
   "$intree/bin/opencv_test_subpix" > "$log/test.txt" 2>&1 || ok=0
   acc="$(gtest_count "$log/test.txt") passed"; [ $ok = 1 ] || acc="$acc, FAILED"
   pok=1

@@ -73,7 +73,8 @@ if [ -n "$SDIST" ]; then
   v=$work/sdist
   /usr/bin/python3 -m venv "$v"
   t0=$SECONDS
-  SUBPIX_OPENCV_SOURCE_DIR=$SRC "$v/bin/pip" install -q "$SDIST" || fail "pip install sdist"
+  # (its CMake fetches the OpenCV source itself, through scripts/fetch_opencv.sh in the sdist)
+  (unset SUBPIX_OPENCV_SOURCE_DIR; "$v/bin/pip" install -q "$SDIST") || fail "pip install sdist"
   echo "built and installed in $((SECONDS - t0)) s"
   "$v/bin/pip" install -q pytest "opencv-python-headless<5"
   (cd "$work" && "$v/bin/python" -m pytest -q -p no:cacheprovider "$REPO/python/tests/test_package.py") || fail "sdist: tests"

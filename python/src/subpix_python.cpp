@@ -54,29 +54,47 @@ struct Array
     std::string error;         //!< why the argument is no array (raised as TypeError by checked())
 };
 
-static int depthOf(const std::string& typestr)
+//! the depth of a buffer's element format (struct module syntax: "B", "<f", "=H"), -1 if none
+static int depthOf(const char* format, Py_ssize_t itemsize, std::string& why)
 {
-    // typestr: byte order, kind, size ("<f4", "|u1")
-    if (typestr.size() < 3) return -1;
-    char kind = typestr[1];
-    int size = std::atoi(typestr.c_str() + 2);
-    if (kind == 'u' && size == 1) return CV_8U;
-    if (kind == 'b' && size == 1) return CV_8U;
-    if (kind == 'i' && size == 1) return CV_8S;
-    if (kind == 'u' && size == 2) return CV_16U;
-    if (kind == 'i' && size == 2) return CV_16S;
-    if (kind == 'i' && size == 4) return CV_32S;
-    if (kind == 'f' && size == 4) return CV_32F;
-    if (kind == 'f' && size == 8) return CV_64F;
+    const char* f = format ? format : "B";
+    if (*f == '>' || *f == '!') { why = "big-endian arrays are not supported"; return -1; }
+    if (*f == '@' || *f == '=' || *f == '<') f++;
+    if (f[0] && !f[1])
+    {
+        switch (f[0])
+        {
+        case 'B': case '?': if (itemsize == 1) return CV_8U; break;  // (bool as uint8, as cv2)
+        case 'b': if (itemsize == 1) return CV_8S; break;
+        case 'H': if (itemsize == 2) return CV_16U; break;
+        case 'h': if (itemsize == 2) return CV_16S; break;
+        case 'i': case 'l': case 'q': if (itemsize == 4) return CV_32S; break;
+        case 'f': if (itemsize == 4) return CV_32F; break;
+        case 'd': if (itemsize == 8) return CV_64F; break;
+        default: break;
+        }
+    }
+    why = std::string("unsupported element type '") + format + "' of " + std::to_string(itemsize)
+        + " bytes (uint8, int8, uint16, int16, int32, float32 or float64)";
     return -1;
 }
 
-//! converts obj; false when it is no array of a supported type and shape (the caller says which)
+//! a buffer view of an object, released when it goes
+struct BufferView
+{
+    Py_buffer v;
+    bool ok = false;
+    explicit BufferView(nb::handle o) { ok = PyObject_GetBuffer(o.ptr(), &v, PyBUF_RECORDS_RO) == 0; if (!ok) PyErr_Clear(); }
+    ~BufferView() { if (ok) PyBuffer_Release(&v); }
+    BufferView(const BufferView&) = delete;
+    BufferView& operator=(const BufferView&) = delete;
+};
+
+//! converts obj; false when it is no array of a supported type and shape (why says why)
 static bool toArray(nb::handle obj, Array& out, std::string& why)
 {
     out = Array();
     if (obj.is_none()) return true;
-    nb::object np = numpy();
     if (PyFloat_Check(obj.ptr()) || PyLong_Check(obj.ptr()))
     {
         // a number: as cv2, a 4x1 CV_64F matrix (the value, then zeros)
@@ -86,69 +104,61 @@ static bool toArray(nb::handle obj, Array& out, std::string& why)
         out.data0 = out.mat.data;
         return true;
     }
-    nb::object a;
-    try { a = np.attr("asarray")(obj); }
-    catch (const nb::python_error& e) { why = e.what(); return false; }
-    bool copied = !a.is(obj);  // a list, a tuple, or an array-like that numpy converted
-    nb::dict ai = nb::cast<nb::dict>(a.attr("__array_interface__"));
-    std::string typestr = nb::cast<std::string>(ai["typestr"]);
-    if (typestr[0] == '>') { why = "big-endian arrays are not supported"; return false; }
-    int depth = depthOf(typestr);
-    if (depth < 0)
+    // an array (a buffer: numpy's arrays are, and are read through it without a copy), or what
+    // numpy.asarray makes of the object (lists, tuples, array-likes: a copy)
+    nb::object a = nb::borrow(obj);
+    bool copied = false;
+    if (!PyObject_CheckBuffer(obj.ptr()) || PyBytes_Check(obj.ptr()) || PyByteArray_Check(obj.ptr()))
     {
-        why = "unsupported dtype " + nb::cast<std::string>(nb::str(a.attr("dtype")))
-            + " (uint8, int8, uint16, int16, int32, float32 or float64)";
-        return false;
-    }
-    nb::tuple shape = nb::cast<nb::tuple>(ai["shape"]);
-    int ndim = (int)shape.size();
-    if (ndim > 3) { why = "more than 3 dimensions"; return false; }
-    if (ndim == 0)
-    {
-        a = a.attr("reshape")(1);  // a numpy scalar: one element
-        ai = nb::cast<nb::dict>(a.attr("__array_interface__"));
-        shape = nb::cast<nb::tuple>(ai["shape"]);
-        ndim = 1;
-    }
-    std::vector<int64_t> dims(ndim), strides(ndim);
-    size_t esz = CV_ELEM_SIZE1(depth);
-    for (int i = 0; i < ndim; i++) dims[i] = nb::cast<int64_t>(shape[i]);
-    nb::handle st = ai["strides"];
-    for (int i = ndim - 1; i >= 0; i--)
-        strides[i] = st.is_none() ? (i == ndim - 1 ? (int64_t)esz : strides[i + 1] * dims[i + 1])
-                                  : nb::cast<int64_t>(nb::cast<nb::tuple>(st)[i]);
-    // channels: the third dimension; the elements of a row (and its channels) must be contiguous
-    int cn = 1;
-    if (ndim == 3)
-    {
-        if (dims[2] < 1 || dims[2] > CV_CN_MAX) { why = "the third dimension (channels) must be 1.." + std::to_string(CV_CN_MAX); return false; }
-        cn = (int)dims[2];
-    }
-    int64_t rows = ndim >= 1 ? dims[0] : 1, cols = ndim >= 2 ? dims[1] : 1;
-    bool rowContiguous = true;
-    if (ndim == 3 && dims[2] > 1 && strides[2] != (int64_t)esz) rowContiguous = false;
-    if (ndim >= 2 && dims[1] > 1 && strides[1] != (int64_t)esz * cn) rowContiguous = false;
-    if (ndim == 1 && dims[0] > 1 && strides[0] != (int64_t)esz) rowContiguous = false;
-    int64_t rowStep = ndim >= 2 ? strides[0] : (int64_t)esz;
-    if (ndim >= 2 && rows > 1 && rowStep < (int64_t)(cols * cn * esz)) rowContiguous = false;
-    if (!rowContiguous)
-    {
-        a = np.attr("ascontiguousarray")(a);
+        try { a = numpy().attr("asarray")(obj); }
+        catch (const nb::python_error& e) { why = e.what(); return false; }
         copied = true;
-        ai = nb::cast<nb::dict>(a.attr("__array_interface__"));
-        rowStep = (int64_t)(cols * cn * esz);
     }
-    nb::tuple data = nb::cast<nb::tuple>(ai["data"]);
-    uchar* ptr = (uchar*)(uintptr_t)nb::cast<uint64_t>(data[0]);
-    bool readonly = nb::cast<bool>(data[1]);
-    int type = CV_MAKETYPE(depth, cn);
-    if (rows == 0 || cols == 0) out.mat = cv::Mat((int)rows, (int)cols, type);
-    else out.mat = cv::Mat((int)rows, (int)cols, type, ptr, ndim >= 2 ? (size_t)rowStep : cv::Mat::AUTO_STEP);
-    out.owner = a;
-    out.shared = !copied;
-    out.writable = !readonly;
-    out.data0 = out.mat.data;
-    return true;
+    for (int attempt = 0; attempt < 2; attempt++)
+    {
+        BufferView view(a);
+        if (!view.ok) { why = "not an array of numbers (no buffer)"; return false; }
+        const Py_buffer& v = view.v;
+        int depth = depthOf(v.format, v.itemsize, why);
+        if (depth < 0) return false;
+        int ndim = v.ndim;
+        if (ndim > 3) { why = "more than 3 dimensions"; return false; }
+        int64_t dims[3] = {1, 1, 1}, strides[3] = {0, 0, 0};
+        const int64_t esz = (int64_t)v.itemsize;
+        for (int i = 0; i < ndim; i++) { dims[i] = (int64_t)v.shape[i]; strides[i] = (int64_t)v.strides[i]; }
+        // channels: the third dimension; the elements of a row (and its channels) must be contiguous
+        int cn = 1;
+        if (ndim == 3)
+        {
+            if (dims[2] < 1 || dims[2] > CV_CN_MAX) { why = "the third dimension (channels) must be 1.." + std::to_string(CV_CN_MAX); return false; }
+            cn = (int)dims[2];
+        }
+        const int64_t rows = ndim >= 1 ? dims[0] : 1, cols = ndim >= 2 ? dims[1] : 1;
+        bool rowContiguous = true;
+        if (ndim == 3 && dims[2] > 1 && strides[2] != esz) rowContiguous = false;
+        if (ndim >= 2 && dims[1] > 1 && strides[1] != esz * cn) rowContiguous = false;
+        if (ndim == 1 && dims[0] > 1 && strides[0] != esz) rowContiguous = false;
+        const int64_t rowStep = ndim >= 2 ? strides[0] : esz;
+        if (ndim >= 2 && rows > 1 && rowStep < cols * cn * esz) rowContiguous = false;
+        if (!rowContiguous)
+        {
+            if (attempt == 1) { why = "not a contiguous array"; return false; }
+            a = numpy().attr("ascontiguousarray")(a);
+            copied = true;
+            continue;
+        }
+        int type = CV_MAKETYPE(depth, cn);
+        if (rows == 0 || cols == 0) out.mat = cv::Mat((int)rows, (int)cols, type);
+        else out.mat = cv::Mat((int)rows, (int)cols, type, v.buf, ndim >= 2 ? (size_t)rowStep : cv::Mat::AUTO_STEP);
+        // (the view is released here; the array, kept in owner, keeps its memory: numpy does not
+        // resize an array another object refers to)
+        out.owner = a;
+        out.shared = !copied;
+        out.writable = !v.readonly;
+        out.data0 = out.mat.data;
+        return true;
+    }
+    return false;
 }
 
 //! a new numpy array viewing (and keeping) the matrix's data; None for an empty matrix (as cv2)

@@ -31,7 +31,7 @@ for (bw, bh), size in (((10, 7), (640, 480)), ((21, 16), (1280, 960))):
         cpp, py = [], []
         sp.cornerSubPixModel(img, init.copy(), (w, w), (-1, -1), crit)  # (warm-up)
         for _ in range(args.blocks):
-            cpp.append(sp._time_cornerSubPixModel(img, init, (w, w), (-1, -1), crit, args.calls))
+            cpp.append(sp._subpix._time_cornerSubPixModel(img, init, (w, w), (-1, -1), crit, args.calls))
             t = 0.0
             for _ in range(args.calls):
                 c = init.copy()

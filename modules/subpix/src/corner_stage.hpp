@@ -49,12 +49,12 @@ struct StageData
     }
 
     //! all pixels of the window, or the coarse grid
-    void select(const WindowData& w, bool coarse)
+    void select(const WindowData& w, bool coarseGrid)
     {
-        const PixelSet px = w.fitPixels(coarse);
+        const PixelSet px = w.fitPixels(coarseGrid);
         u = px.u; v = px.v; val = px.g; n = px.n;
-        x = w.censoredPixels(coarse);
-        this->coarse = coarse;
+        x = w.censoredPixels(coarseGrid);
+        coarse = coarseGrid;
     }
 
 private:

@@ -160,8 +160,8 @@ bool WindowData::straighten(const Lens& lens)
     if (!frame.set(lens, Point2d(center))) return false;
     // the frame coordinates of the window's grid (interpolated between exact ones), or, where some
     // of those have no ray (near the fold of a strong distortion), each pixel's own
-    static thread_local std::vector<Point2d> grid;
-    const bool onGrid = frame.gridToFrame(halfW, halfH, grid);
+    static thread_local std::vector<Point2d> frameGrid;
+    const bool onGrid = frame.gridToFrame(halfW, halfH, frameGrid);
     const int W = 2 * halfW + 1;
     const size_t n = u.size();
     su.resize(n); sv.resize(n); sval.resize(n);
@@ -172,7 +172,7 @@ bool WindowData::straighten(const Lens& lens)
     {
         const int i = (int)u[k], j = (int)v[k];
         Point2d s;
-        if (onGrid) s = grid[(size_t)(j + halfH) * W + i + halfW];
+        if (onGrid) s = frameGrid[(size_t)(j + halfH) * W + i + halfW];
         else if (!frame.toFrame(Point2d(center.x + i, center.y + j), s, &near))
         {
             near = Vec3d(0, 0, 0);

@@ -54,7 +54,7 @@ template<int N> struct FreeCholesky
     //! x = M^-1 b on the free parameters, 0 on the held ones
     Vec solve(const Vec& b) const
     {
-        double y[N];
+        double y[N] = {};  // (the entries past n are not read)
         for (int i = 0; i < n && i < N; i++) y[i] = b[idx[i]];
         solve(y, std::integral_constant<int, N>());
         Vec x = Vec::Zero();

@@ -237,7 +237,9 @@ TEST(Subpix_LevenbergMarquardt, free_cholesky_at_every_block_size)
         const Eigen::VectorXd ref = B.ldlt().solve(bb);
         const Eigen::Matrix<double, 13, 1> x = chol.solve(b);
         for (int i = 0; i < 13; i++)
-            if (!((free >> i) & 1)) EXPECT_EQ(0.0, x[i]);
+        {
+            if (!((free >> i) & 1)) { EXPECT_EQ(0.0, x[i]); }
+        }
         for (int i = 0; i < n; i++) EXPECT_NEAR(ref[i], x[chol.idx[i]], 1e-9 * (1 + std::abs(ref[i]))) << n;
         const Eigen::MatrixXd inv = B.inverse();
         double y0[13], y1[13];
