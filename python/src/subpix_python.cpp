@@ -149,7 +149,7 @@ static bool toArray(nb::handle obj, Array& out, std::string& why)
         }
         int type = CV_MAKETYPE(depth, cn);
         if (rows == 0 || cols == 0) out.mat = cv::Mat((int)rows, (int)cols, type);
-        else out.mat = cv::Mat((int)rows, (int)cols, type, v.buf, ndim >= 2 ? (size_t)rowStep : cv::Mat::AUTO_STEP);
+        else out.mat = cv::Mat((int)rows, (int)cols, type, v.buf, ndim >= 2 ? (size_t)rowStep : (size_t)cv::Mat::AUTO_STEP);
         // (the view is released here; the array, kept in owner, keeps its memory: numpy does not
         // resize an array another object refers to)
         out.owner = a;
@@ -251,7 +251,7 @@ template <> struct type_caster<subpix_py::Out>
     }
 };
 
-//! a sequence of n numbers (a tuple, a list, a 1-D array); integers when Int
+//! a sequence of N numbers (a tuple, a list, a 1-D array); integers when T is
 template <typename T, size_t N>
 static bool numbers(handle src, T (&v)[N])
 {
@@ -281,71 +281,58 @@ static bool numbers(handle src, T (&v)[N])
     return true;
 }
 
-template <> struct type_caster<cv::Size>
+//! OpenCV's small value types as cv2 takes them: a sequence of numbers (Size and Rect of ints, as
+//! cv2, which refuses floats there; TermCriteria as (type, maxCount, epsilon))
+template <typename T> struct Fields;
+template <> struct Fields<cv::Size>
 {
-    NB_TYPE_CASTER(cv::Size, const_name("tuple[int, int]"))
-    bool from_python(handle src, uint8_t, cleanup_list*) noexcept
-    {
-        int v[2];
-        if (!numbers(src, v)) return false;
-        value = cv::Size(v[0], v[1]);
-        return true;
-    }
-    static handle from_cpp(const cv::Size& s, rv_policy, cleanup_list*) noexcept
-    {
-        return make_tuple(s.width, s.height).release();
-    }
+    using E = int; static constexpr size_t N = 2;
+    static constexpr auto name = const_name("tuple[int, int]");
+    static bool make(const E* v, cv::Size& x) { x = cv::Size(v[0], v[1]); return true; }
+    static object tuple(const cv::Size& x) { return make_tuple(x.width, x.height); }
 };
-
-template <> struct type_caster<cv::Rect>
+template <> struct Fields<cv::Rect>
 {
-    NB_TYPE_CASTER(cv::Rect, const_name("tuple[int, int, int, int]"))
-    bool from_python(handle src, uint8_t, cleanup_list*) noexcept
-    {
-        int v[4];
-        if (!numbers(src, v)) return false;
-        value = cv::Rect(v[0], v[1], v[2], v[3]);
-        return true;
-    }
-    static handle from_cpp(const cv::Rect& r, rv_policy, cleanup_list*) noexcept
-    {
-        return make_tuple(r.x, r.y, r.width, r.height).release();
-    }
+    using E = int; static constexpr size_t N = 4;
+    static constexpr auto name = const_name("tuple[int, int, int, int]");
+    static bool make(const E* v, cv::Rect& x) { x = cv::Rect(v[0], v[1], v[2], v[3]); return true; }
+    static object tuple(const cv::Rect& x) { return make_tuple(x.x, x.y, x.width, x.height); }
 };
-
-template <> struct type_caster<cv::Point2d>
+template <> struct Fields<cv::Point2d>
 {
-    NB_TYPE_CASTER(cv::Point2d, const_name("tuple[float, float]"))
-    bool from_python(handle src, uint8_t, cleanup_list*) noexcept
-    {
-        double v[2];
-        if (!numbers(src, v)) return false;
-        value = cv::Point2d(v[0], v[1]);
-        return true;
-    }
-    static handle from_cpp(const cv::Point2d& p, rv_policy, cleanup_list*) noexcept
-    {
-        return make_tuple(p.x, p.y).release();
-    }
+    using E = double; static constexpr size_t N = 2;
+    static constexpr auto name = const_name("tuple[float, float]");
+    static bool make(const E* v, cv::Point2d& x) { x = cv::Point2d(v[0], v[1]); return true; }
+    static object tuple(const cv::Point2d& x) { return make_tuple(x.x, x.y); }
 };
-
-//! (type, maxCount, epsilon), as cv2
-template <> struct type_caster<cv::TermCriteria>
+template <> struct Fields<cv::TermCriteria>
 {
-    NB_TYPE_CASTER(cv::TermCriteria, const_name("tuple[int, int, float]"))
-    bool from_python(handle src, uint8_t, cleanup_list*) noexcept
+    using E = double; static constexpr size_t N = 3;
+    static constexpr auto name = const_name("tuple[int, int, float]");
+    static bool make(const E* v, cv::TermCriteria& x)
     {
-        double v[3];
-        if (!numbers(src, v)) return false;
         if (v[0] != (int)v[0] || v[1] != (int)v[1]) return false;
-        value = cv::TermCriteria((int)v[0], (int)v[1], v[2]);
+        x = cv::TermCriteria((int)v[0], (int)v[1], v[2]);
         return true;
     }
-    static handle from_cpp(const cv::TermCriteria& t, rv_policy, cleanup_list*) noexcept
-    {
-        return make_tuple(t.type, t.maxCount, t.epsilon).release();
-    }
+    static object tuple(const cv::TermCriteria& x) { return make_tuple(x.type, x.maxCount, x.epsilon); }
 };
+
+template <typename T> struct small_caster
+{
+    using F = Fields<T>;
+    NB_TYPE_CASTER(T, F::name)
+    bool from_python(handle src, uint8_t, cleanup_list*) noexcept
+    {
+        typename F::E v[F::N];
+        return numbers(src, v) && F::make(v, value);
+    }
+    static handle from_cpp(const T& x, rv_policy, cleanup_list*) noexcept { return F::tuple(x).release(); }
+};
+template <> struct type_caster<cv::Size> : small_caster<cv::Size> {};
+template <> struct type_caster<cv::Rect> : small_caster<cv::Rect> {};
+template <> struct type_caster<cv::Point2d> : small_caster<cv::Point2d> {};
+template <> struct type_caster<cv::TermCriteria> : small_caster<cv::TermCriteria> {};
 
 }}  // namespace nanobind::detail
 
