@@ -7,6 +7,7 @@ import os
 import subprocess
 import sys
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -177,29 +178,42 @@ def test_results_do_not_depend_on_threads():
 
 
 def test_the_gil_is_released_during_the_fit():
-    # while one thread refines a large board, the main thread keeps running Python code: with the
-    # GIL held it could run none until the call returns
-    img, truth, init = board(squares=(24, 18), size=(800, 600))
+    # the main thread counts while another thread is inside one long call: with the GIL released it
+    # keeps its pace through the call; with the GIL held it could not run inside the call at all
+    # (but for one switch interval, 5 ms, at each end)
+    img, truth, init = board(squares=(40, 30), size=(1600, 1200))
     p = sp.CornerModelParams()
     p.useThreads = False
-    p.pixelQuadrature = 3  # a slower fit: a longer call
-    done = threading.Event()
-    entered = threading.Event()
+    p.pixelQuadrature = 4  # a slower fit: a longer call
+    inside = [False]
+    span = []
 
     def work():
-        entered.set()
-        for _ in range(3):
-            sp.cornerSubPixModelEx(img, init.copy(), (7, 7), (-1, -1), CRIT, params=p)
-        done.set()
+        c = init.copy()
+        inside[0] = True
+        t0 = time.perf_counter()
+        sp.cornerSubPixModelEx(img, c, (11, 11), (-1, -1), CRIT, params=p)
+        span.append(time.perf_counter() - t0)
+        inside[0] = False
 
+    def pace(seconds):
+        n, end = 0, time.perf_counter() + seconds
+        while time.perf_counter() < end:
+            n += 1
+        return n / seconds
+
+    rate = pace(0.05)  # counts per second, alone
     t = threading.Thread(target=work)
     t.start()
-    entered.wait()
-    spins = 0
-    while not done.is_set():
-        spins += 1
+    counted = 0
+    while t.is_alive():
+        time.perf_counter()  # (the same loop body as pace's)
+        if inside[0]:
+            counted += 1
     t.join()
-    assert spins > 10000
+    held = rate * 2 * sys.getswitchinterval()  # the most it could count with the GIL held
+    assert span[0] > 10 * 2 * sys.getswitchinterval(), span  # a call long enough to tell
+    assert counted > 2 * held, (counted, held, span)
 
 
 def test_docstrings_and_stubs():
