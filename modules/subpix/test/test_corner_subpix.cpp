@@ -263,3 +263,63 @@ TEST(Subpix_CornerSubPixModel, concurrent_calls_match_sequential)
 }
 
 }} // namespace
+
+namespace opencv_test { namespace {
+
+// The coordinate convention of every function of the module: pixel (i, j) is the unit square
+// centred on the integer point (i, j), as in cv::cornerSubPix. The image here is exact and made
+// without the module: an orthogonal X-corner at c blurred by a Gaussian of sigma, each pixel the
+// closed-form mean of I(x, y) = kappa + lambda s(x - c.x) s(y - c.y), s(t) = 2 Phi(t / sigma) - 1,
+// over its square. Under the other common convention (pixel corners at integers) every answer
+// would be 0.5 px off in x and in y.
+static double meanOfStep(double a, double sigma)
+{
+    // the mean of s over [a - 1/2, a + 1/2]: G(t) = 2 (t Phi(t / sigma) + sigma phi(t / sigma)) - t
+    auto G = [sigma](double t) {
+        const double z = t / sigma;
+        return 2 * (t * 0.5 * std::erfc(-z / std::sqrt(2.0)) + sigma * std::exp(-0.5 * z * z) / std::sqrt(2 * CV_PI)) - t;
+    };
+    return G(a + 0.5) - G(a - 0.5);
+}
+
+TEST(Subpix_Convention, pixel_centres_at_integer_coordinates)
+{
+    using namespace subpix_test;
+    const Point2d c(30.37, 29.81);
+    const double sigma = 1.2, kappa = 125, lambda = 85;
+    Mat img(64, 64, CV_32F);
+    for (int j = 0; j < img.rows; j++)
+        for (int i = 0; i < img.cols; i++)
+            img.at<float>(j, i) = (float)(kappa + lambda * meanOfStep(i - c.x, sigma) * meanOfStep(j - c.y, sigma));
+    const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-6);
+    for (int q : {1, 3})
+    {
+        std::vector<Point2f> pts(1, Point2f((float)c.x + 0.7f, (float)c.y - 0.6f));
+        CornerModelParams prm;
+        prm.pixelQuadrature = q;
+        Mat res;
+        cornerSubPixModelEx(img, pts, Size(7, 7), Size(-1, -1), crit, res, prm);
+        EXPECT_LT((int)res.at<double>(0, CORNER_COL_STATUS), (int)CORNER_FAILED) << "pixelQuadrature " << q;
+        EXPECT_LT(dist(Point2d(pts[0]), c), 0.005) << "pixelQuadrature " << q << ": " << pts[0];
+    }
+    // cv::cornerSubPix: the same convention
+    std::vector<Point2f> ref(1, Point2f((float)c.x + 0.7f, (float)c.y - 0.6f));
+    cornerSubPix(img, ref, Size(7, 7), Size(-1, -1), crit);
+    EXPECT_LT(dist(Point2d(ref[0]), c), 0.02) << ref[0];
+    // the module's renderer: the same image, its board's corner at c (squares of 40 px: their other
+    // edges outside the image)
+    CornerScene sc;
+    sc.rotation = 0; sc.corner = c; sc.psf = sigma; sc.supersample = 16;
+    sc.gMin = kappa - lambda; sc.gMax = kappa + lambda;
+    Mat rendered = sc.renderFloat();
+    ASSERT_EQ(img.size(), rendered.size());
+    // (the polarity of the board's quadrants: whichever matches; along the pixel grid the renderer's
+    // supersampling puts an edge within 1/(2 supersample) px: 3.3 gray levels here at most, where
+    // half a pixel would be 27)
+    Mat flipped = 2 * kappa - rendered;
+    const double e = std::min(cv::norm(img, rendered, NORM_INF), cv::norm(img, flipped, NORM_INF));
+    EXPECT_LT(e, 0.05 * lambda) << "the renderer's pixels against the exact ones";
+    EXPECT_LT(dist(sc.truth(), c), 1e-9);
+}
+
+}} // namespace

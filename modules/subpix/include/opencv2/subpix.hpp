@@ -14,6 +14,12 @@ This module refines chessboard corners by fitting a physical model of the blurre
 image, as proposed by Yang et al. @cite Yang2018subpix, and goes past the paper with the exact
 closed form of the blurred corner, whose fit reaches the Cramér–Rao lower bound.
 
+Coordinates, in every function of the module (corners in and out, the renderers' ground truth,
+cameraMatrix's principal point): pixel (i, j) is the unit square centred on the integer point
+(i, j) — x along the columns, y along the rows — as in cv::cornerSubPix, cv::findChessboardCorners
+and cv::projectPoints. The centre of the top-left pixel is (0, 0), its outer corner (−0.5, −0.5).
+(Test: Subpix_Convention.pixel_centres_at_integer_coordinates, on an exact render made without the module.)
+
 A corner is the product of two ideal straight edges through \f$(x_0, y_0)\f$ with inclinations
 \f$\alpha\f$ and \f$\beta\f$ (paper Eq. 1–3),
 \f[
