@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The pip package `subpix` (pyproject.toml, python/): its wheel and sdist, the wheel repaired to its
 # manylinux tag by auditwheel. Prints the wheel's path on the last line of stdout.
-#   bash scripts/build_pip.sh [--out DIR] [--no-sdist]     (DIR default <repo>/dist)
+#   bash scripts/build_pip.sh [--out DIR] [--no-sdist] [--test [INTREE]]     (DIR default <repo>/dist)
+#   --test: then test/test_pip.sh on the wheel (fresh venvs beside PyPI's cv2; with INTREE, an in-tree
+#   5.1.0 build, the bit-identity with its cv2; with the sdist, its build in a fresh venv too)
 #   SUBPIX_CACHE=<dir> (the OpenCV source, ccache, the build tools' venv)   SUBPIX_JOBS=<n>
 # The wheel is built by pip from the checkout (PEP 517, scikit-build-core + nanobind) in
 # <repo>/build/python/<tag>, so a second build recompiles only what changed.
@@ -9,11 +11,14 @@ set -euo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
 out=$REPO/dist
 sdist=1
+test=0
+intree=""
 while [ $# -gt 0 ]; do
   case $1 in
     --out) out=$2; shift 2 ;;
     --no-sdist) sdist=0; shift ;;
-    *) echo "usage: build_pip.sh [--out DIR] [--no-sdist]" >&2; exit 2 ;;
+    --test) test=1; shift; if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then intree=$1; shift; fi ;;
+    *) echo "usage: build_pip.sh [--out DIR] [--no-sdist] [--test [INTREE]]" >&2; exit 2 ;;
   esac
 done
 bash "$REPO/scripts/install_deps.sh" python3-pip python3-venv >&2
@@ -49,4 +54,10 @@ if [ "$sdist" = 1 ]; then
 fi
 rm -rf "$raw"
 echo "[subpix] $(du -h "$wheel" | cut -f1) $wheel" >&2
+if [ "$test" = 1 ]; then
+  args=("$wheel")
+  [ -z "$intree" ] || args+=("$intree")
+  [ "$sdist" = 0 ] || args+=(--sdist "$(ls -t "$out"/subpix-*.tar.gz | head -n 1)")
+  bash "$REPO/test/test_pip.sh" "${args[@]}" >&2
+fi
 echo "$wheel"
