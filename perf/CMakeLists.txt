@@ -18,7 +18,7 @@ else()
 endif()
 file(GLOB SUBPIX_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(subpix_bench ${SUBPIX_BENCH_SOURCES})
-target_include_directories(subpix_bench PRIVATE ${SUBPIX_SRC_DIR}/../perf ${CMAKE_CURRENT_SOURCE_DIR}/../samples)
+target_include_directories(subpix_bench PRIVATE ${SUBPIX_SRC_DIR}/../perf ${SUBPIX_SRC_DIR}/../test ${CMAKE_CURRENT_SOURCE_DIR}/../samples)
 # the module's private headers for the kernel floor only (bench_floor.cpp); the rest uses the public API
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/bench_floor.cpp PROPERTIES INCLUDE_DIRECTORIES ${SUBPIX_SRC_DIR})
 target_link_libraries(subpix_bench PRIVATE ${SUBPIX_BENCH_LIBS} Eigen3::Eigen)

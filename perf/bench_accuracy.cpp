@@ -120,6 +120,66 @@ std::string robustness(int trials)
     return o.str();
 }
 
+//! the coverage study: the corner covariance of cornerSubPixModelEx (result columns COV_XX..YY)
+//! against the errors it describes, under camera noise that is not white, and the accuracy beside it
+std::string coverage(int trials)
+{
+    const double psf = 1.5, noise = 5;
+    const Condition conds[] = {{"ideal corner", C_IDEAL, 0}, {"additive ramp 10 % / 31 px", C_RAMP, 0.10},
+                               {"falloff 20 % / 31 px", C_FALLOFF, 0.20}, {"clipped, bright 25 % over", C_CLIP, 0.25},
+                               {"defocus, disk r = 2 px", C_DEFOCUS, 2}, {"JPEG quality 95", C_JPEG, 95},
+                               {"JPEG quality 75", C_JPEG, 75}, {"JPEG quality 50", C_JPEG, 50},
+                               {"Poisson + read noise (read 40 %)", C_POISSON, 0.4},
+                               {"Bayer BGGR, demosaiced", C_BAYER, 0}, {"Bayer BGGR, demosaiced, JPEG 90", C_BAYER, 90},
+                               {"unsharp mask 0.8, 1 px", C_SHARPEN, 0.8}};
+    std::ostringstream o;
+    o << header("Coverage of the corner covariance under camera noise", "subpix_bench coverage --trials " + std::to_string(trials));
+    o << "The Sec. 4.1 protocol of accuracy.md and robustness.md (σ_f = 1.5 px, σ_n = 5, window 31×31, " << trials
+      << " trials per row, the same images for both methods). d² = eᵀC⁻¹e with e the error of the default call and C its "
+         "reported position covariance (CORNER_COL_COV_XX, XY, YY): χ² with 2 degrees of freedom when C is right, mean 2 "
+         "(target 2 ± 15 %), 1 % beyond its 99 % point 9.21. Poisson: variance r² + k g (g the gray level) with the noise σ_n at "
+         "g = 128 and the read noise r 40 % of it. Bayer: a BGGR mosaic of the scene (channel sensitivities B 0.6, G 1, R 0.75), "
+         "the noise on each mosaic pixel, 8 bits, cv::cvtColor demosaicing, white balance, gray (0.114 B + 0.587 G + 0.299 R). "
+         "Unsharp mask: g + 0.8 (g − G₁ₚₓ ∗ g) on the 8-bit image. CRLB: the ideal corner's bound (white noise σ_n); ratio = RMS / "
+         "CRLB over the trials without failure (error > 0.5 px or a reported failure).\n\n";
+    o << "| condition | mean d² | beyond the 99 % point | RMS px | ×CRLB | fail | cv::cornerSubPix RMS | ×CRLB | fail |\n"
+         "|---|---|---|---|---|---|---|---|---|\n";
+    RNG rng(20261222);
+    for (const Condition& cond : conds)
+    {
+        Stats sc, sm;
+        std::vector<double> d2;
+        double c2 = 0;
+        for (int k = 0; k < trials; k++)
+        {
+            const Trial tr = makeTrial(rng, psf, noise, Mat(), 0, false, &cond);
+            const double b = crlb(tr, psf, noise);
+            c2 += b * b;
+            Point2d r;
+            const bool okc = refine(M_CORNERSUBPIX, tr, r);
+            const double ec = std::hypot(r.x - tr.truth.x, r.y - tr.truth.y);
+            if (!okc || ec > 0.5) sc.failures++; else sc.err.push_back(ec);
+            std::vector<Point2f> c(1, Point2f((float)tr.init.x, (float)tr.init.y));
+            Mat res;
+            cornerSubPixModelEx(tr.image, c, Size(kWin, kWin), Size(-1, -1), kCrit, res);
+            const Point2d e(c[0].x - tr.truth.x, c[0].y - tr.truth.y);
+            const double xx = res.at<double>(0, CORNER_COL_COV_XX), xy = res.at<double>(0, CORNER_COL_COV_XY), yy = res.at<double>(0, CORNER_COL_COV_YY);
+            const double det = xx * yy - xy * xy;
+            if (res.at<double>(0, CORNER_COL_STATUS) >= CORNER_FAILED || std::hypot(e.x, e.y) > 0.5 || !(det > 0)) { sm.failures++; continue; }
+            sm.err.push_back(std::hypot(e.x, e.y));
+            d2.push_back((yy * e.x * e.x - 2 * xy * e.x * e.y + xx * e.y * e.y) / det);
+        }
+        double mean = 0; int beyond = 0;
+        for (double d : d2) { mean += d / std::max<size_t>(1, d2.size()); beyond += d > 9.2103; }
+        const double cr = std::sqrt(c2 / trials);
+        o << format("| %s | %.2f | %.1f %% | %.4f | %.2f | %d | %.4f | %.2f | %d |\n", cond.name, mean,
+                    100.0 * beyond / std::max<size_t>(1, d2.size()), sm.rms(), sm.rms() / cr, sm.failures, sc.rms(), sc.rms() / cr, sc.failures);
+        std::cerr << "." << std::flush;
+    }
+    std::cerr << "\n";
+    return o.str();
+}
+
 //! one row of a lens sweep: the methods' RMS and failures, the lens fit against CRLB 7 and the curved fit against CRLB 9
 std::string lensRow(const std::string& label, const Stats* st, double cr, double cr9)
 {

@@ -55,13 +55,15 @@ struct Camera
 };
 
 // ---- the robustness study's conditions: what light, sensor, codec and optics do to the ideal corner
-enum ConditionKind { C_IDEAL, C_RAMP, C_FALLOFF, C_CLIP, C_JPEG, C_DEFOCUS, C_MOTION };
+enum ConditionKind { C_IDEAL, C_RAMP, C_FALLOFF, C_CLIP, C_JPEG, C_DEFOCUS, C_MOTION, C_POISSON, C_BAYER, C_SHARPEN };
 struct Condition
 {
     const char* name;
     int kind;
     double amount;  // ramp/falloff: share of the contrast per 31 px; clip: the bright level's excess over 255
-                    // as a share of the visible contrast; JPEG: quality; defocus: disk radius (px); motion: length (px)
+                    // as a share of the visible contrast; JPEG: quality; defocus: disk radius (px); motion: length (px);
+                    // Poisson: the read noise's share of the noise at gray level 128; Bayer: JPEG quality after
+                    // the demosaicing (0: none); sharpen: the unsharp mask's amount (radius 1 px)
 };
 
 const int kHiRes = 4;  // defocus and motion blur: rendered at 4x the resolution, blurred, then pixel-integrated
@@ -182,6 +184,7 @@ void runTrials(int trials, double psf, double noise, int methods, MakeTrial make
 // ---- the studies (one file each), each returning its markdown
 std::string accuracy(int trials);
 std::string robustness(int trials);
+std::string coverage(int trials);
 //! neighbouring corners inside the window: error vs winSize on boards with small squares (bench_neighbours.cpp)
 std::string neighbours(int boards);
 std::string distortion(int trials);
@@ -192,6 +195,7 @@ std::string windowSpeed();
 std::string speed(int trials);
 std::string pnp(int trials);
 std::string pose(int trials);
+std::string poseCovariance(int trials);
 int plots(const std::string& dir);
 //! the time of one model-kernel pass over a (2 win + 1)^2 window (bench_floor.cpp)
 double kernelPassMicros(int win, int model);

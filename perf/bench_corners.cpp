@@ -91,9 +91,11 @@ std::string features(const std::string& dataDir)
          "cornerSubPixModel with the same corners, window and criteria (eps 1e-4, 100 iterations). No ground truth: the "
          "table says what each does. \"moved\": corners whose position changed by more than 1e-3 px; X / L / grad: "
          "corners the model refined as X-corners, as L-corners, or by the gradient fallback (exactly cv::cornerSubPix's "
-         "point); kept: failure statuses (input kept), of which \"moved by cSP\" are corners cv::cornerSubPix moved.\n\n";
-    o << "| photo | win | corners | cornerSubPix moved | median / max shift | model refined | X | L | grad | kept | kept, moved by cSP | model median / max shift |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "point); kept: failure statuses (input kept), of which \"moved by cSP\" are corners cv::cornerSubPix moved; "
+         "beyond the window: corners moved farther than winSize (cv::cornerSubPix resets a point only beyond winSize on "
+         "an axis; the model keeps the input of a point its fallback moved there, status CORNER_DIVERGED).\n\n";
+    o << "| photo | win | corners | cornerSubPix moved | median / max shift | model refined | X | L | grad | kept | kept, moved by cSP | model median / max shift | beyond the window: cSP / model |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const char* name : {"building.jpg", "blox.jpg", "pic3.png", "home.jpg"})
     {
         const Mat gray = imread(dataDir + "/" + name, IMREAD_GRAYSCALE);
@@ -106,12 +108,13 @@ std::string features(const std::string& dataDir)
             cornerSubPix(gray, g, Size(win, win), Size(-1, -1), kCrit);
             Mat res;
             cornerSubPixModelEx(gray, m, Size(win, win), Size(-1, -1), kCrit, res);
-            int moved = 0, nx = 0, nl = 0, ng = 0, kept = 0, keptFar = 0;
+            int moved = 0, nx = 0, nl = 0, ng = 0, kept = 0, keptFar = 0, beyondG = 0, beyondM = 0;
             std::vector<double> sg, sm;
             for (size_t i = 0; i < c0.size(); i++)
             {
                 const double dg = cv::norm(g[i] - c0[i]), dm = cv::norm(m[i] - c0[i]);
                 if (dg > 1e-3) { moved++; sg.push_back(dg); }
+                beyondG += dg > win; beyondM += dm > win;
                 const int st = (int)res.at<double>((int)i, CORNER_COL_STATUS), type = (int)res.at<double>((int)i, CORNER_COL_TYPE);
                 if (st >= CORNER_FAILED) { kept++; keptFar += dg > 1e-3; continue; }
                 sm.push_back(dm);
@@ -123,7 +126,8 @@ std::string features(const std::string& dataDir)
             };
             const int n = (int)c0.size();
             o << "| " << name << " | " << win << " | " << n << " | " << moved << " | " << mm(sg) << " | " << (n - kept) << " | "
-              << nx << " | " << nl << " | " << ng << " | " << kept << " | " << keptFar << " | " << mm(sm) << " |\n";
+              << nx << " | " << nl << " | " << ng << " | " << kept << " | " << keptFar << " | " << mm(sm) << " | "
+              << beyondG << " / " << beyondM << " |\n";
         }
     }
     return o.str();

@@ -5,15 +5,21 @@
 // The weighted PnP on the standard synthetic protocol, and pose end to end on rendered boards.
 #include "bench_common.hpp"
 #include "samples_utility.hpp"  // the window from the corner spacing, as the samples choose it
+#include "test_pose_views.hpp"  // the module test's synthetic views of known image noise
 
 namespace bench {
 
 // ---- PnP: the standard synthetic protocol
+static double sqr(double x) { return x * x; }
+
+//! the angle of Ra^T Rb: atan2 of its sine and cosine parts (cv::Rodrigues of a matrix returns 0
+//! below 1e-5 rad, 0.0006 degrees, which the weighted pose's errors reach)
 double rotErrDeg(const Mat& a, const Mat& b)
 {
-    Mat Ra, Rb, r; Rodrigues(a, Ra); Rodrigues(b, Rb);
-    Rodrigues(Mat(Ra.t() * Rb), r);
-    return norm(r) * 180 / CV_PI;
+    Mat Ra, Rb; Rodrigues(a, Ra); Rodrigues(b, Rb);
+    const Matx33d D(Mat(Ra.t() * Rb));
+    const double s = 0.5 * std::sqrt(sqr(D(2, 1) - D(1, 2)) + sqr(D(0, 2) - D(2, 0)) + sqr(D(1, 0) - D(0, 1)));
+    return std::atan2(s, 0.5 * (D(0, 0) + D(1, 1) + D(2, 2) - 1)) * 180 / CV_PI;
 }
 
 std::string pnp(int trials)
@@ -97,6 +103,82 @@ std::string pnp(int trials)
 }
 
 // ---- end to end: rendered boards with stray light (paper Sec. 4.2-4.3 situation)
+
+//! one rendered view of the pose protocol: a board of inner x inner corners at a random pose, with
+//! (polluted) a bright blob on a random inner corner, 8-bit; its initial corners, truth and window
+struct PoseView
+{
+    static const Size kImage;
+    static const double kF;
+    Mat img, rvec, tvec, Kroi, truth;  // truth: the corners in the image's frame (CV_64FC2)
+    Rect box;                          // the rendered part of the 1296 x 972 image
+    std::vector<Point2f> init;
+    std::vector<Point3f> obj;
+    Point2d blob;
+    double blobSigma = 0;
+    int win = 0;
+
+    PoseView(Size inner, bool polluted, RNG& rng)
+    {
+        const Mat K = (Mat_<double>(3, 3) << kF, 0, 648, 0, kF, 486, 0, 0, 1);
+        const Size squares(inner.width + 1, inner.height + 1);
+        const Matx33d R = eulerToR(rng.uniform(-CV_PI / 4, CV_PI / 4), rng.uniform(-CV_PI / 4, CV_PI / 4), rng.uniform(-CV_PI / 4, CV_PI / 4));
+        const Vec3d centre(squares.width * kSquare / 2, squares.height * kSquare / 2, 0);
+        const Vec3d tc(rng.uniform(-20.0, 20.0), rng.uniform(-15.0, 15.0), rng.uniform(950.0, 1050.0));
+        const Vec3d t = tc - R * centre;
+        Rodrigues(Mat(R), rvec);
+        tvec = (Mat_<double>(3, 1) << t[0], t[1], t[2]);
+        projectChessboardCorners(truth, K, noArray(), rvec, tvec, squares, kSquare);
+        // render the board's bounding box (plus a margin)
+        std::vector<Point3d> outer = {Point3d(0, 0, 0), Point3d(squares.width * kSquare, 0, 0),
+                                      Point3d(0, squares.height * kSquare, 0), Point3d(squares.width * kSquare, squares.height * kSquare, 0)};
+        std::vector<Point2d> oc; projectPoints(outer, rvec, tvec, K, noArray(), oc);
+        box = boundingRect(std::vector<Point2f>(oc.begin(), oc.end()));
+        box.x -= 30; box.y -= 30; box.width += 60; box.height += 60;
+        box &= Rect(Point(0, 0), kImage);
+        Mat fimg;
+        renderChessboard(fimg, box, K, noArray(), rvec, tvec, squares, kSquare, 30, 200, 1.0, 4);
+        const int nc = (int)truth.total();
+        const int ib = rng.uniform(0, nc);
+        blob = Point2d(truth.at<Vec2d>(ib)[0] - box.x, truth.at<Vec2d>(ib)[1] - box.y);
+        double spacing = 1e9;
+        for (int j = 0; j < inner.height; j++)
+            for (int i = 0; i + 1 < inner.width; i++)
+                spacing = std::min(spacing, norm(truth.at<Vec2d>(j * inner.width + i) - truth.at<Vec2d>(j * inner.width + i + 1)));
+        for (int j = 0; j + 1 < inner.height; j++)
+            for (int i = 0; i < inner.width; i++)
+                spacing = std::min(spacing, norm(truth.at<Vec2d>(j * inner.width + i) - truth.at<Vec2d>((j + 1) * inner.width + i)));
+        blobSigma = 1.5 * spacing;
+        if (polluted)
+        {
+            const double amp = rng.uniform(100.0, 200.0);
+            for (int y = 0; y < fimg.rows; y++)
+                for (int x = 0; x < fimg.cols; x++)
+                {
+                    const double d2 = (x - blob.x) * (x - blob.x) + (y - blob.y) * (y - blob.y);
+                    fimg.at<float>(y, x) += (float)(amp * std::exp(-0.5 * d2 / (blobSigma * blobSigma)));
+                }
+        }
+        Mat nz(fimg.size(), CV_32F); rng.fill(nz, RNG::NORMAL, 0, 2); fimg += nz;
+        fimg.convertTo(img, CV_8U);
+        for (int i = 0; i < nc; i++)
+        {
+            init.push_back(Point2f((float)(truth.at<Vec2d>(i)[0] - box.x + rng.uniform(-1.0, 1.0)),
+                                   (float)(truth.at<Vec2d>(i)[1] - box.y + rng.uniform(-1.0, 1.0))));
+            obj.push_back(Point3f((float)((i % inner.width + 1) * kSquare), (float)((i / inner.width + 1) * kSquare), 0.f));
+        }
+        win = subpix_samples::windowForSpacing(spacing);
+        Kroi = (Mat_<double>(3, 3) << kF, 0, 648 - box.x, 0, kF, 486 - box.y, 0, 0, 1);
+    }
+    //! distance of corner i from the blob's centre (px)
+    double fromBlob(int i) const
+    {
+        return std::hypot(truth.at<Vec2d>(i)[0] - box.x - blob.x, truth.at<Vec2d>(i)[1] - box.y - blob.y);
+    }
+};
+const Size PoseView::kImage(1296, 972);
+const double PoseView::kF = 3500;
+
 std::string pose(int trials)
 {
     std::ostringstream o;
@@ -111,86 +193,30 @@ std::string pose(int trials)
          "Rejected: share of the corners within 1.5 blob σ of its centre (polluted) or beyond 3 σ (clean) that got weight 0.\n\n";
     o << "| board | images | A rot. median ° | B rot. median ° | A transl. median mm | B transl. median mm | B/A rot. | polluted corners rejected | clean corners rejected |\n"
          "|---|---|---|---|---|---|---|---|---|\n";
-    const double f = 3500;
-    const Mat K = (Mat_<double>(3, 3) << f, 0, 648, 0, f, 486, 0, 0, 1);
-    const Size imgSize(1296, 972);
     for (Size inner : {Size(9, 6), Size(6, 6)})
         for (int polluted = 0; polluted < 2; polluted++)
         {
             RNG rng(555 + inner.width * 10 + polluted);
-            const Size squares(inner.width + 1, inner.height + 1);
             std::vector<double> ra, rb, ta, tb;
             double rejP = 0, nP = 0, rejC = 0, nC = 0;
             for (int k = 0; k < trials; k++)
             {
-                const Matx33d R = eulerToR(rng.uniform(-CV_PI / 4, CV_PI / 4), rng.uniform(-CV_PI / 4, CV_PI / 4), rng.uniform(-CV_PI / 4, CV_PI / 4));
-                const Vec3d centre(squares.width * kSquare / 2, squares.height * kSquare / 2, 0);
-                const Vec3d tc(rng.uniform(-20.0, 20.0), rng.uniform(-15.0, 15.0), rng.uniform(950.0, 1050.0));
-                const Vec3d t = tc - R * centre;
-                Mat rvec; Rodrigues(Mat(R), rvec);
-                const Mat tvec = (Mat_<double>(3, 1) << t[0], t[1], t[2]);
-                Mat truth;
-                projectChessboardCorners(truth, K, noArray(), rvec, tvec, squares, kSquare);
-                // render the board's bounding box (plus a margin)
-                std::vector<Point3d> outer = {Point3d(0, 0, 0), Point3d(squares.width * kSquare, 0, 0),
-                                              Point3d(0, squares.height * kSquare, 0), Point3d(squares.width * kSquare, squares.height * kSquare, 0)};
-                std::vector<Point2d> oc; projectPoints(outer, rvec, tvec, K, noArray(), oc);
-                Rect box = boundingRect(std::vector<Point2f>(oc.begin(), oc.end()));
-                box.x -= 30; box.y -= 30; box.width += 60; box.height += 60;
-                box &= Rect(Point(0, 0), imgSize);
-                Mat fimg;
-                renderChessboard(fimg, box, K, noArray(), rvec, tvec, squares, kSquare, 30, 200, 1.0, 4);
-                const int nc = (int)truth.total();
-                const int ib = rng.uniform(0, nc);
-                const Point2d blob(truth.at<Vec2d>(ib)[0] - box.x, truth.at<Vec2d>(ib)[1] - box.y);
-                double spacing = 1e9;
-                for (int j = 0; j < inner.height; j++)
-                    for (int i = 0; i + 1 < inner.width; i++)
-                    {
-                        const Vec2d a = truth.at<Vec2d>(j * inner.width + i), b = truth.at<Vec2d>(j * inner.width + i + 1);
-                        spacing = std::min(spacing, norm(a - b));
-                    }
-                for (int j = 0; j + 1 < inner.height; j++)
-                    for (int i = 0; i < inner.width; i++)
-                        spacing = std::min(spacing, norm(truth.at<Vec2d>(j * inner.width + i) - truth.at<Vec2d>((j + 1) * inner.width + i)));
-                const double blobSigma = 1.5 * spacing;
-                if (polluted)
-                {
-                    const double amp = rng.uniform(100.0, 200.0);
-                    for (int y = 0; y < fimg.rows; y++)
-                        for (int x = 0; x < fimg.cols; x++)
-                        {
-                            const double d2 = (x - blob.x) * (x - blob.x) + (y - blob.y) * (y - blob.y);
-                            fimg.at<float>(y, x) += (float)(amp * std::exp(-0.5 * d2 / (blobSigma * blobSigma)));
-                        }
-                }
-                Mat nz(fimg.size(), CV_32F); rng.fill(nz, RNG::NORMAL, 0, 2); fimg += nz;
-                Mat img; fimg.convertTo(img, CV_8U);
-                std::vector<Point2f> init;
-                std::vector<Point3f> obj;
-                for (int i = 0; i < nc; i++)
-                {
-                    init.push_back(Point2f((float)(truth.at<Vec2d>(i)[0] - box.x + rng.uniform(-1.0, 1.0)),
-                                           (float)(truth.at<Vec2d>(i)[1] - box.y + rng.uniform(-1.0, 1.0))));
-                    obj.push_back(Point3f((float)((i % inner.width + 1) * kSquare), (float)((i / inner.width + 1) * kSquare), 0.f));
-                }
-                const int win = subpix_samples::windowForSpacing(spacing);
-                const Mat Kroi = (Mat_<double>(3, 3) << f, 0, 648 - box.x, 0, f, 486 - box.y, 0, 0, 1);
-                std::vector<Point2f> ca = init, cb = init;
-                cornerSubPix(img, ca, Size(win, win), Size(-1, -1), kCrit);
-                Mat r1, t1; solvePnP(obj, ca, Kroi, noArray(), r1, t1, false, SOLVEPNP_ITERATIVE);
-                Mat res, w; cornerSubPixModelEx(img, cb, Size(win, win), Size(-1, -1), kCrit, res);
+                const PoseView v(inner, polluted != 0, rng);
+                std::vector<Point2f> ca = v.init, cb = v.init;
+                cornerSubPix(v.img, ca, Size(v.win, v.win), Size(-1, -1), kCrit);
+                Mat r1, t1; solvePnP(v.obj, ca, v.Kroi, noArray(), r1, t1, false, SOLVEPNP_ITERATIVE);
+                Mat res, w; cornerSubPixModelEx(v.img, cb, Size(v.win, v.win), Size(-1, -1), kCrit, res);
                 cornerWeights(res, w);
                 Mat r2, t2;
-                if (!solvePnPWeighted(obj, cb, Kroi, noArray(), w, r2, t2)) { r2 = Mat::zeros(3, 1, CV_64F); t2 = Mat::zeros(3, 1, CV_64F); }
-                ra.push_back(rotErrDeg(r1, rvec)); rb.push_back(rotErrDeg(r2, rvec));
-                ta.push_back(norm(t1 - tvec)); tb.push_back(norm(t2 - tvec));
-                for (int i = 0; i < nc; i++)
+                if (!solvePnPWeighted(v.obj, cb, v.Kroi, noArray(), w, r2, t2)) { r2 = Mat::zeros(3, 1, CV_64F); t2 = Mat::zeros(3, 1, CV_64F); }
+                ra.push_back(rotErrDeg(r1, v.rvec)); rb.push_back(rotErrDeg(r2, v.rvec));
+                ta.push_back(norm(t1 - v.tvec)); tb.push_back(norm(t2 - v.tvec));
+                for (int i = 0; i < (int)v.init.size(); i++)
                 {
-                    const double d = std::hypot(truth.at<Vec2d>(i)[0] - box.x - blob.x, truth.at<Vec2d>(i)[1] - box.y - blob.y);
+                    const double d = v.fromBlob(i);
                     const bool rej = w.at<double>(i) == 0;
-                    if (polluted && d < 1.5 * blobSigma) { nP++; rejP += rej; }
-                    else if (!polluted || d > 3 * blobSigma) { nC++; rejC += rej; }
+                    if (polluted && d < 1.5 * v.blobSigma) { nP++; rejP += rej; }
+                    else if (!polluted || d > 3 * v.blobSigma) { nC++; rejC += rej; }
                 }
             }
             char buf[256];
@@ -201,6 +227,123 @@ std::string pose(int trials)
             o << buf;
             std::cerr << "." << std::flush;
         }
+    std::cerr << "\n";
+    return o.str();
+}
+
+// ---- the pose's covariance (solvePnPWeightedEx) judged by coverage
+
+//! whitened pose error e^T C^-1 e, e = (rvec - truth, tvec - truth)
+double whitenedPoseError(const Mat& r, const Mat& t, const Mat& rTrue, const Mat& tTrue, const Mat& C)
+{
+    return subpix_pose_views::whitenedPoseError(Vec3d(r.ptr<double>()), Vec3d(t.ptr<double>()),
+                                                Vec3d(rTrue.ptr<double>()), Vec3d(tTrue.ptr<double>()), C);
+}
+
+//! the covariance users form for cv::solvePnP: s^2 (J^T J)^-1, J from cv::projectPoints, s^2 the
+//! reprojection residual's variance over its 2n - 6 degrees of freedom
+Mat opencvPoseCovariance(const std::vector<Point3f>& obj, const std::vector<Point2f>& img, const Mat& K, const Mat& r, const Mat& t)
+{
+    std::vector<Point2f> proj;
+    Mat J;
+    projectPoints(obj, r, t, K, noArray(), proj, J);
+    double ss = 0;
+    for (size_t i = 0; i < img.size(); i++) ss += sqr(proj[i].x - img[i].x) + sqr(proj[i].y - img[i].y);
+    const Mat Jp = J.colRange(0, 6);
+    return Mat((ss / (2.0 * img.size() - 6)) * (Jp.t() * Jp).inv(DECOMP_SVD));
+}
+
+struct Coverage
+{
+    std::vector<double> d2, factor;
+    int failed = 0;
+    void add(double d) { d2.push_back(d); }
+    void add(double d, double f) { d2.push_back(d); factor.push_back(f); }
+    std::string row(const std::string& name) const
+    {
+        double mean = 0; int beyond = 0;
+        for (double d : d2) { mean += d / d2.size(); beyond += d > 16.8119; }  // chi-square(6) 99 % point
+        return format("| %s | %d | %.2f | %.1f %% | %s | %d |\n", name.c_str(), (int)d2.size(), mean,
+                      100.0 * beyond / std::max<size_t>(1, d2.size()), factor.empty() ? "–" : format("%.2f", medianOf(factor)).c_str(), failed);
+    }
+};
+
+std::string poseCovariance(int trials)
+{
+    std::ostringstream o;
+    o << header("The pose's covariance (solvePnPWeightedEx) on rendered and synthetic views",
+                "subpix_bench posecov --trials " + std::to_string(trials));
+    o << "Coverage of the 6×6 covariance C of (rvec, tvec): the whitened pose error eᵀC⁻¹e, e = (rvec − truth, tvec − truth), "
+         "is χ² with 6 degrees of freedom when C is right: mean 6 (target 6 ± 15 %), 1 % beyond its 99 % point 16.81. "
+         "Rendered: the `pose` protocol (9×6 boards, f = 3500 px, PSF σ = 1 px, σ_n = 2, 8-bit; polluted: a bright blob on "
+         "a random corner), corners from cornerSubPixModelEx, their 2×2 covariances (CORNER_COL_COV_XX..YY) as weights, "
+         "zero for the corners cornerWeights' boxplot rejects. OpenCV's recipe: cv::cornerSubPix → cv::solvePnP (ITERATIVE) "
+         "and s²(JᵀJ)⁻¹ with J from cv::projectPoints and s² the reprojection residual over 2n − 6. Synthetic: 9×6 points "
+         "of a 30 mm grid at rotations U(−1, 1) rad per axis and 0.8–1.6 m, f = 800 px, per-point anisotropic Gaussian "
+         "noise (axes U(0.1, 0.6) px, random orientation) given exactly, nine times too small, or as unit weights "
+         "(isotropic 0.3 px); outliers: every tenth point moved by U(−6, 6) px and given zero weight. "
+         "Factor: the median varianceFactor χ²/(2m − 6) (with covariances the pose's C is scaled by it only where the "
+         "residual's χ² lies beyond its 99 % point). " << trials << " views per row.\n\n";
+    o << "| views, weights | views | mean eᵀC⁻¹e | beyond the 99 % point | factor | failed |\n|---|---|---|---|---|---|\n";
+    for (int polluted = 0; polluted < 2; polluted++)
+    {
+        RNG rng(777 + polluted);
+        Coverage model, ocv;
+        for (int k = 0; k < trials; k++)
+        {
+            const PoseView v(Size(9, 6), polluted != 0, rng);
+            std::vector<Point2f> ca = v.init, cb = v.init;
+            cornerSubPix(v.img, ca, Size(v.win, v.win), Size(-1, -1), kCrit);
+            Mat r1, t1;
+            if (solvePnP(v.obj, ca, v.Kroi, noArray(), r1, t1, false, SOLVEPNP_ITERATIVE))
+                ocv.add(whitenedPoseError(r1, t1, v.rvec, v.tvec, opencvPoseCovariance(v.obj, ca, v.Kroi, r1, t1)));
+            else
+                ocv.failed++;
+            Mat res, w;
+            cornerSubPixModelEx(v.img, cb, Size(v.win, v.win), Size(-1, -1), kCrit, res);
+            cornerWeights(res, w);
+            Mat cov(res.rows, 4, CV_64F, Scalar(0));
+            for (int i = 0; i < res.rows; i++)
+                if (w.at<double>(i) > 0)
+                {
+                    cov.at<double>(i, 0) = res.at<double>(i, CORNER_COL_COV_XX);
+                    cov.at<double>(i, 1) = cov.at<double>(i, 2) = res.at<double>(i, CORNER_COL_COV_XY);
+                    cov.at<double>(i, 3) = res.at<double>(i, CORNER_COL_COV_YY);
+                }
+            Mat r2, t2, C;
+            double f = 0;
+            if (solvePnPWeightedEx(v.obj, cb, v.Kroi, noArray(), cov, r2, t2, C, f))
+                model.add(whitenedPoseError(r2, t2, v.rvec, v.tvec, C), f);
+            else
+                model.failed++;
+        }
+        const std::string what = polluted ? "rendered, polluted" : "rendered, clean";
+        o << ocv.row(what + ": OpenCV's recipe (cornerSubPix, solvePnP, s²(JᵀJ)⁻¹)");
+        o << model.row(what + ": cornerSubPixModelEx covariances, boxplot rejects at 0 → solvePnPWeightedEx");
+        std::cerr << "." << std::flush;
+    }
+    const Matx33d K(800, 0, 320, 0, 810, 240, 0, 0, 1);
+    const char* names[] = {"synthetic: covariances exact", "synthetic: covariances nine times too small",
+                           "synthetic: unit weights", "synthetic: 10 % outliers at zero weight"};
+    for (int given = 0; given < 4; given++)
+    {
+        RNG rng(900 + given);
+        Coverage c;
+        for (int k = 0; k < trials; k++)
+        {
+            const subpix_pose_views::NoisyView v = subpix_pose_views::noisyView(rng, K, (subpix_pose_views::Given)given);
+            Vec3d r, t;
+            Mat C;
+            double f = 0;
+            if (!solvePnPWeightedEx(v.obj, v.img, K, noArray(), v.cov, r, t, C, f))
+                c.failed++;
+            else if (given == subpix_pose_views::UNIT_WEIGHTS)  // (a unit weight's factor has the object points' unit: not shown)
+                c.add(subpix_pose_views::whitenedPoseError(r, t, v.rvec, v.tvec, C));
+            else
+                c.add(subpix_pose_views::whitenedPoseError(r, t, v.rvec, v.tvec, C), f);
+        }
+        o << c.row(names[given]);
+    }
     std::cerr << "\n";
     return o.str();
 }

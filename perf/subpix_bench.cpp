@@ -14,10 +14,12 @@
 //   subpix_bench windows    [--out FILE.md]   (the speed study's window-size table alone)
 //   subpix_bench pnp        [--trials N] [--out FILE.md]
 //   subpix_bench pose       [--trials N] [--out FILE.md]
+//   subpix_bench posecov    [--trials N] [--out FILE.md]   (coverage of solvePnPWeightedEx's covariance)
 //   subpix_bench lcorner    [--trials N] [--out FILE.md]   (L-corners vs the L-model's CRLB)
 //   subpix_bench features   [--data DIR] [--out FILE.md]   (goodFeaturesToTrack corners on photos)
 //   subpix_bench markers    [--trials N] [--out FILE.md]   (ArUco and ChArUco corners, bench_markers.cpp)
 //   subpix_bench robustness [--trials N] [--out FILE.md]   (uneven light, clipping, JPEG, defocus, motion blur)
+//   subpix_bench coverage   [--trials N] [--out FILE.md]   (the corner covariance under camera noise)
 //   subpix_bench neighbours [--trials N] [--out FILE.md]   (boards with small squares: error vs winSize)
 //   subpix_bench plot       [--outdir DIR]   (figures from DIR/accuracy.md and DIR/distortion.md)
 //   subpix_bench all        [--trials N] [--outdir DIR]
@@ -65,10 +67,12 @@ int main(int argc, char** argv)
         else if (what == "windows") emit(windowSpeed(), out);
         else if (what == "pnp") emit(pnp(trials > 0 ? trials : 500), out);
         else if (what == "pose") emit(pose(trials > 0 ? trials : 50), out);
+        else if (what == "posecov") emit(poseCovariance(trials > 0 ? trials : 500), out);
         else if (what == "plot") return plots(outdir.empty() ? std::string("doc/results") : outdir);
         else if (what == "lcorner") emit(lcorners(trials > 0 ? trials : 500), out);
         else if (what == "markers") emit(markerStudy(trials > 0 ? trials : 30), out);
         else if (what == "robustness") emit(robustness(trials > 0 ? trials : 100), out);
+        else if (what == "coverage") emit(coverage(trials > 0 ? trials : 200), out);
         else if (what == "neighbours") emit(neighbours(trials > 0 ? trials : 3), out);
         else if (what == "features") emit(features(data.empty() ? std::string("samples/data") : data), out);
         else if (what == "all")
@@ -83,7 +87,7 @@ int main(int argc, char** argv)
         }
         else
         {
-            std::cerr << "usage: subpix_bench accuracy|distortion|fisheye|speed|windows|pnp|pose|lcorner|features|markers|robustness|neighbours|plot|all [--trials N] [--out FILE] [--outdir DIR] [--data DIR]\n";
+            std::cerr << "usage: subpix_bench accuracy|distortion|fisheye|speed|windows|pnp|pose|posecov|lcorner|features|markers|robustness|coverage|neighbours|plot|all [--trials N] [--out FILE] [--outdir DIR] [--data DIR]\n";
             return 2;
         }
     }

@@ -7,8 +7,9 @@
 // rejects, calibrate; then refine again with the calibrated lens (CornerModelParams::cameraMatrix,
 // distCoeffs, fisheye) and recalibrate, until the RMS stops falling.
 //   subpix_calibrate --charuco [--views N] [--win N] [--out calib.yml]   (rendered ChArUco views)
-//   subpix_calibrate --rendered D [--views N] [--win N] [--out calib.yml]   (rendered chessboard views,
-//                    the board D m away: 0.4 gives squares of about 32 px, 1.0 of about 13 px)
+//   subpix_calibrate --rendered D [--views N] [--supersample S] [--win N] [--out calib.yml]   (rendered
+//                    chessboard views, the board D m away: 0.4 gives squares of about 32 px, 1.0 of
+//                    about 13 px; S x S points per pixel, 4 by default)
 //
 // With no images it uses OpenCV's sample photos samples/data/left*.jpg (9x6 board), looked up in
 // $SUBPIX_DATA, then in the OpenCV source fetched by scripts/fetch_opencv.sh, and renders views of
@@ -28,6 +29,7 @@
 #if defined(__unix__) || defined(__APPLE__)
 #  include <unistd.h>
 #endif
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -87,9 +89,9 @@ std::string saveView(const Mat& render, RNG& rng, double noise, const std::strin
 }
 
 //! fallback data: views of a board rendered by cv::renderChessboard (640x480, f = 520 px, k1 = -0.25,
-//! blur 1 px, noise 2 gray levels, 25 mm squares, the board's centre about depth m away), written as
-//! PNG files into dir
-std::vector<std::string> renderViews(const std::string& dir, Size board, int count, double depth = 0.4)
+//! blur 1 px, noise 2 gray levels, 25 mm squares, the board's centre about depth m away, supersample
+//! x supersample points per pixel), written as PNG files into dir
+std::vector<std::string> renderViews(const std::string& dir, Size board, int count, double depth = 0.4, int supersample = 4)
 {
     // (Matx, not the Mat_ comma initializer: OpenCV 5 has none)
     const Mat K(Matx33d(520, 0, 320, 0, 520, 240, 0, 0, 1));
@@ -108,7 +110,7 @@ std::vector<std::string> renderViews(const std::string& dir, Size board, int cou
         const double tx = rng.uniform(-0.03, 0.03), ty = rng.uniform(-0.03, 0.03), tz = rng.uniform(0.38, 0.45) * (depth / 0.4);
         const Mat tvec = Mat(Vec3d(tx, ty, tz)) - R * centre;
         Mat f;
-        renderChessboard(f, Rect(0, 0, 640, 480), K, dist, rvec, tvec, squares, 0.025, 40, 210, 1.0, 4);
+        renderChessboard(f, Rect(0, 0, 640, 480), K, dist, rvec, tvec, squares, 0.025, 40, 210, 1.0, supersample);
         files.push_back(saveView(f, rng, 2, dir, "rendered", v + 1));
     }
     return files;
@@ -291,6 +293,7 @@ struct Options
     double renderDepth = 0;  // --rendered: the rendered board's distance (m), 0 for none
     bool cells = true;       // --whole-windows: CornerModelParams::neighbourCells = false
     int views = 12;
+    int supersample = 4;     // --supersample: the rendered views' points per pixel (per axis)
     int lensModel = LENS_STANDARD;
 };
 
@@ -320,12 +323,18 @@ int parseArgs(int argc, char** argv, Options& o)
             else { std::cerr << "bad --model (standard, rational or fisheye)\n"; return 2; }
         }
         else if (a == "--views" && i + 1 < argc) o.views = std::max(3, std::atoi(argv[++i]));
+        else if (a == "--supersample" && i + 1 < argc)
+        {
+            o.supersample = std::atoi(argv[++i]);
+            if (!(o.supersample >= 1 && o.supersample <= 32)) { std::cerr << "bad --supersample (1 to 32)\n"; return 2; }
+        }
         else if (a == "-h" || a == "--help")
         {
             std::cout << "usage: subpix_calibrate [--board WxH] [--square S] [--win N] [--model standard|rational|fisheye] [--whole-windows] [--out FILE] images...|folder\n"
                          "       (--whole-windows: the model fits each window whole, CornerModelParams::neighbourCells = false)\n"
                          "       subpix_calibrate --charuco [--views N] [--win N] [--out FILE]   (rendered ChArUco views)\n"
-                         "       subpix_calibrate --rendered D [--views N] [--win N] [--out FILE]   (rendered 9x6 chessboard views, D m away)\n";
+                         "       subpix_calibrate --rendered D [--views N] [--supersample S] [--win N] [--out FILE]   (rendered 9x6 chessboard views, D m away;\n"
+                         "       S x S points per pixel, 4 by default: 16 renders the edges exactly, 4 places them within 1/8 px)\n";
             return 0;
         }
         else o.inputs.push_back(a);
@@ -341,10 +350,17 @@ int inputFiles(Options& o, const std::string& outDir, std::vector<std::string>& 
     {
         if (utils::fs::isDirectory(in))
         {
+            // the images in it (utils::fs::glob takes one pattern: every file, filtered by its extension)
             std::vector<std::string> f;
-            utils::fs::glob(in, "*.jpg;*.png;*.jpeg;*.bmp;*.tif", f);
+            utils::fs::glob(in, "*", f);
             std::sort(f.begin(), f.end());
-            files.insert(files.end(), f.begin(), f.end());
+            for (const std::string& name : f)
+            {
+                std::string ext = name.substr(name.rfind('.') == std::string::npos ? name.size() : name.rfind('.'));
+                for (char& ch : ext) ch = (char)std::tolower((unsigned char)ch);
+                if (ext == ".jpg" || ext == ".jpeg" || ext == ".png" || ext == ".bmp" || ext == ".tif" || ext == ".tiff")
+                    files.push_back(name);
+            }
         }
         else files.push_back(in);
     }
@@ -363,9 +379,10 @@ int inputFiles(Options& o, const std::string& outDir, std::vector<std::string>& 
     {
         if (!o.inputs.empty()) { std::cerr << "--rendered renders its own views: no image arguments\n"; return 2; }
         const std::string dir = outDir + "/rendered";
-        std::cout << "rendered: " << o.views << " views of a 9x6 board " << o.renderDepth << " m away, in " << dir << "\n";
+        std::cout << "rendered: " << o.views << " views of a 9x6 board " << o.renderDepth << " m away (" << o.supersample << "x"
+                  << o.supersample << " points per pixel), in " << dir << "\n";
         o.board = Size(9, 6);
-        files = renderViews(dir, o.board, o.views, o.renderDepth);
+        files = renderViews(dir, o.board, o.views, o.renderDepth, o.supersample);
     }
     else if (o.inputs.empty())
     {
@@ -437,6 +454,7 @@ struct MethodRun
 {
     std::vector<std::vector<Point2f> > pts;
     std::vector<std::vector<Point3f> > objs;
+    std::vector<std::vector<Vec3d> > covs;  // the model methods: each corner's covariance (xx, xy, yy; px^2)
     std::vector<int> keptIdx;  // the views the method has corners in (findChessboardCornersSB may miss some)
     int removed = 0, rounds = 1;
     double ms = 0;  // refinement (and self-check) time of the first round, without the overlay figure
@@ -484,6 +502,7 @@ MethodRun runRounds(const Method& m, const Views& vs, const Options& o, int win,
         if (round > 1) { prm.cameraMatrix = r.cal.K; prm.distCoeffs = r.cal.D; prm.fisheye = o.lensModel == LENS_FISHEYE; }
         std::vector<std::vector<Point2f> > rp;
         std::vector<std::vector<Point3f> > ro;
+        std::vector<std::vector<Vec3d> > rc;
         int rem = 0;
         double roundMs = 0;
         for (size_t v = 0; v < vs.detected.size(); v++)
@@ -498,36 +517,151 @@ MethodRun runRounds(const Method& m, const Views& vs, const Options& o, int win,
             if (round == 1 && m.kind == 2 && v == 0) writeOverlay(vs.images[0], c, res, w, outDir + "/overlay.png");
             std::vector<Point2f> kc;
             std::vector<Point3f> ko;
+            std::vector<Vec3d> kv;
             for (int i = 0; i < w.rows; i++)
-                if (w.at<double>(i) > 0) { kc.push_back(c[i]); ko.push_back(vs.objects[v][i]); }
+                if (w.at<double>(i) > 0)
+                {
+                    kc.push_back(c[i]); ko.push_back(vs.objects[v][i]);
+                    kv.push_back(Vec3d(res.at<double>(i, CORNER_COL_COV_XX), res.at<double>(i, CORNER_COL_COV_XY), res.at<double>(i, CORNER_COL_COV_YY)));
+                }
             rem += (int)(c.size() - kc.size());
-            rp.push_back(kc); ro.push_back(ko);
+            rp.push_back(kc); ro.push_back(ko); rc.push_back(kv);
         }
         if (round == 1) r.ms = roundMs;
         const Calibration next = calibrate(ro, rp, vs.imageSize, o.lensModel);
         roundRows.push_back(format("| %d | %s | %s | %.4f | %d | %.1f |", round, m.name, round == 1 ? "none" : "previous round's",
                                    next.rms, rem, roundMs));
         if (round > 1 && !(next.rms < r.cal.rms * (1 - kMinRmsGain))) break;  // no better: keep the previous round
-        r.cal = next; r.pts.swap(rp); r.objs.swap(ro); r.removed = rem; r.rounds = round;
+        r.cal = next; r.pts.swap(rp); r.objs.swap(ro); r.covs.swap(rc); r.removed = rem; r.rounds = round;
         if (r.cal.rms < 0) break;
     }
     return r;
 }
 
-//! the per-view RMS reprojection error table, one column per method
+/** Where a calibration's residual comes from: each corner's reprojection residual r against the
+noise its fit predicts (its 2x2 covariance C). Were corner noise all there is, the residual's sum of
+squares would be (1 - p / 2N) sum tr C (N corners, p calibrated parameters: the residual's
+degrees of freedom) and sum r^T C^-1 r would be 2N - p; the ratio of the RMS residual to that
+prediction says how much of the residual the corners explain, per view and per region of the
+image (kCols x kRows). */
+struct ResidualBudget
+{
+    static const int kCols = 4, kRows = 3;
+    double obs = 0, pred = 0, chi2 = 0;  // sums of |r|^2, of tr C (px^2), of r^T C^-1 r
+    int n = 0, params = 0;
+    std::vector<double> viewObs, viewPred;
+    double cellObs[kRows][kCols] = {}, cellPred[kRows][kCols] = {};
+    Size imageSize;
+    std::vector<Point2f> at;  // the corners and their residuals, for the figure
+    std::vector<Point2d> res;
+
+    //! lens: the parameters cv::calibrateCamera (standard 9, rational 12) or cv::fisheye::calibrate
+    //! (8, skew fixed) fits, and 6 per view
+    ResidualBudget(const MethodRun& r, const Calibration& cal, Size size, int lens) : imageSize(size)
+    {
+        params = (lens == LENS_FISHEYE ? 8 : lens == LENS_RATIONAL ? 12 : 9) + 6 * (int)r.pts.size();
+        for (size_t v = 0; v < r.pts.size(); v++)
+        {
+            std::vector<Point2f> proj;
+            projectView(cal, (int)v, r.objs[v], lens, proj);
+            double vo = 0, vp = 0;
+            for (size_t i = 0; i < proj.size(); i++)
+            {
+                const Point2d e(r.pts[v][i] - proj[i]);
+                const Vec3d& c = r.covs[v][i];
+                const double det = c[0] * c[2] - c[1] * c[1];
+                if (!(det > 0)) continue;  // (a corner without a covariance: none here, the self-check kept fits only)
+                const double e2 = e.dot(e), tr = c[0] + c[2];
+                chi2 += (c[2] * e.x * e.x - 2 * c[1] * e.x * e.y + c[0] * e.y * e.y) / det;
+                obs += e2; pred += tr; vo += e2; vp += tr; n++;
+                const int cx = std::min(kCols - 1, std::max(0, (int)(r.pts[v][i].x * kCols / size.width)));
+                const int cy = std::min(kRows - 1, std::max(0, (int)(r.pts[v][i].y * kRows / size.height)));
+                cellObs[cy][cx] += e2; cellPred[cy][cx] += tr;
+                at.push_back(r.pts[v][i]); res.push_back(e);
+            }
+            viewObs.push_back(vo); viewPred.push_back(vp);
+        }
+    }
+    double dofShare() const { return std::max(0.0, 1.0 - (double)params / (2.0 * n)); }
+    //! RMS residual / the RMS residual corner noise alone would leave (-1: no corners)
+    double ratio(double o, double p) const { return p > 0 && dofShare() > 0 ? std::sqrt(o / (p * dofShare())) : -1; }
+    double ratio() const { return ratio(obs, pred); }
+    double viewRatio(size_t v) const { return ratio(viewObs[v], viewPred[v]); }
+    //! the share of the residual's variance the corners' noise explains
+    double explained() const { return obs > 0 ? pred * dofShare() / obs : 0; }
+
+    void print(const char* method, const char* lensName) const
+    {
+        if (n == 0 || !(dofShare() > 0)) { std::printf("\n(%s: too few corners for the residual's budget)\n", method); return; }
+        std::printf("\nResidual against the corners' own noise (%s, %s lens model: %d corners, %d parameters)\n\n", method, lensName, n, params);
+        std::printf("| RMS residual px | corner noise px | residual ÷ corner noise | whitened residual per degree of freedom |\n|---|---|---|---|\n");
+        std::printf("| %.4f | %.4f | %.2f | %.2f |\n", std::sqrt(obs / n), std::sqrt(pred * dofShare() / n), ratio(), chi2 / (2.0 * n - params));
+        std::printf("\nResidual ÷ corner noise per region of the image (%d × %d; –: no corner there)\n\n| region |", kCols, kRows);
+        for (int c = 0; c < kCols; c++) std::printf(" x %d/%d |", c + 1, kCols);
+        std::printf("\n|---|");
+        for (int c = 0; c < kCols; c++) std::printf("---|");
+        std::printf("\n");
+        for (int y = 0; y < kRows; y++)
+        {
+            std::printf("| y %d/%d |", y + 1, kRows);
+            for (int x = 0; x < kCols; x++)
+                if (cellPred[y][x] > 0) std::printf(" %.2f |", ratio(cellObs[y][x], cellPred[y][x])); else std::printf(" – |");
+            std::printf("\n");
+        }
+        // nearly all: at least 80 %, the residual then within 12 % of the corners' noise (1 / sqrt(0.8))
+        const double e = explained();
+        if (e >= 0.8)
+            std::printf("\nCorner noise explains %.0f %% of the residual variance: the corners are what limits this calibration.\n", 100 * std::min(e, 1.0));
+        else
+            std::printf("\nCorner noise explains %.1f %% of the residual variance; the rest%s is the lens model, the board or the capture.\n",
+                        100 * e, e >= 0.5 ? " (a smaller part)" : "");
+    }
+
+    //! the residual vectors at their corners over all views, with the regions and their ratios
+    void drawFigure(const std::string& path) const
+    {
+        const double s = std::min(1.0, 960.0 / imageSize.width);
+        Mat fig(cvRound(imageSize.height * s), cvRound(imageSize.width * s), CV_8UC3, Scalar(255, 255, 255));
+        const double rms = std::sqrt(obs / std::max(1, n));
+        const double arrow = rms > 0 ? 0.02 * fig.cols / rms : 0;  // an RMS residual is 2 % of the figure's width
+        for (int y = 1; y < kRows; y++) line(fig, Point(0, y * fig.rows / kRows), Point(fig.cols, y * fig.rows / kRows), Scalar(210, 210, 210));
+        for (int x = 1; x < kCols; x++) line(fig, Point(x * fig.cols / kCols, 0), Point(x * fig.cols / kCols, fig.rows), Scalar(210, 210, 210));
+        for (size_t i = 0; i < at.size(); i++)
+        {
+            const Point2d p(at[i].x * s, at[i].y * s);
+            arrowedLine(fig, p, p + res[i] * arrow, Scalar(0, 0, 200), 1, LINE_AA, 0, 0.2);
+        }
+        for (int y = 0; y < kRows; y++)
+            for (int x = 0; x < kCols; x++)
+                if (cellPred[y][x] > 0)
+                    subpix_samples::drawLabel(fig, format("%.2fx noise", ratio(cellObs[y][x], cellPred[y][x])),
+                                              Point(x * fig.cols / kCols + 6, y * fig.rows / kRows + 16), 0.45, Scalar(0, 120, 0));
+        subpix_samples::drawLabel(fig, format("residual vectors x%.0f (RMS %.3f px); per region: RMS residual / corner noise", arrow / s, rms),
+                                  Point(6, fig.rows - 8), 0.45, Scalar(0, 0, 0));
+        imwrite(path, fig);
+    }
+};
+
+//! the per-view RMS reprojection error table, one column per method (and, given, the EXACT
+//! method's residual against its corners' noise)
 void printPerView(const std::vector<Method>& methods, const std::vector<std::vector<double> >& perViewRms,
-                  const std::vector<std::string>& used)
+                  const std::vector<std::string>& used, const std::vector<double>& noiseRatio)
 {
     std::printf("\nPer-view RMS reprojection error (px)\n\n| view |");
     for (const Method& m : methods) std::printf(" %s |", m.name);
+    if (!noiseRatio.empty()) std::printf(" EXACT: residual ÷ corner noise |");
     std::printf("\n|---|");
-    for (size_t k = 0; k < perViewRms.size(); k++) std::printf("---|");
+    for (size_t k = 0; k < perViewRms.size() + !noiseRatio.empty(); k++) std::printf("---|");
     std::printf("\n");
     for (size_t v = 0; v < used.size(); v++)
     {
         std::printf("| %s |", used[v].substr(used[v].rfind('/') + 1).c_str());
         for (size_t k = 0; k < perViewRms.size(); k++)
             if (perViewRms[k][v] >= 0) std::printf(" %.3f |", perViewRms[k][v]); else std::printf(" – |");
+        if (!noiseRatio.empty())
+        {
+            if (noiseRatio[v] >= 0) std::printf(" %.2f |", noiseRatio[v]); else std::printf(" – |");
+        }
         std::printf("\n");
     }
 }
@@ -566,6 +700,7 @@ int main(int argc, char** argv)
     std::printf("| method | RMS reproj. px | fx | fy | cx | cy | k1 | k2 | removed by self-check | rounds | refine ms |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     Mat bestK, bestD; double bestRms = 1e9; std::string bestName;
     std::vector<std::string> roundRows;  // the rounds of the model methods, printed after the table
+    std::vector<ResidualBudget> budgets;   // the EXACT method's (one or none)
     for (const Method& m : methods)
     {
         const bool model = m.kind >= 2 && m.kind <= 4;
@@ -591,22 +726,33 @@ int main(int argc, char** argv)
                     withStd(D.at<double>(0), sd.at<double>(4), 4).c_str(), withStd(D.at<double>(1), sd.at<double>(5), 4).c_str(),
                     model ? std::to_string(r.removed).c_str() : "–", r.rounds, r.ms);
         if (m.kind >= 1 && cal.rms < bestRms) { bestRms = cal.rms; bestK = K; bestD = D; bestName = m.name; }
+        if (m.kind == 2) budgets.push_back(ResidualBudget(r, cal, vs.imageSize, o.lensModel));
     }
     // the rounds of the model methods
     std::printf("\nRounds (refine, leave out the corners the self-check rejects, calibrate; then again with the "
                 "calibrated lens, until the RMS stops falling by %.1f %%)\n\n| round | method | lens | RMS reproj. px | "
                 "removed by self-check | refine ms |\n|---|---|---|---|---|---|\n", 100 * kMinRmsGain);
     for (const std::string& row : roundRows) std::printf("%s\n", row.c_str());
-    printPerView(methods, perViewRms, vs.used);
+    std::vector<double> viewRatio(vs.used.size(), -1.0);
+    if (!budgets.empty())
+        for (size_t v = 0; v < vs.used.size(); v++) viewRatio[v] = budgets[0].viewRatio(v);
+    printPerView(methods, perViewRms, vs.used, budgets.empty() ? std::vector<double>() : viewRatio);
+    const char* lensName = o.lensModel == LENS_FISHEYE ? "fisheye" : o.lensModel == LENS_RATIONAL ? "rational" : "standard";
+    if (!budgets.empty())
+    {
+        budgets[0].print("cornerSubPixModel EXACT", lensName);
+        budgets[0].drawFigure(outDir + "/residual_vectors.png");
+    }
     Mat figure;
     hconcat(panels, figure);
     imwrite(outDir + "/residuals.png", figure);
-    std::cout << "\nwrote " << outDir << "/residuals.png (per-corner reprojection residuals, one panel per method) and "
+    std::cout << "\nwrote " << outDir << "/residuals.png (per-corner reprojection residuals, one panel per method), "
+              << outDir << "/residual_vectors.png (cornerSubPixModel EXACT's residual vectors in the image, per region against the corners' noise) and "
               << outDir << "/overlay.png (fit RMSE per corner on the first view: green kept, red rejected by the self-check)\n";
     FileStorage fs(o.out, FileStorage::WRITE);
     if (!fs.isOpened()) { std::cerr << "error: cannot write " << o.out << "\n"; return 1; }
     fs << "method" << bestName << "image_width" << vs.imageSize.width << "image_height" << vs.imageSize.height
-       << "distortion_model" << (o.lensModel == LENS_FISHEYE ? "fisheye" : o.lensModel == LENS_RATIONAL ? "rational" : "standard")
+       << "distortion_model" << lensName
        << "camera_matrix" << bestK << "distortion_coefficients" << bestD << "rms" << bestRms;
     std::cout << "wrote " << o.out << " (" << bestName << ", lowest RMS)\n";
     if (vs.failures)

@@ -19,6 +19,13 @@ check "calibration YAML written" "grep -q camera_matrix '$work/cal.yml'"
 csp=$(awk -F'|' '/^\| cv::cornerSubPix/ {print $3}' "$work/main.txt")
 exact=$(awk -F'|' '/^\| cornerSubPixModel EXACT \|/ {print $3}' "$work/main.txt")
 check "EXACT RMS ($exact) below cornerSubPix RMS ($csp)" "awk 'BEGIN{exit !($exact < $csp)}'"
+# where the residual comes from: on the photos many times the corners' noise, on exact renders about it
+ratio=$(awk -F'|' '/^\| RMS residual px/ {getline; getline; print $4}' "$work/main.txt")
+check "photos: the residual budget (residual $ratio x the corners' noise), the sentence and the figure" "[ -n '$ratio' ] && awk 'BEGIN{exit !($ratio > 3)}' && grep -q 'the rest is the lens model, the board or the capture' '$work/main.txt' && [ -s '$work/residual_vectors.png' ] && [ \$(grep -c '^| y [123]/3 |' '$work/main.txt') -eq 3 ]"
+"$CAL" --rendered 0.4 --views 4 --supersample 12 --out "$work/exact/cal.yml" > "$work/exact.txt" 2>&1; rc=$?
+sed -n '/^Residual against/,/^Corner noise/p' "$work/exact.txt"
+ratio=$(awk -F'|' '/^\| RMS residual px/ {getline; getline; print $4}' "$work/exact.txt")
+check "exact renders: the residual ($ratio x the corners' noise) within 30 % of the corners' noise" "[ $rc -eq 0 ] && [ -n '$ratio' ] && awk 'BEGIN{exit !($ratio < 1.3)}'"
 "$CAL" /nonexistent/a.jpg /nonexistent/b.jpg > "$work/bad.txt" 2>&1; rc=$?
 check "unreadable files: non-zero exit" "[ $rc -ne 0 ]"
 check "unreadable files: message names the file" "grep -q '/nonexistent/a.jpg' '$work/bad.txt'"
@@ -49,4 +56,8 @@ check "features study: a row per photo and window" "[ $rc -eq 0 ] && [ \$(grep -
 check "markers study runs and writes its three tables" "[ $rc -eq 0 ] && grep -q 'NONE + cornerSubPixModel' '$work/markers.md' && grep -q '+ cornerSubPixModel' '$work/markers.md' && [ \$(grep -c '^| [0-9]* | [0-9]* | [0-9.]* | [0-9]* | [0-9.]* |' '$work/markers.md') -eq 20 ]"
 "$BUILD/perf/subpix_bench" robustness --trials 2 --out "$work/robustness.md" > /dev/null 2>&1; rc=$?
 check "robustness study: a row per condition" "[ $rc -eq 0 ] && [ \$(grep -c '^| [a-zJ][a-zA-Z0-9 ,=%/.]* | 0\.' '$work/robustness.md') -eq 12 ]"
+"$BUILD/perf/subpix_bench" coverage --trials 2 --out "$work/coverage.md" > /dev/null 2>&1; rc=$?
+check "coverage study: a row per condition" "[ $rc -eq 0 ] && [ \$(grep -c '^| [a-zA-Z][a-zA-Z0-9 ,=%/.()+]* | [0-9.]* | [0-9.]* % |' '$work/coverage.md') -eq 12 ]"
+"$BUILD/perf/subpix_bench" posecov --trials 3 --out "$work/posecov.md" > /dev/null 2>&1; rc=$?
+check "pose covariance study: its eight rows" "[ $rc -eq 0 ] && [ \$(grep -c '^| [rs][a-z]*[,:] .* | 3 | [0-9.]* |' '$work/posecov.md') -eq 8 ]"
 exit $fail

@@ -21,6 +21,7 @@ done
 bash "$REPO/scripts/install_deps.sh" python3-venv libgl1 libglib2.0-0 binutils >/dev/null
 SRC=$(SUBPIX_OPENCV_VERSION=5.1.0 bash "$REPO/scripts/fetch_opencv.sh")
 DATA=$SRC/samples/data
+export OPENCV_SAMPLES_DATA=$DATA  # (the module's Python tests read OpenCV's photos)
 work=$(mktemp -d)
 unset PYTHONPATH LD_LIBRARY_PATH
 status=0

@@ -566,6 +566,30 @@ NB_MODULE(_subpix, m)
         "(paper Eq. 13-15). weights: None (all 1), N scalars (cornerWeights()) or N 2x2 covariances\n"
         "(N x 4). retval False (rvec, tvec as given) when too few points have weight or none is found.");
 
+    m.def("solvePnPWeightedEx",
+        [](Array objectPoints, Array imagePoints, Array cameraMatrix, Array distCoeffs, Array weights,
+           Array rvec, Array tvec, Array covariance, bool useExtrinsicGuess, cv::TermCriteria criteria) {
+            subpix_py::checked({{&objectPoints, "objectPoints"}, {&imagePoints, "imagePoints"}, {&cameraMatrix, "cameraMatrix"}, {&distCoeffs, "distCoeffs"}, {&weights, "weights"}, {&rvec, "rvec"}, {&tvec, "tvec"}, {&covariance, "covariance"}});
+            cv::Mat& r = outputMat(rvec);
+            cv::Mat& t = outputMat(tvec);
+            cv::Mat& c = outputMat(covariance);
+            bool ok = false;
+            double factor = 0;
+            released([&] {
+                ok = cv::solvePnPWeightedEx(objectPoints.mat, imagePoints.mat, cameraMatrix.mat, distCoeffs.mat,
+                                            weights.mat, r, t, c, factor, useExtrinsicGuess, criteria);
+            });
+            return std::make_tuple(ok, Out{result(rvec)}, Out{result(tvec)}, Out{result(covariance)}, factor);
+        },
+        A("objectPoints"), A("imagePoints"), A("cameraMatrix"), A("distCoeffs"), A("weights"),
+        A("rvec") = nb::none(), A("tvec") = nb::none(), A("covariance") = nb::none(), "useExtrinsicGuess"_a = false,
+        "criteria"_a = cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-12),
+        "solvePnPWeightedEx(objectPoints, imagePoints, cameraMatrix, distCoeffs, weights[, rvec[, tvec[, covariance[, useExtrinsicGuess[, criteria]]]]]) -> retval, rvec, tvec, covariance, varianceFactor\n\n"
+        "solvePnPWeighted() with the 6x6 covariance of (rvec, tvec): the inverse information of the\n"
+        "weighted residual at the pose, scaled by varianceFactor = chi^2 / (2m - 6) for scalar weights\n"
+        "and, with 2x2 covariances, where the residual's chi-square test (1 %) finds them too small.\n"
+        "retval False (outputs as given) as solvePnPWeighted(), and with fewer than 4 weighted points.");
+
     m.def("renderChessboard",
         [](cv::Rect roi, Array cameraMatrix, Array distCoeffs, Array rvec, Array tvec, cv::Size boardSquares,
            double squareSize, double gMin, double gMax, double psfSigma, Array image, int supersample, bool fisheye) {

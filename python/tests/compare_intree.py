@@ -47,7 +47,7 @@ def both(name, fn, *args, corners=0, **kw):
 
 # ---- the API: signatures of the docstrings, constants, the fields of CornerModelParams
 api = ['cornerSubPixModel', 'cornerSubPixModelEx', 'cornerSubPixQuad', 'cornerPositionCRLB', 'cornerWeights',
-       'solvePnPWeighted', 'renderChessboard', 'renderPlanarTarget', 'projectChessboardCorners']
+       'solvePnPWeighted', 'solvePnPWeightedEx', 'renderChessboard', 'renderPlanarTarget', 'projectChessboardCorners']
 for name in api:
     sig_cv2 = getattr(cv2, name).__doc__.strip().splitlines()[0].strip()
     # (subpix's docstring: nanobind's typed signature, then cv2's)
@@ -166,6 +166,7 @@ obj = np.array([[i % 9, i // 9, 0] for i in range(n)], np.float64)
 obj = np.array([[i, j, 0] for j in range(6) for i in range(9)], np.float64)
 cov = res[:, [cv2.CORNER_COL_COV_XX, cv2.CORNER_COL_COV_XY, cv2.CORNER_COL_COV_XY, cv2.CORNER_COL_COV_YY]].copy()
 both('solvePnPWeighted (covariances)', lambda m, o, c, w: m.solvePnPWeighted(o, c, K, None, w), obj, c_ref, cov, corners=n)
+both('solvePnPWeightedEx (covariances)', lambda m, o, c, w: m.solvePnPWeightedEx(o, c, K, None, w), obj, c_ref, cov, corners=n)
 both('solvePnPWeighted (weights)', lambda m, o, c, w: m.solvePnPWeighted(o, c, K, None, m.cornerWeights(w)), obj, c_ref, res, corners=n)
 
 # ---- OpenCV's photos: the chessboards' corners, and goodFeaturesToTrack's on other photos

@@ -227,7 +227,7 @@ def test_docstrings_and_stubs():
     funcs = {n.name for n in ast.walk(tree) if isinstance(n, ast.FunctionDef)}
     classes = {n.name for n in ast.walk(tree) if isinstance(n, ast.ClassDef)}
     for name in ('cornerSubPixModel', 'cornerSubPixModelEx', 'cornerSubPixQuad', 'cornerWeights',
-                 'solvePnPWeighted', 'cornerPositionCRLB', 'renderChessboard', 'renderPlanarTarget',
+                 'solvePnPWeighted', 'solvePnPWeightedEx', 'cornerPositionCRLB', 'renderChessboard', 'renderPlanarTarget',
                  'projectChessboardCorners', 'setNumThreads', 'getNumThreads'):
         assert name in funcs, name
     assert 'CornerModelParams' in classes

@@ -1,4 +1,4 @@
-// libFuzzer target: solvePnPWeighted, cornerWeights, renderChessboard, renderPlanarTarget and projectChessboardCorners
+// libFuzzer target: solvePnPWeighted(Ex), cornerWeights, renderChessboard, renderPlanarTarget and projectChessboardCorners
 // on structured random inputs. Properties: no crash or sanitizer report, a cv::Exception or false
 // for bad input, a finite pose when it reports success; boxplot weights are 0 or 1; renders of the
 // requested size with values between the gray levels (or an exception).
@@ -37,8 +37,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     const TermCriteria crit(fdp.ConsumeIntegralInRange<int>(0, 3), fdp.ConsumeIntegralInRange<int>(-5, 200), fuzzDouble(fdp, -1, 1));
     try
     {
+        Mat r2 = rvec.clone(), t2 = tvec.clone(), C;
+        double factor = -1;
         if (solvePnPWeighted(obj, img, K, dist, weights, rvec, tvec, guess, crit))
             FUZZ_CHECK(rvec.total() == 3 && tvec.total() == 3 && checkRange(rvec) && checkRange(tvec), "success with a non-finite pose");
+        // the same pose with its covariance: 6x6, finite, symmetric; a finite, non-negative variance factor
+        if (solvePnPWeightedEx(obj, img, K, dist, weights, r2, t2, C, factor, guess, crit))
+            FUZZ_CHECK(C.rows == 6 && C.cols == 6 && checkRange(C) && norm(C, C.t(), NORM_INF) == 0 &&
+                       std::isfinite(factor) && factor >= 0 && checkRange(r2) && checkRange(t2), "success with a bad covariance");
     }
     catch (const cv::Exception& e)
     {

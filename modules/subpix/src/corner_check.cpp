@@ -40,11 +40,11 @@ static double quadrantSign(const CornerFit& fit, int q)
 //! by quadrant, within kLevelTolerance |lambda|
 static bool levelsExplained(const CornerFit& fit, const WindowData& w)
 {
-    double n[4], sum[4], su[4] = {0, 0, 0, 0}, sv[4] = {0, 0, 0, 0};
+    QuadrantStats qs;
     // (the quadrants' mean pixels only matter when the planes were freed)
     const bool planes = fit.offsetU != 0 || fit.offsetV != 0 || fit.gainU != 0 || fit.gainV != 0;
-    quadrantLevels(w, fit.x, fit.y, fit.alpha, fit.beta, std::max(kFlatMargin * fit.sigma, 1.5), n, sum, true,
-                   planes ? su : 0, planes ? sv : 0);
+    quadrantLevels(w, CornerLines{fit.x, fit.y, fit.alpha, fit.beta}, std::max(kFlatMargin * fit.sigma, 1.5), qs, true, planes);
+    const double *n = qs.n, *sum = qs.sum, *su = qs.su, *sv = qs.sv;
     int tested = 0;
     bool ok = true;
     for (int q = 0; q < 4; q++)
@@ -68,8 +68,9 @@ static bool levelsExplained(const CornerFit& fit, const WindowData& w)
 static bool quadrantsVisible(const CornerFit& fit, const WindowData& w)
 {
     if (!w.censored) return true;
-    double n[4], sum[4];
-    quadrantLevels(w, fit.x, fit.y, fit.alpha, fit.beta, kVisibleMargin, n, sum, true);
+    QuadrantStats qs;
+    quadrantLevels(w, CornerLines{fit.x, fit.y, fit.alpha, fit.beta}, kVisibleMargin, qs, true);
+    const double* n = qs.n;
     for (int q = 0; q < 4; q++)
     {
         const double level = fit.offset + quadrantSign(fit, q) * fit.gain;

@@ -51,7 +51,7 @@ struct CornerCell
 };
 
 //! Gray values of one window; pixel coordinates relative to the window centre (an image pixel).
-struct WindowData
+struct CV_EXPORTS WindowData  // (exported for the tests)
 {
     Point center;
     int halfW = 0, halfH = 0, stride = 0;
@@ -145,7 +145,7 @@ constexpr double kMinUncensoredShare = 0.1;
 //! other level beyond the clipping level is repeated from the initial values with that level
 //! raised beyond the clipping level by kRaisedLevelShare of the step, the lower cost kept: from the
 //! levels as read the Tobit likelihood has a minimum with the clipped side's edges moved outwards
-//! (L-corners of a marker on a ground exposed at 400, clipped at 255: 1.3 px off, CONVERGED)
+//! (thresholds.md)
 constexpr double kClippedLevelShare = 0.1;
 constexpr double kRaisedLevelShare = 0.5;
 //! a gray level within this of a clipping level is at it (gray levels converted from 3 or 4
@@ -159,10 +159,8 @@ constexpr double kMinCensorNoise = 1e-3;
 //! (a step that goes there is rejected; the model check's kMinSampledSigma rejects below 0.2 px)
 constexpr double kMinSigma = 0.1;
 //! ... and above this (px) on the coarse grid (every other pixel of every other row): a sharper
-//! edge falls between its samples, and the grid's cost has minima the window's has not (an L-corner
-//! at sigma_f 0.5 with edges 5.6 and 0.6 degrees off the pixel grid, 31 x 31: the coarse stage went
-//! from sigma 0.70 to 0.41 and the corner 0.66 px off, RMSE 22.2 where the fit's minimum has 20.1,
-//! sigma_n 20, CONVERGED); the fine stage frees it down to kMinSigma
+//! edge falls between its samples, and the grid's cost has minima the window's has not
+//! (thresholds.md); the fine stage frees it down to kMinSigma
 constexpr double kCoarseMinSigma = 0.5;
 
 struct FitSettings
@@ -226,12 +224,21 @@ struct InitialValues
 //! normal equations, one step), edge angles from the gradient orientations, sigma given,
 //! gain/offset from the gray levels (per corner type); false for no two edge directions
 bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, InitialValues& out);
-//! count n[q] and sum[q] of the gray levels farther than margin from both edges through (x0, y0)
-//! with inclinations alpha, beta, per quadrant q = 2 (chi_a > 0) + (chi_b > 0) (coarse grid when
-//! large), in window coordinates or (fitFrame) in the fit's; with su, sv also the sums of the
-//! pixels' coordinates there
-void quadrantLevels(const WindowData& w, double x0, double y0, double alpha, double beta, double margin,
-                    double n[4], double sum[4], bool fitFrame = false, double* su = 0, double* sv = 0);
+//! two edges through a corner (x0, y0) with inclinations alpha, beta (window or fit coordinates)
+struct CornerLines
+{
+    double x0, y0, alpha, beta;
+};
+//! per quadrant q = 2 (chi_a > 0) + (chi_b > 0): the count n[q] and sum[q] of the gray levels, and
+//! (quadrantLevels' coordinates) the sums su[q], sv[q] of the pixels' coordinates, else 0
+struct QuadrantStats
+{
+    double n[4], sum[4], su[4] = {0, 0, 0, 0}, sv[4] = {0, 0, 0, 0};
+};
+//! the QuadrantStats of the pixels farther than margin from both lines (coarse grid when large), in
+//! window coordinates or (fitFrame) in the fit's
+void quadrantLevels(const WindowData& w, const CornerLines& lines, double margin, QuadrantStats& q,
+                    bool fitFrame = false, bool coordinates = false);
 //! the L-corner's initial values (pL, preferL) from the four quadrants' gray levels
 void wedgeInit(const WindowData& w, InitialValues& out);
 //! the L-corner's initial values and the preferred type from the four quadrants' statistics
@@ -248,7 +255,7 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int ty
 
 //! CORNER_LIGHT_AUTO frees an illumination plane when it lowers the cost by this many residual
 //! variances: chi^2 with 2 degrees of freedom at p = 0.01 (a plane freed where the light is even
-//! costs the position variance of that corner 16-66 %; one left out where a ramp is, a bias)
+//! costs position variance, one left out where a ramp is a bias: thresholds.md)
 constexpr double kLightPlaneChi2 = 9.21;
 //! the fitted gain plane may change the gain by at most this share of it within the window (the
 //! bright and dark levels do not swap: vignetting and oblique light change it by 5-20 %)
@@ -256,16 +263,15 @@ constexpr double kMaxGainVariation = 0.5;
 
 //! the initial values, the coarse stage and the model check use the coarse grid (every other row
 //! and column) when it has at least this many pixels, else all of them (a square window's grid has
-//! 49 pixels at 15 x 15, 81 at 17 x 17: it is used from 17 x 17). (Initial values from the grid of
-//! 11 x 11 windows, 25 pixels, missed the edges of sharp corners: an L-corner of sigma_f 0.5 px
-//! ended 0.36 px off, lcorner.md 1.02x -> 1.21x its bound)
+//! 49 pixels at 15 x 15, 81 at 17 x 17: it is used from 17 x 17; a sparser grid misses the edges of
+//! sharp corners: thresholds.md)
 constexpr size_t kCoarseGridPixels = 50;
 //! the initial X-corner levels explain the far pixels when their RMS about them is within this
 //! share of the gain (the L-corner is then not looked at first)
 constexpr double kSaddleLevelsFit = 0.3;
 //! in windows of half-size below this (5 x 5, 7 x 7, 9 x 9) the gray levels of a blurred corner
 //! tell a wedge from a saddle only far from the edges (2 px): else the X-corner is fitted first
-//! (at winSize 2 and 3, sigma 1.5 px, L-corner fits of X-corners passed the model check 1 px off)
+//! (thresholds.md)
 constexpr int kMinLevelsHalfWindow = 5;
 
 // ---- the model check: does the fit explain its window?
@@ -276,18 +282,16 @@ constexpr double kMinSampledSigma = 0.2;
 //! a fit that ends beyond this share of maxShift from its start is held by the boundary
 constexpr double kBoundaryShare = 0.95;
 //! an RMSE below this share of the gain |lambda| (or of half the window's gray-level range, when
-//! smaller) is explained whatever the noise level: real photos' good fits leave 7 % (median) to
-//! 16 % (99th percentile) of it, from the real blur, JPEG and uneven light (OpenCV's left*.jpg, right*.jpg)
+//! smaller) is explained whatever the noise level: what real blur, JPEG and uneven light leave in
+//! good fits of photos stays below it (thresholds.md)
 constexpr double kResidualFloor = 0.2;
 //! the fitted gain may exceed half the window's gray-level range by this factor (a blur as wide as
 //! the window hides part of the contrast, by 20 % for sigma = 3 px in an 11 x 11 window)
 constexpr double kMaxGainOverRange = 2.0;
 //! in a censored window each quadrant whose fitted level is on the visible side of the clip shows
 //! at least kMinVisiblePixels uncensored pixels kVisibleMargin (px) inside both its edges (on the grid
-//! the model check uses). An X-corner fitted to a marker's clipped L-corner put its second dark
-//! quadrant on the clipped ground at the window's rim, 1.4-3.2 px off, CONVERGED: 0 such pixels
-//! there; the L-fits of markers on grounds 1.2-10x the clip: 11-39; X-corners of the left*.jpg
-//! photos in 7 x 7 windows: some 2-3 (at 4 the calibration's RMS there went 0.1705 -> 0.1754 px)
+//! the model check uses): a quadrant with none is the fit's invention, hidden on the clipped ground
+//! (thresholds.md)
 constexpr int kMinVisiblePixels = 2;
 constexpr double kVisibleMargin = 0.5;
 //! the flat parts of the model (for the level test) begin this many sigmas from the edges
@@ -315,10 +319,9 @@ bool hasGradientCorner(const WindowData& w);
 bool gradientCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const TermCriteria& crit, Point2d& out);
 //! a fit whose position's larger standard deviation exceeds this (px) may have converged in a
 //! minimum of a window whose centre is far from the corner: the fit is then repeated on the window
-//! centred at it, from it (11 x 11, an L-corner of sigma_f 1.5 px, sigma_n 2, the window centred
-//! 1.2 px from the corner: a fit 0.59 px off, +-1.4 px, then 0.105 px off, at its bound of 0.10 px)
+//! centred at it, from it (thresholds.md)
 constexpr double kRecentreDeviation = 0.5;
-//! the first fit of a corner of cornerSubPixModelEx, on the caller's window (startCorner)
+//! the first fit of a corner of cornerSubPixModelEx, on the caller's window (CornerRefinement::start)
 struct CornerStart
 {
     CornerFit fit;         // its status CORNER_OUTSIDE when the corner has no window
@@ -333,15 +336,76 @@ struct Neighbour
     Point2d p;
     double slack;
 };
-//! a corner of cornerSubPixModelEx, first: the suggested type on the caller's window (and when its
-//! position is uncertain, kRecentreDeviation, on the window centred at it: the more certain of the two)
-CornerStart startCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
-                        StageData& scratch);
-//! then: the fit on the cell the neighbours bound (CornerModelParams::neighbourCells), and while no
-//! fit explains its window, on its central half, the other type on both, the gradient fallback;
-//! c1 the result (image coordinates)
-CornerFit finishCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
-                       StageData& scratch, const CornerStart& start, const std::vector<Neighbour>& neighbours, Point2d& c1);
+/** One corner of cornerSubPixModelEx (corner_refine.cpp): the caller's image, corner c0 and window,
+the settings, and the window and scratch buffers its fits reuse (one pair per thread). start(): the
+suggested type on the caller's window (and when its position is uncertain, kRecentreDeviation, on the
+window centred at it: the more certain of the two). finish(): the rest of the decision procedure, the
+ordered attempts of kFinishAttempts (the neighbours' cell, the central half, the other type, the
+gradient fallback) walked by one loop; c1 the result (image coordinates). */
+class CornerRefinement
+{
+public:
+    CornerRefinement(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
+                     StageData& scratch)
+        : img_(img), c0_(c0), win_(win), zeroZone_(zeroZone), s_(s), w_(w), scratch_(scratch) {}
+    CornerStart start();
+    //! first: start()'s result; neighbours: the other corners of the call near c0
+    CornerFit finish(const CornerStart& first, const std::vector<Neighbour>& neighbours, Point2d& c1);
+
+private:
+    //! one attempt of finish(): true when it decided the corner (fit_, c1_)
+    struct Attempt
+    {
+        const char* name;
+        bool (CornerRefinement::*decide)();
+    };
+    static const Attempt kFinishAttempts[];
+    bool lowContrast();
+    bool neighboursCell();
+    bool centralHalf();
+    bool otherType();
+    bool otherTypeHalf();
+    bool callersWindow();
+    bool gradientMethod();
+
+    //! the window about `at` (and its straightened frame when the lens is known), censored
+    bool load(Point2d at, Size win, Size zeroZone, const CornerCell* cell = 0);
+    //! the fit of the loaded window, checked and mapped to the image (st.fit, st.at, st.c1); from:
+    //! where the initial values are taken (window coordinates; the bound stays about c0)
+    void fitStart(int type, const Point2d* from, CornerStart& st);
+    //! a fit that explains its window with an uncertain position (kRecentreDeviation), nearer another
+    //! window centre: the same type again on the window centred at it; st becomes that fit when it
+    //! explains its window with a smaller position variance
+    void recentre(CornerStart& st);
+    //! a retry that explains its window becomes the result (recentred, without a cell)
+    bool keep(const CornerFit& next, const Point2d& c1);
+    //! a retry of the given type on the window of that size about c0 (the cell's pixels, with a cell)
+    bool windowFit(Size win, Size zeroZone, int type);
+    Size halfWindow() const;
+    Size halfZeroZone() const;
+    //! the other type to try (CORNER_TYPE_AUTO only), -2 for none
+    int otherTypeOf() const;
+    //! no model explains the window or its contrast is within its noise: the gradient method of
+    //! cv::cornerSubPix (fit_ stays the failure reported if it fails too)
+    void gradientFallback();
+
+    const Mat& img_;
+    const Point2d c0_;
+    const Size win_, zeroZone_;
+    const FitSettings& s_;
+    WindowData& w_;
+    StageData& scratch_;
+    // finish()'s state: the first fit, the neighbours, the fit so far and its corner, the iterations
+    // of every fit, the retries' type, the cell
+    const CornerStart* start_ = 0;
+    const std::vector<Neighbour>* neighbours_ = 0;
+    CornerFit fit_;
+    Point2d c1_;
+    int iterations_ = 0;
+    int fit0Type_ = -1;
+    CornerCell cellData_;
+    const CornerCell* cell_ = 0;
+};
 
 //! The input corners of one call, in buckets, for the neighbours of each (corner_cell.cpp).
 class CornerIndex

@@ -246,18 +246,19 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
     return true;
 }
 
-void quadrantLevels(const WindowData& w, double x0, double y0, double alpha, double beta, double margin,
-                    double n[4], double sum[4], bool fitFrame, double* su, double* sv)
+void quadrantLevels(const WindowData& w, const CornerLines& lines, double margin, QuadrantStats& out, bool fitFrame,
+                    bool coordinates)
 {
     const bool coarse = w.cu.size() >= kCoarseGridPixels;
     const PixelSet px = fitFrame ? w.fitPixels(coarse) : w.pixels(coarse);
     QuadrantSums q;
-    modelKernel().quadrantSums(px.u, px.v, px.g, px.n, (float)x0, (float)y0, (float)std::sin(alpha), (float)std::cos(alpha),
-                               (float)std::sin(beta), (float)std::cos(beta), (float)margin, 0.f, su && sv, q);
+    modelKernel().quadrantSums(px.u, px.v, px.g, px.n, (float)lines.x0, (float)lines.y0, (float)std::sin(lines.alpha),
+                               (float)std::cos(lines.alpha), (float)std::sin(lines.beta), (float)std::cos(lines.beta),
+                               (float)margin, 0.f, coordinates, q);
     for (int k = 0; k < 4; k++)
     {
-        n[k] = q.n[k]; sum[k] = q.g[k];
-        if (su && sv) { su[k] = q.u[k]; sv[k] = q.v[k]; }
+        out.n[k] = q.n[k]; out.sum[k] = q.g[k];
+        if (coordinates) { out.su[k] = q.u[k]; out.sv[k] = q.v[k]; }
     }
 }
 
@@ -265,13 +266,13 @@ void wedgeInit(const WindowData& w, InitialValues& out)
 {
     // the quadrants beyond the levels' margin of both edges; where one of them has (nearly) no pixels
     // there, as the wedge of a narrow L-corner near the window's border, at half the margin, then none
-    double qn[4], qs[4];
+    QuadrantStats q;
     for (const double m : {(double)out.margin, 0.5 * out.margin, 0.0})
     {
-        quadrantLevels(w, out.x0, out.y0, out.alpha0, out.beta0, m, qn, qs);
-        if (*std::min_element(qn, qn + 4) >= kMinWedgePixels) break;
+        quadrantLevels(w, CornerLines{out.x0, out.y0, out.alpha0, out.beta0}, m, q);
+        if (*std::min_element(q.n, q.n + 4) >= kMinWedgePixels) break;
     }
-    wedgeFromQuadrants(qn, qs, out);
+    wedgeFromQuadrants(q.n, q.sum, out);
     out.wedgeDone = true;
 }
 

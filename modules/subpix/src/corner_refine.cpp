@@ -2,9 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// One corner of cornerSubPixModelEx: the window, the fit of the suggested type (startCorner), then
-// the fit on the cell the neighbours bound, the retries (central half, other type) and the gradient
-// fallback (finishCorner).
+// One corner of cornerSubPixModelEx (CornerRefinement): the window, the fit of the suggested type
+// (start), then the decision procedure of finish: the fit on the cell the neighbours bound, the
+// retries (central half, other type) and the gradient fallback, an ordered list of attempts.
 #include "precomp.hpp"
 #include "corner_stage.hpp"
 
@@ -24,8 +24,7 @@ static bool raisedStart(const WindowData& w, const FitSettings& s, const CornerF
     // (a level below the clipping level is the flat pixels')
     if (upper ? fitHigh < w.censorHigh : fitLow > w.censorLow) return false;
     // one far beyond it is the edges', unless the fit does not explain the window within its noise
-    // (a Tobit minimum of lower gain and blur: a marker's corner on a ground of 4x the clip, 1.86 px
-    // off, its RMSE 2.3x the noise, passed by the residual floor)
+    // (the Tobit likelihood's other minimum, of lower gain and blur: thresholds.md, kClippedLevelShare)
     const bool atClip = upper ? fitHigh <= w.censorHigh + kClippedLevelShare * (w.censorHigh - fitLow)
                               : fitLow >= w.censorLow - kClippedLevelShare * (fitHigh - w.censorLow);
     if (!atClip && residualWithinNoise(fit, w, s, noise)) return false;
@@ -75,15 +74,6 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int ty
     out.noise = noise;
 }
 
-//! the window of the corner c0 (and its straightened frame when the lens is known)
-static bool loadWindow(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
-                       const CornerCell* cell = 0)
-{
-    if (!w.load(img, c0, win, zeroZone, cell) || (s.lens && !w.straighten(*s.lens))) return false;
-    w.censor(s.clipLow, s.clipHigh, s.quantNoise > 0 ? 0.5 : 0.0, std::max(s.quantNoise, kMinCensorNoise * w.halfRange));
-    return true;
-}
-
 //! the fitted corner in image coordinates, c1 (and with a lens, its covariance there: J C J^T with
 //! J = d(image) / d(frame)); CORNER_DIVERGED (c1 = c0) when the frame's corner has no image or is
 //! farther than maxShift from c0 in the image
@@ -118,179 +108,242 @@ static double positionVariance(const CornerFit& f)
     return m + std::sqrt(d * d + f.covXY * f.covXY);
 }
 
-//! the fit of the window w, checked and mapped to the image (st.fit, st.at, st.c1);
-//! start: where the initial values are taken (window coordinates; the bound stays about c0)
-static void fitStart(Point2d c0, const FitSettings& s, const WindowData& w, StageData& scratch, int type,
-                     const Point2d* start, CornerStart& st)
+// ---- the decision procedure: finish()'s attempts, in order, walked by one loop (finish). Each runs
+// when the ones before it left the corner undecided; the first that decides it gives the result.
+//   attempt               runs when                                     kept when
+//   low contrast          the first fit's contrast is within its noise  always: the gradient method's
+//                                                                       result, else the first fit's status
+//   neighbours' cell      neighbourCells, and lines through neighbours  the fit explains its window (the
+//                         on the fitted edges cross the window          first fit's, without a cell)
+//   central half          the window is larger than 5x5                 it explains its window (recentred)
+//   other type            CORNER_TYPE_AUTO, the first fit had a type    it explains its window (recentred)
+//   other type, half      as both above                                 it explains its window (recentred)
+//   caller's window       the cell was fitted, the first fit explained  always: the first fit, biased by the
+//                                                                       neighbours' edges maybe
+//   gradient method       always                                        always (gradientFallback's rules)
+// start() is the first fit (the suggested type on the caller's window, recentred when its position
+// is uncertain); inside a fit, a censored window whose clipped level the fit left at the clip is
+// fitted again from a raised level (raisedStart), the lower cost kept.
+const CornerRefinement::Attempt CornerRefinement::kFinishAttempts[] = {
+    {"low contrast", &CornerRefinement::lowContrast},
+    {"neighbours' cell", &CornerRefinement::neighboursCell},
+    {"central half", &CornerRefinement::centralHalf},
+    {"other type", &CornerRefinement::otherType},
+    {"other type, central half", &CornerRefinement::otherTypeHalf},
+    {"caller's window", &CornerRefinement::callersWindow},
+    {"gradient method", &CornerRefinement::gradientMethod},
+};
+
+CornerFit CornerRefinement::finish(const CornerStart& first, const std::vector<Neighbour>& neighbours, Point2d& c1)
 {
-    const Point2d offset0(c0.x - w.center.x, c0.y - w.center.y);
+    start_ = &first; neighbours_ = &neighbours;
+    fit_ = first.fit; c1_ = first.c1; cell_ = 0;
+    if (first.loaded)  // (else CORNER_OUTSIDE)
+        for (const Attempt& a : kFinishAttempts)
+            if ((this->*a.decide)()) break;
+    c1 = c1_;
+    return fit_;
+}
+
+bool CornerRefinement::load(Point2d at, Size win, Size zeroZone, const CornerCell* cell)
+{
+    if (!w_.load(img_, at, win, zeroZone, cell) || (s_.lens && !w_.straighten(*s_.lens))) return false;
+    w_.censor(s_.clipLow, s_.clipHigh, s_.quantNoise > 0 ? 0.5 : 0.0, std::max(s_.quantNoise, kMinCensorNoise * w_.halfRange));
+    return true;
+}
+
+void CornerRefinement::fitStart(int type, const Point2d* from, CornerStart& st)
+{
+    const Point2d offset0(c0_.x - w_.center.x, c0_.y - w_.center.y);
     CornerFit& fit = st.fit;
-    fitCorner(w, offset0, s, type, fit, scratch, start);
+    fitCorner(w_, offset0, s_, type, fit, scratch_, from);
     // the fitted corner in window coordinates (in a lens-straightened frame it maps back to the
     // image; the edges' angles there are the image's at the window centre), else the input
     Point2d at(fit.x, fit.y), image;
-    if (w.straight) at = w.frame.toImage(at, image) ? image - Point2d(w.center) : offset0;
+    if (w_.straight) at = w_.frame.toImage(at, image) ? image - Point2d(w_.center) : offset0;
     const Point2d moved = at - offset0;
-    st.at = fit.status < CORNER_FAILED && moved.x * moved.x + moved.y * moved.y <= s.maxShift * s.maxShift ? at : offset0;
-    st.c1 = c0;
-    if (fit.status < CORNER_FAILED) fitToImage(w, c0, s.maxShift, fit, st.c1);  // (may find it too far: failed)
+    st.at = fit.status < CORNER_FAILED && moved.x * moved.x + moved.y * moved.y <= s_.maxShift * s_.maxShift ? at : offset0;
+    st.c1 = c0_;
+    if (fit.status < CORNER_FAILED) fitToImage(w_, c0_, s_.maxShift, fit, st.c1);  // (may find it too far: failed)
 }
 
-/** A fit that explains its window with an uncertain position (kRecentreDeviation), nearer another
-window centre than that of the window w it was fitted on: the same type again, from it, on the window of
-size win centred there; st (fit, centre, at, c1) becomes that fit when it explains its window with a
-smaller position variance. Not on a neighbours' cell (its lines are in the caller's window). */
-static void recentre(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
-                     StageData& scratch, CornerStart& st)
+void CornerRefinement::recentre(CornerStart& st)
 {
     const double var = st.fit.status < CORNER_FAILED ? positionVariance(st.fit) : 0.0;
     const Point near(cvRound(st.c1.x), cvRound(st.c1.y));
     if (!(var > kRecentreDeviation * kRecentreDeviation) || near == st.center || near.x < 0 || near.y < 0 ||
-        near.x >= img.cols || near.y >= img.rows || !loadWindow(img, st.c1, win, zeroZone, s, w))
+        near.x >= img_.cols || near.y >= img_.rows || !load(st.c1, win_, zeroZone_))
         return;
     CornerStart next = st;
-    next.center = w.center;
-    const Point2d start(st.c1.x - w.center.x, st.c1.y - w.center.y);
-    fitStart(c0, s, w, scratch, st.fit.type, &start, next);
+    next.center = w_.center;
+    const Point2d from(st.c1.x - w_.center.x, st.c1.y - w_.center.y);
+    fitStart(st.fit.type, &from, next);
     const int iterations = st.fit.iterations + next.fit.iterations;  // (of both)
     if (next.fit.status < CORNER_FAILED && positionVariance(next.fit) < var) st = next;
     st.fit.iterations = iterations;
 }
 
-CornerStart startCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
-                        StageData& scratch)
+CornerStart CornerRefinement::start()
 {
     CornerStart st;
-    st.c1 = c0;
-    if (!(std::isfinite(c0.x) && std::isfinite(c0.y)) || c0.x < 0 || c0.y < 0 || c0.x > img.cols - 1 ||
-        c0.y > img.rows - 1 || !loadWindow(img, c0, win, zeroZone, s, w))
+    st.c1 = c0_;
+    if (!(std::isfinite(c0_.x) && std::isfinite(c0_.y)) || c0_.x < 0 || c0_.y < 0 || c0_.x > img_.cols - 1 ||
+        c0_.y > img_.rows - 1 || !load(c0_, win_, zeroZone_))
         return st;  // CORNER_OUTSIDE
     st.loaded = true;
-    st.center = w.center;
+    st.center = w_.center;
     // the type the window suggests (or the one asked for) on the caller's window
-    fitStart(c0, s, w, scratch, s.params.cornerType, 0, st);
-    recentre(img, c0, win, zeroZone, s, w, scratch, st);
+    fitStart(s_.params.cornerType, 0, st);
+    recentre(st);
     return st;
 }
 
-//! a fit of finishCorner on the window w, recentred (recentre: without a cell); c1 its corner
-static CornerFit recentred(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
-                           StageData& scratch, const CornerCell* cell, const CornerFit& fit, Point2d& c1)
+bool CornerRefinement::keep(const CornerFit& next, const Point2d& c1)
 {
-    if (cell) return fit;
-    CornerStart st;
-    st.fit = fit; st.loaded = true; st.center = w.center; st.c1 = c1;
-    recentre(img, c0, win, zeroZone, s, w, scratch, st);
-    c1 = st.c1;
-    return st.fit;
-}
-
-//! no model explains the window w, or its contrast is within its noise (fit: the failure reported
-//! if this fails too; cell: the corner's cell or 0): the gradient method of cv::cornerSubPix; c1 its corner
-static CornerFit gradientFallback(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
-                                  StageData& scratch, const CornerStart& start, const CornerCell* cell, CornerFit fit,
-                                  int iterations, Point2d& c1)
-{
-    w.load(img, c0, win, zeroZone);  // back to the caller's window (the gradient test is on the pixel grid)
-    // the gradient method of cv::cornerSubPix, where the gradients show a corner (not one edge,
-    // not noise). It keeps its own limit (a point that moves by more than winSize is reset to the
-    // input, which counts as no result) unless CornerModelParams::maxShift is given.
-    Point2d g;
-    if (s.params.gradientFallback && hasGradientCorner(w) &&
-        gradientCorner(img, c0, win, zeroZone, s.criteria, g) && g != c0 &&
-        (s.params.maxShift <= 0 || std::hypot(g.x - c0.x, g.y - c0.y) <= s.params.maxShift))
+    fit_ = next;
+    fit_.iterations = iterations_;
+    c1_ = c1;
+    if (!cell_)  // (recentre: a neighbours' cell's lines are in the caller's window)
     {
-        // where the caller's window gave no initial values (a strongly blurred L-corner whose apex
-        // is off the window's centre: one broad peak of orientations), the gradient corner as the
-        // start of one more fit, on the window centred there; within maxShift of the caller's corner
-        if (start.fit.type < 0 && loadWindow(img, g, win, zeroZone, s, w, cell))
-        {
-            CornerFit next;
-            fitCorner(w, Point2d(g.x - w.center.x, g.y - w.center.y), s, s.params.cornerType, next, scratch);
-            iterations += next.iterations;
-            Point2d cg = c0;
-            if (next.status < CORNER_FAILED) fitToImage(w, c0, s.maxShift, next, cg);
-            // (the fit's own bound is about the gradient corner)
-            if (next.status < CORNER_FAILED && std::hypot(cg.x - c0.x, cg.y - c0.y) <= s.maxShift)
-            {
-                fit = next;
-                fit.iterations = iterations;
-                c1 = cg;
-                return recentred(img, c0, win, zeroZone, s, w, scratch, cell, fit, c1);
-            }
-        }
-        const double noise = fit.noise;
-        fit = CornerFit();
-        fit.status = CORNER_GRADIENT;
-        fit.type = CORNER_TYPE_GRADIENT;
-        fit.noise = noise;
-        c1 = g;
+        CornerStart st;
+        st.fit = fit_; st.loaded = true; st.center = w_.center; st.c1 = c1_;
+        recentre(st);
+        fit_ = st.fit; c1_ = st.c1;
     }
-    fit.iterations = iterations;
-    return fit;
+    return true;
 }
 
-CornerFit finishCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const FitSettings& s, WindowData& w,
-                       StageData& scratch, const CornerStart& start, const std::vector<Neighbour>& neighbours, Point2d& c1)
+bool CornerRefinement::windowFit(Size win, Size zeroZone, int type)
 {
-    CornerFit fit = start.fit;
-    c1 = start.c1;
-    if (!start.loaded) return fit;  // CORNER_OUTSIDE
+    if (!load(c0_, win, zeroZone, cell_)) return false;
+    CornerFit next;
+    fitCorner(w_, Point2d(c0_.x - w_.center.x, c0_.y - w_.center.y), s_, type, next, scratch_);
+    iterations_ += next.iterations;
+    if (next.status < CORNER_FAILED) fitToImage(w_, c0_, s_.maxShift, next, c1_);
+    return next.status < CORNER_FAILED && keep(next, c1_);
+}
+
+Size CornerRefinement::halfWindow() const { return Size(std::max(2, win_.width / 2), std::max(2, win_.height / 2)); }
+
+int CornerRefinement::otherTypeOf() const
+{
+    // the first fit's type (-1: it had no start, the initial values failed); -2: none to try
+    if (s_.params.cornerType != CORNER_TYPE_AUTO) return -2;
+    const int first = fit0Type_;
+    return first == CORNER_TYPE_X ? (int)CORNER_TYPE_L : first == CORNER_TYPE_L ? (int)CORNER_TYPE_X : -2;
+}
+
+bool CornerRefinement::lowContrast()
+{
     // a contrast within the window's noise (or below minContrast): no other model or window will
     // show more; where the gradients show a corner, cv::cornerSubPix would still move it
-    if (fit.status == CORNER_LOW_CONTRAST)
-        return gradientFallback(img, c0, win, zeroZone, s, w, scratch, start, 0, fit, fit.iterations, c1);
+    if (fit_.status != CORNER_LOW_CONTRAST) return false;
+    iterations_ = fit_.iterations;
+    gradientFallback();
+    return true;
+}
+
+bool CornerRefinement::neighboursCell()
+{
     // where the lines through neighbours on the fitted edges cross the window, the fit again on
     // the corner's cell
-    CornerCell cellData;
-    const CornerCell* cell = 0;
-    if (s.params.neighbourCells && cornerCell(fit, start.center, win, start.at, neighbours, cellData))
+    if (s_.params.neighbourCells && cornerCell(fit_, start_->center, win_, start_->at, *neighbours_, cellData_) &&
+        load(c0_, win_, zeroZone_, &cellData_))
     {
-        if (loadWindow(img, c0, win, zeroZone, s, w, &cellData))
-        {
-            cell = &cellData;
-            fitCorner(w, Point2d(c0.x - w.center.x, c0.y - w.center.y), s, s.params.cornerType, fit, scratch);
-            fit.iterations += start.fit.iterations;
-            c1 = c0;
-            if (fit.status < CORNER_FAILED) fitToImage(w, c0, s.maxShift, fit, c1);
-        }
+        cell_ = &cellData_;
+        fitCorner(w_, Point2d(c0_.x - w_.center.x, c0_.y - w_.center.y), s_, s_.params.cornerType, fit_, scratch_);
+        fit_.iterations += start_->fit.iterations;
+        c1_ = c0_;
+        if (fit_.status < CORNER_FAILED) fitToImage(w_, c0_, s_.maxShift, fit_, c1_);
     }
-    if (fit.status < CORNER_FAILED) return fit;
-    int iterations = fit.iterations;
-    // then, while no fit explains its window: the same type on the central half of the window
-    // (a neighbouring corner, curved edges or uneven light at the rim), and the other type on the
-    // whole window and on its half; the first failure is the one reported
-    const Size half(std::max(2, win.width / 2), std::max(2, win.height / 2));
-    const Size zzHalf(std::min(zeroZone.width, half.width - 1), std::min(zeroZone.height, half.height - 1));
-    const bool autoType = s.params.cornerType == CORNER_TYPE_AUTO;
-    const int first = fit.type >= 0 ? fit.type : (int)s.params.cornerType;  // -1: no start (init failed)
-    const int other = first == CORNER_TYPE_X ? (int)CORNER_TYPE_L : first == CORNER_TYPE_L ? (int)CORNER_TYPE_X : -2;
-    const struct { int type; bool half; } tries[] = {{first, true}, {other, false}, {other, true}};
-    const int ntries = autoType && other != -2 ? 3 : 1;
-    for (int t = 0; t < ntries; t++)
+    iterations_ = fit_.iterations;
+    // (the retries' type: the first fit's, or the one asked for where it had no start)
+    fit0Type_ = fit_.type >= 0 ? fit_.type : (int)s_.params.cornerType;
+    return fit_.status < CORNER_FAILED;
+}
+
+bool CornerRefinement::centralHalf()
+{
+    // a neighbouring corner, curved edges or uneven light at the rim
+    const Size half = halfWindow();
+    return half != win_ && windowFit(half, halfZeroZone(), fit0Type_);
+}
+
+bool CornerRefinement::otherType()
+{
+    const int other = otherTypeOf();
+    return other != -2 && windowFit(win_, zeroZone_, other);
+}
+
+bool CornerRefinement::otherTypeHalf()
+{
+    const int other = otherTypeOf();
+    const Size half = halfWindow();
+    return other != -2 && half != win_ && windowFit(half, halfZeroZone(), other);
+}
+
+Size CornerRefinement::halfZeroZone() const
+{
+    const Size half = halfWindow();
+    return Size(std::min(zeroZone_.width, half.width - 1), std::min(zeroZone_.height, half.height - 1));
+}
+
+bool CornerRefinement::callersWindow()
+{
+    // no fit on the cell: the caller's window explained, if biased by the neighbours' edges
+    if (!(cell_ && start_->fit.status < CORNER_FAILED)) return false;
+    fit_ = start_->fit;
+    fit_.iterations = iterations_;
+    c1_ = start_->c1;
+    return true;
+}
+
+bool CornerRefinement::gradientMethod()
+{
+    gradientFallback();
+    return true;
+}
+
+void CornerRefinement::gradientFallback()
+{
+    w_.load(img_, c0_, win_, zeroZone_);  // back to the caller's window (the gradient test is on the pixel grid)
+    fit_.iterations = iterations_;
+    // the gradient method of cv::cornerSubPix, where the gradients show a corner (not one edge,
+    // not noise)
+    Point2d g;
+    if (!(s_.params.gradientFallback && hasGradientCorner(w_) &&
+          gradientCorner(img_, c0_, win_, zeroZone_, s_.criteria, g) && g != c0_))
+        return;
+    // its point must stay in the window: inside the ellipse inscribed in it, or within
+    // CornerModelParams::maxShift when given (cv::cornerSubPix resets a point only beyond winSize
+    // on an axis, and returns a drift to the window's corners); farther, the input is kept
+    const double dx = g.x - c0_.x, dy = g.y - c0_.y;
+    const bool inWindow = s_.params.maxShift > 0 ? std::hypot(dx, dy) <= s_.params.maxShift
+                                                 : (dx * dx) / (win_.width * win_.width) + (dy * dy) / (win_.height * win_.height) <= 1;
+    // where the caller's window gave no initial values (a strongly blurred L-corner whose apex
+    // is off the window's centre: one broad peak of orientations), the gradient corner as the
+    // start of one more fit, on the window centred there; within maxShift of the caller's corner
+    if (inWindow && start_->fit.type < 0 && load(g, win_, zeroZone_, cell_))
     {
-        if (tries[t].half && half == win) continue;
-        if (!loadWindow(img, c0, tries[t].half ? half : win, tries[t].half ? zzHalf : zeroZone, s, w, cell)) continue;
         CornerFit next;
-        fitCorner(w, Point2d(c0.x - w.center.x, c0.y - w.center.y), s, tries[t].type, next, scratch);
-        iterations += next.iterations;
-        if (next.status < CORNER_FAILED) fitToImage(w, c0, s.maxShift, next, c1);
-        if (next.status < CORNER_FAILED)
+        fitCorner(w_, Point2d(g.x - w_.center.x, g.y - w_.center.y), s_, s_.params.cornerType, next, scratch_);
+        iterations_ += next.iterations;
+        Point2d cg = c0_;
+        if (next.status < CORNER_FAILED) fitToImage(w_, c0_, s_.maxShift, next, cg);
+        // (the fit's own bound is about the gradient corner)
+        if (next.status < CORNER_FAILED && std::hypot(cg.x - c0_.x, cg.y - c0_.y) <= s_.maxShift)
         {
-            fit = next;
-            fit.iterations = iterations;
-            return recentred(img, c0, win, zeroZone, s, w, scratch, cell, fit, c1);
+            keep(next, cg);
+            return;
         }
     }
-    if (cell && start.fit.status < CORNER_FAILED)
-    {
-        // no fit on the cell: the caller's window explained, if biased by the neighbours' edges
-        fit = start.fit;
-        fit.iterations = iterations;
-        c1 = start.c1;
-        return fit;
-    }
-    return gradientFallback(img, c0, win, zeroZone, s, w, scratch, start, cell, fit, iterations, c1);
+    const double noise = fit_.noise;
+    fit_ = CornerFit();
+    fit_.status = inWindow ? CORNER_GRADIENT : CORNER_DIVERGED;
+    fit_.type = CORNER_TYPE_GRADIENT;
+    fit_.noise = noise;
+    fit_.iterations = iterations_;
+    c1_ = inWindow ? g : c0_;
 }
 
 }} // namespace cv::subpix

@@ -40,9 +40,7 @@ unsigned lightPlanes(const Normal& ne, unsigned free)
 
 //! a step of the corner below eps ends a stage only when the cost decrease it predicts is at most
 //! this many residual variances (the variance at the current point: an upper bound far from the
-//! optimum): such a step of an L-corner (15 x 15, sigma_f 1.5, sigma_n 2) whose blur moved from 0.5
-//! to 1 px predicted 149 and had ended 0.24 px off, its RMSE 5x the noise; the last steps of the
-//! speed board's corners at winSize 2-7 predict at most 25
+//! optimum): a small step of the corner may still change the blur a lot (thresholds.md)
 constexpr double kSettledChi2 = 50.0;
 
 struct Stage
@@ -96,12 +94,11 @@ struct CornerProblem
     double stepSize2(const State&, const Vec& d) const { return d[P_X] * d[P_X] + d[P_Y] * d[P_Y]; }
 };
 
-//! the small windows' stage takes its first step on the tanh form (tanhStep) from this many pixels
-//! (7 x 7: the exact pass 0.68 us, the tanh one 0.60; at 5 x 5 the fits of the speed board took more
-//! steps, their RMS error 0.176 -> 0.184 px)
+//! the small windows' stage takes its first step on the tanh form (tanhStep) from this many pixels:
+//! below, the cheaper pass does not pay for the steps it adds (thresholds.md)
 constexpr int kTanhStepPixels = 40;
 
-/** The first step of the exact model's stage pb from x on the tanh form (its pass costs 60-70 % of the
+/** The first step of the exact model's stage pb from x on the tanh form (a cheaper pass than the
 exact one's), taken without evaluating the tanh form again: kept (x moved, ne the exact normal
 equations there, lm told so) when the exact cost there is below the tanh form's at x; the passes
 it took. */
@@ -118,9 +115,46 @@ int tanhStep(const CornerProblem& pb, CornerProblem::State& x, Normal& ne, LMSet
     x = x1;
     lm.evaluated = true;
     lm.prevStep2 = pb.stepSize2(x, d);
-    lm.maxIters -= 1;  // (the step taken; lmStage asks for maxIters > 1)
+    lm.maxIters -= 1;  // (the step taken; ModelFit::stage asks for maxIters > 1)
     return 2;
 }
+
+//! the fit of one corner in progress: its parameters, the normal equations there, the free ones
+struct FitState
+{
+    double p[NPARAMS];
+    Normal ne;
+    unsigned free;
+    int status = CORNER_MAX_ITER;
+    int iterations = 0;
+};
+
+/** The fit of one corner type to a window (fitModel): the window w, the stage's pixels and scratch sd,
+the settings, the shape (CORNER_TYPE_X or _L), the pixel quadrature, the caller's corner (offset: the
+maxShift bound) and the fit in progress (fs); its stages as methods. */
+class ModelFit
+{
+public:
+    ModelFit(const WindowData& w_, Point2d offset_, const FitSettings& s_, int shape_, StageData& sd_)
+        : w(w_), sd(sd_), s(s_), shape(shape_), quad(sd_.quadrature(s_.params.pixelQuadrature)), offset(offset_) {}
+    //! the schedule from the initial parameters p0
+    void run(const double* p0, CornerFit& out);
+
+private:
+    Stage stage(int maxIters, double eps, double* p, Normal& ne, unsigned free, bool fromStart = false);
+    bool finalStep(bool testLight);
+    void curvatureTest(int maxIters);
+    void result(CornerFit& out) const;
+    void ridgeDeviation(int maxIters, CornerFit& out);
+
+    const WindowData& w;
+    StageData& sd;
+    const FitSettings& s;
+    const int shape;
+    const PixelQuadrature& quad;
+    const Point2d offset;
+    FitState fs;
+};
 
 /** Levenberg–Marquardt on the stage's pixels (sd), from p (updated in place) for at most maxIters
 steps, stopping when the corner moves by less than eps, the parameters free. ne receives the
@@ -129,9 +163,7 @@ initial values; the stage also stops on the rate test, and its first step is on 
 (tanhStep: the exact model, no censored pixel, kTanhStepPixels; the rate test ends the stage at the
 exact step after it: without it, the coarse stage of 23 x 23 windows took 3.43 instead of 3.09
 passes per corner, with it 3.01). */
-Stage lmStage(const WindowData& w, StageData& sd, const FitSettings& s, int shape, const PixelQuadrature& quad,
-              Point2d offset, int maxIters, double eps, double* p, Normal& ne, unsigned free,
-              bool fromStart = false)
+Stage ModelFit::stage(int maxIters, double eps, double* p, Normal& ne, unsigned free, bool fromStart)
 {
     const CornerProblem pb{s, sd, quad, shape, free, offset, (double)std::max(w.halfW, w.halfH), s.params.model,
                            sd.coarse ? kCoarseMinSigma : kMinSigma};
@@ -222,25 +254,12 @@ constexpr double kFinalStep = 0.25;
 //! chi^2 with 2 degrees of freedom at p = 0.001
 constexpr double kCurvatureChi2 = 13.8;
 
-namespace {
-
-//! the fit of one corner in progress: its parameters, the normal equations there, the free ones
-struct FitState
-{
-    double p[NPARAMS];
-    Normal ne;
-    unsigned free;
-    int status = CORNER_MAX_ITER;
-    int iterations = 0;
-};
-
 /** The coarse stage's last step is below kCoarseEps: the solution is within a few hundredths of a
 pixel of the optimum over the fine pixels (sd). One Gauss–Newton step there on the linearised
 model, without evaluating the model again (as cv::cornerSubPix takes its last step); the cost is
 the linearised one. The same normal equations tell whether the window shows uneven light
 (testLight: lightPlanes). False when the step is not one to take on the linearised model. */
-bool finalStep(const FitSettings& s, int shape, const PixelQuadrature& quad, Point2d offset, bool testLight,
-               StageData& sd, FitState& fs)
+bool ModelFit::finalStep(bool testLight)
 {
     CornerModel f0;
     if (!f0.set(s.params.model, fs.p, s.params.tanhRho, shape)) return false;
@@ -268,13 +287,12 @@ bool finalStep(const FitSettings& s, int shape, const PixelQuadrature& quad, Poi
 
 //! curved edges from the straight solution (CornerModelParams::curvedEdges), kept when the two
 //! curvatures lower the cost significantly (kCurvatureChi2)
-void curvatureTest(const WindowData& w, StageData& sd, const FitSettings& s, int shape, const PixelQuadrature& quad,
-                   Point2d offset, int maxIters, FitState& fs)
+void ModelFit::curvatureTest(int maxIters)
 {
     double pc[NPARAMS];
     std::copy(fs.p, fs.p + NPARAMS, pc);
     Normal nc;
-    const Stage cs = lmStage(w, sd, s, shape, quad, offset, maxIters, s.eps, pc, nc, fs.free | FREE_CURVED);
+    const Stage cs = stage(maxIters, s.eps, pc, nc, fs.free | FREE_CURVED);
     fs.iterations += cs.iterations;
     const double var = fs.ne.variance(freeCount(fs.free | FREE_CURVED));
     if ((cs.status == CORNER_CONVERGED || cs.status == CORNER_MAX_ITER) && fs.ne.cost - nc.cost > kCurvatureChi2 * var)
@@ -284,12 +302,10 @@ void curvatureTest(const WindowData& w, StageData& sd, const FitSettings& s, int
     }
 }
 
-} // namespace
-
 //! the fit's result: its status, the canonical parameters and the position covariance
-static void fitResult(const WindowData& w, Point2d offset, const FitSettings& s, int shape, int nFit, const FitState& fs,
-                      CornerFit& out)
+void ModelFit::result(CornerFit& out) const
 {
+    const int nFit = sd.n;
     const double* p = fs.p;
     const Normal& ne = fs.ne;
     const int status = fs.status;
@@ -356,15 +372,11 @@ static void fitResult(const WindowData& w, Point2d offset, const FitSettings& s,
 constexpr double kRidgeFactor = 1.25;
 constexpr double kRidgeMaxFactor = 8.0;
 //! ridgeDeviation looks at fits whose clipped level lies beyond the clip by at least this share of
-//! the step between the levels (the protocol's corners whose bright level is at the clip, 0.91-1.09x
-//! their bound, took 15 % longer at 31 x 31 with the scan; markers on a ground of 1.2x the clip,
-//! 0.17 of the step, were within 4 of their deviations without it)
+//! the step between the levels: nearer the clip the scan costs time and finds nothing (thresholds.md)
 constexpr double kRidgeMinExcess = 0.25;
 //! the fits within this many residual variances of the fit's cost bound its position's deviation
 //! (the 4-sigma region of a chi^2 with one degree of freedom)
 constexpr double kRidgeMaxChi2 = 16.0;
-
-namespace {
 
 /** A censored fit whose clipped level lies beyond the clipping level by kRidgeMinExcess of the step or
 more has seen the edges to the clipped side only in the lower part of their step: lower steps with
@@ -375,8 +387,7 @@ likelihood along it: the fit again with the step between the levels held at kRid
 value (the level of the visible side held, the rest free, each from the one before), up and down while
 within kRidgeMaxChi2 residual variances of the fit's cost; each fit j, Delta_j variances above it with
 its corner moved by d_j, makes the position's deviation along d_j at least |d_j| / sqrt(max(Delta_j, 1)). */
-void ridgeDeviation(const WindowData& w, StageData& sd, const FitSettings& s, int shape, const PixelQuadrature& quad,
-                    Point2d offset, int maxIters, const FitState& fs, CornerFit& out)
+void ModelFit::ridgeDeviation(int maxIters, CornerFit& out)
 {
     if (w.clippedSide() == 0) return;  // (none, or both sides)
     const bool upper = w.clippedSide() > 0;
@@ -402,7 +413,7 @@ void ridgeDeviation(const WindowData& w, StageData& sd, const FitSettings& s, in
             q[P_GAIN] = g;
             q[P_OFFSET] = 0.5 * (visible + level);
             Normal ne;
-            const Stage st = lmStage(w, sd, s, shape, quad, offset, maxIters, s.eps, q, ne, fs.free & ~(1u << P_GAIN));
+            const Stage st = stage(maxIters, s.eps, q, ne, fs.free & ~(1u << P_GAIN));
             out.iterations += st.iterations;
             const double delta = (ne.cost - fs.ne.cost) / var;
             if ((st.status != CORNER_CONVERGED && st.status != CORNER_MAX_ITER) || !(delta <= kRidgeMaxChi2)) break;
@@ -418,8 +429,6 @@ void ridgeDeviation(const WindowData& w, StageData& sd, const FitSettings& s, in
     out.covXX = C(0, 0); out.covXY = 0.5 * (C(0, 1) + C(1, 0)); out.covYY = C(1, 1);
 }
 
-} // namespace
-
 /** The schedule: a coarse stage on a quarter of the pixels (every other row and column) until the
 corner moves by less than kCoarseEps, or the steps shrink fast enough that the move they leave is
 (the rate test, LMSettings::rateTest), its first step on the tanh form (tanhStep); then the final
@@ -428,28 +437,24 @@ as the ideal step), or the Levenberg–Marquardt iterations on them when that st
 windows (a coarse grid below kCoarseGridPixels) run that stage on all pixels: its last step, whose
 move with those it leaves is below eps, is the final step (taken without evaluating the model
 again). Then the optional curvature test and the result. */
-void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int shape, const double* p0, CornerFit& out,
-              StageData& sd)
+void ModelFit::run(const double* p0, CornerFit& out)
 {
     out = CornerFit();
     out.type = shape;
-    FitState fs;
     std::copy(p0, p0 + NPARAMS, fs.p);
-    const PixelQuadrature& quad = sd.quadrature(s.params.pixelQuadrature);
     const bool sparse = (size_t)w.fitPixels(true).n >= kCoarseGridPixels;
     // the illumination planes: free throughout (CORNER_LIGHT_PLANES), or freed by the score test
     // at the final step of large windows (CORNER_LIGHT_AUTO; see lightPlanes)
     fs.free = s.params.illumination == CORNER_LIGHT_PLANES ? (unsigned)(FREE_STRAIGHT | FREE_PLANES) : (unsigned)FREE_STRAIGHT;
     // (not in a lens-straightened frame: its pixels are not a uniform grid and the image's blur
-    // varies across it, which the planes' columns partly take up: + lens at k1 = -5 went from
-    // 0.99x to 1.20x its bound with the test, distortion.md)
+    // varies across it, which the planes' columns partly take up: thresholds.md)
     const bool testLight = s.params.illumination == CORNER_LIGHT_AUTO && sparse && !w.straight;
     Stage coarse, fine;
     if (s.maxIters > 1 || !sparse)
     {
         sd.select(w, sparse);
         if (sd.coarse) fs.p[P_SIGMA] = std::max(fs.p[P_SIGMA], kCoarseMinSigma);  // (the grid's blur range: CornerProblem::minSigma)
-        coarse = lmStage(w, sd, s, shape, quad, offset, sparse ? s.maxIters - 1 : s.maxIters, std::max(s.eps, kCoarseEps), fs.p, fs.ne, fs.free, true);
+        coarse = stage(sparse ? s.maxIters - 1 : s.maxIters, std::max(s.eps, kCoarseEps), fs.p, fs.ne, fs.free, true);
         if (coarse.status == CORNER_DIVERGED || coarse.status == CORNER_DEGENERATE)
         {
             out.status = coarse.status; out.iterations = coarse.iterations;
@@ -459,20 +464,26 @@ void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int sha
     const int fineIters = std::max(1, s.maxIters - std::max(0, coarse.iterations - 1));
     sd.select(w, false);
     if (!sparse) { fine = coarse; coarse = Stage(); }
-    else if (coarse.status == CORNER_CONVERGED && finalStep(s, shape, quad, offset, testLight, sd, fs))
+    else if (coarse.status == CORNER_CONVERGED && finalStep(testLight))
     {
         fine.status = CORNER_CONVERGED;
         fine.iterations = 1;
     }
     else
-        fine = lmStage(w, sd, s, shape, quad, offset, fineIters, s.eps, fs.p, fs.ne, fs.free);
+        fine = stage(fineIters, s.eps, fs.p, fs.ne, fs.free);
     fs.status = fine.status;
     fs.iterations = coarse.iterations + fine.iterations;
     if (s.params.curvedEdges && fs.status != CORNER_DIVERGED && fs.status != CORNER_DEGENERATE)
-        curvatureTest(w, sd, s, shape, quad, offset, fineIters, fs);
+        curvatureTest(fineIters);
     out.iterations = fs.iterations;
-    fitResult(w, offset, s, shape, sd.n, fs, out);
-    if (out.status < CORNER_FAILED && sd.x.n > 0) ridgeDeviation(w, sd, s, shape, quad, offset, fineIters, fs, out);
+    result(out);
+    if (out.status < CORNER_FAILED && sd.x.n > 0) ridgeDeviation(fineIters, out);
+}
+
+void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int shape, const double* p0, CornerFit& out,
+              StageData& sd)
+{
+    ModelFit(w, offset, s, shape, sd).run(p0, out);
 }
 
 }} // namespace cv::subpix

@@ -12,13 +12,20 @@ namespace cv {
 
 namespace {
 
-//! the first fit of every corner on the caller's window (startCorner)
+//! what every corner of one call shares: the image, the settings, the window and zero zone
+struct CornerCall
+{
+    const Mat& img;
+    const subpix::FitSettings& s;
+    Size win, zz;
+};
+
+//! the first fit of every corner on the caller's window (CornerRefinement::start)
 class CornerStartBody : public ParallelLoopBody
 {
 public:
-    CornerStartBody(const Mat& img, const Point2d* pts, subpix::CornerStart* starts, const subpix::FitSettings& s,
-                    Size win, Size zz)
-        : img_(img), pts_(pts), starts_(starts), s_(s), win_(win), zz_(zz) {}
+    CornerStartBody(const CornerCall& call, const Point2d* pts, subpix::CornerStart* starts)
+        : call_(call), pts_(pts), starts_(starts) {}
 
     void operator()(const Range& range) const CV_OVERRIDE
     {
@@ -27,24 +34,22 @@ public:
         static thread_local subpix::WindowData w;
         static thread_local subpix::StageData scratch;
         for (int n = range.start; n < range.end; n++)
-            starts_[n] = subpix::startCorner(img_, pts_[n], win_, zz_, s_, w, scratch);
+            starts_[n] = subpix::CornerRefinement(call_.img, pts_[n], call_.win, call_.zz, call_.s, w, scratch).start();
     }
 
 private:
-    const Mat& img_;
+    const CornerCall& call_;
     const Point2d* pts_;
     subpix::CornerStart* starts_;
-    const subpix::FitSettings& s_;
-    Size win_, zz_;
 };
 
-//! then the rest of each corner (finishCorner), its neighbours where the first fits put them
+//! then the rest of each corner (CornerRefinement::finish), its neighbours where the first fits put them
 class CornerFinishBody : public ParallelLoopBody
 {
 public:
-    CornerFinishBody(const Mat& img, const std::vector<Point2d>& pts, const std::vector<subpix::CornerStart>& starts,
-                     const subpix::CornerIndex* index, Point2d* out, double* res, const subpix::FitSettings& s, Size win, Size zz)
-        : img_(img), pts_(pts), starts_(starts), index_(index), out_(out), res_(res), s_(s), win_(win), zz_(zz) {}
+    CornerFinishBody(const CornerCall& call, const std::vector<Point2d>& pts, const std::vector<subpix::CornerStart>& starts,
+                     const subpix::CornerIndex* index, Point2d* out, double* res)
+        : call_(call), pts_(pts), starts_(starts), index_(index), out_(out), res_(res) {}
 
     void operator()(const Range& range) const CV_OVERRIDE
     {
@@ -65,7 +70,7 @@ public:
             }
             const Point2d c0 = pts_[n];
             Point2d c1;
-            const subpix::CornerFit fit = subpix::finishCorner(img_, c0, win_, zz_, s_, w, scratch, starts_[n], neighbours, c1);
+            const subpix::CornerFit fit = subpix::CornerRefinement(call_.img, c0, call_.win, call_.zz, call_.s, w, scratch).finish(starts_[n], neighbours, c1);
             writeRow(fit, c0, c1, res_ + (size_t)n * CORNER_RESULT_COLS);
             if (fit.status < CORNER_FAILED) out_[n] = c1;  // (else the input position kept)
         }
@@ -103,14 +108,12 @@ private:
         row[CORNER_COL_GAIN_V] = fit.gainV;
     }
 
-    const Mat& img_;
+    const CornerCall& call_;
     const std::vector<Point2d>& pts_;
     const std::vector<subpix::CornerStart>& starts_;
     const subpix::CornerIndex* index_;
     Point2d* out_;
     double* res_;
-    const subpix::FitSettings& s_;
-    Size win_, zz_;
 };
 
 } // namespace
@@ -218,8 +221,9 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
         std::unique_ptr<subpix::CornerIndex> index;
         if (params.neighbourCells && count > 1)
             index.reset(new subpix::CornerIndex(input, subpix::neighbourRadius(winSize.width, winSize.height)));
-        CornerStartBody first(img, input.data(), starts.data(), s, winSize, zeroZone);
-        CornerFinishBody rest(img, input, starts, index.get(), pts.data(), results.ptr<double>(), s, winSize, zeroZone);
+        const CornerCall call{img, s, winSize, zeroZone};
+        CornerStartBody first(call, input.data(), starts.data());
+        CornerFinishBody rest(call, input, starts, index.get(), pts.data(), results.ptr<double>());
         if (params.useThreads)
         {
             parallel_for_(Range(0, count), first);

@@ -8,6 +8,7 @@
 #include "corner_fit.hpp"
 #include "levenberg_marquardt.hpp"
 #include "quad_model.hpp"
+#include "gray.hpp"
 
 namespace cv { namespace subpix {
 
@@ -254,10 +255,17 @@ struct QuadFit
     double inside = 0;
 };
 
+//! the gray patch a band's pixels come from (CV_32F) and its top-left pixel in the image
+struct BandImage
+{
+    const Mat& gray;
+    Point origin;
+};
+
 //! the fit's status: the driver's, then does the model explain the band (the blur, the edges'
 //! levels, the boundary, the residual against the band's own noise)?
 int quadCheck(const QuadFit& f, const QuadProblem& pb, LMStatus lm, double halfRange, const FitSettings& s,
-              int halfWidth, double& noise, const Mat& gray, Point origin)
+              int halfWidth, const BandImage& band, double& noise)
 {
     if (lm == LM_INVALID) return CORNER_DEGENERATE;
     if (lm == LM_DIVERGED) return CORNER_DIVERGED;
@@ -278,7 +286,7 @@ int quadCheck(const QuadFit& f, const QuadProblem& pb, LMStatus lm, double halfR
     // residual: as the corner fit's check (corner_check.cpp), on the band's pixels
     if (!(f.rmse <= kResidualFloor * std::min(minGain, halfRange)))
     {
-        noise = bandNoise(gray, origin, pb.px, s.clipLow, s.clipHigh);
+        noise = bandNoise(band.gray, band.origin, pb.px, s.clipLow, s.clipHigh);
         const double tau = kResidualNoiseRatio + kResidualNoiseSpread / std::sqrt((double)std::max(f.pixels, 1));
         if (!(f.rmse <= tau * std::max(std::max(noise, s.quantNoise), kNoiseFloorShare * 2 * minGain)))
             return CORNER_MODEL_MISMATCH;
@@ -332,7 +340,7 @@ QuadFit fitQuad(const Mat& gray, Point origin, bool clipped, const Point2d* c, i
     for (const BandPixel& p : px) f.pixels += !cens.on || p.side == 0;
     if (lm.linearStep) pb.accumulate(q, ne);  // (the converged step was not evaluated)
     f.rmse = std::sqrt(ne.rss / std::max(f.pixels, 1));
-    f.status = quadCheck(f, pb, lm.status, bandHalfRange(px), s, halfWidth, f.noise, gray, origin);
+    f.status = quadCheck(f, pb, lm.status, bandHalfRange(px), s, halfWidth, BandImage{gray, origin}, f.noise);
     if (f.status >= CORNER_FAILED) return f;
     // covariance of the corners: s^2 (J^T J)^-1, s^2 = rss / (N - NQ)
     const FreeCholesky<NQ> chol(ne.A, (1u << NQ) - 1);
@@ -391,7 +399,7 @@ void writeRows(const QuadFit& f, const Point2d* c0, double* rows)
 
 //! the gray patch (CV_32F) of the image around the quadrilateral and its band; origin: its top-left
 //! pixel; clipped: the image border cut it
-Mat grayPatch(const Mat& img, const Point2d* c, int halfWidth, Point& origin, bool& clipped)
+Mat bandPatch(const Mat& img, const Point2d* c, int halfWidth, Point& origin, bool& clipped)
 {
     double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
     for (int i = 0; i < 4; i++)
@@ -404,20 +412,10 @@ Mat grayPatch(const Mat& img, const Point2d* c, int halfWidth, Point& origin, bo
     clipped = x0 - pad < 0 || y0 - pad < 0 || x1 + pad > img.cols - 1 || y1 + pad > img.rows - 1;
     x0 = std::max(x0 - pad, 0.0); y0 = std::max(y0 - pad, 0.0);
     x1 = std::min(x1 + pad, img.cols - 1.0); y1 = std::min(y1 + pad, img.rows - 1.0);
-    Mat gray;
-    if (!(x0 <= x1 && y0 <= y1)) return gray;
+    if (!(x0 <= x1 && y0 <= y1)) return Mat();
     const Rect r(Point(cvFloor(x0), cvFloor(y0)), Point(cvCeil(x1) + 1, cvCeil(y1) + 1));
     origin = r.tl();
-    if (img.channels() == 1) img(r).convertTo(gray, CV_32F);
-    else
-    {
-        Mat g;
-        Mat src = img(r);
-        if (src.depth() == CV_64F) src.convertTo(src, CV_32F);  // (cvtColor: 8U, 16U, 32F)
-        cvtColor(src, g, img.channels() == 3 ? COLOR_BGR2GRAY : COLOR_BGRA2GRAY);
-        g.convertTo(gray, CV_32F);
-    }
-    return gray;
+    return subpix::grayPatch(img, r);
 }
 
 } // namespace
@@ -454,8 +452,8 @@ void cornerSubPixQuad(InputArray _image, InputOutputArray _corners, int halfWidt
              "cornerSubPixQuad: corners must be 4 points per quadrilateral (std::vector<Point2f>, or an N×1 / 1×N CV_32FC2 / CV_64FC2 matrix)");
 
     // the corner fit's settings: criteria, damping, minimum contrast of the depth; the shift limit
-    // the band's half-width (a marker detector's corners are up to 2.5 px off at sigma_n 10; a line
-    // that far still lies in the band, and the second round's band follows it)
+    // the band's half-width (a line that far off still lies in the band, and the second round's band
+    // follows it)
     subpix::FitSettings s;
     s.params = params;
     s.maxIters = (criteria.type & TermCriteria::COUNT) ? std::min(std::max(criteria.maxCount, 1), 100) : 100;
@@ -481,7 +479,7 @@ void cornerSubPixQuad(InputArray _image, InputOutputArray _corners, int halfWidt
             for (int i = 0; i < 4; i++) finite = finite && std::isfinite(c[i].x) && std::isfinite(c[i].y);
             Point origin;
             bool clipped = true;
-            const Mat gray = finite ? subpix::grayPatch(img, c, halfWidth, origin, clipped) : Mat();
+            const Mat gray = finite ? subpix::bandPatch(img, c, halfWidth, origin, clipped) : Mat();
             if (!gray.empty()) f = subpix::fitQuad(gray, origin, clipped, c, halfWidth, s);
             subpix::writeRows(f, c, results.ptr<double>(4 * k));
             if (f.status < CORNER_FAILED)  // (else the input kept)

@@ -7,27 +7,21 @@
 #include "precomp.hpp"
 #include "corner_fit.hpp"
 #include "model_kernel.hpp"
+#include "gray.hpp"
 
 namespace cv { namespace subpix {
 
 namespace {
 
-//! fills buf with the gray values of the rows/columns that are inside the image
-template<typename T> void fillGray(const Mat& img, Point c, int halfW, int halfH, int stride, float* buf)
+//! fills buf with the gray values (gray.hpp) of the rows/columns that are inside the image
+void fillGray(const Mat& img, Point c, int halfW, int halfH, int stride, float* buf)
 {
-    const int cn = img.channels();
     for (int j = -halfH - 1; j <= halfH + 1; j++)
     {
         const int y = c.y + j;
         if (y < 0 || y >= img.rows) continue;
         const int i0 = std::max(-halfW - 1, -c.x), i1 = std::min(halfW + 1, img.cols - 1 - c.x);
-        const T* p = img.ptr<T>(y) + (c.x + i0) * cn;
-        float* out = buf + (size_t)(j + halfH + 1) * stride + (i0 + halfW + 1);
-        const int len = i1 - i0 + 1;
-        if (cn == 1)
-            for (int i = 0; i < len; i++) out[i] = (float)p[i];
-        else  // BGR(A) to gray with the weights of cv::COLOR_BGR2GRAY
-            for (int i = 0; i < len; i++, p += cn) out[i] = (float)(0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2]);
+        if (i1 >= i0) grayRow(img, y, c.x + i0, i1 - i0 + 1, buf + (size_t)(j + halfH + 1) * stride + (i0 + halfW + 1));
     }
 }
 
@@ -42,13 +36,7 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone, c
     // in the slack the gradients' whole chunks read past them)
     buf.assign((size_t)stride * (2 * halfH + 3) + kGradientSlack, std::numeric_limits<float>::quiet_NaN());
     int expected = 0;
-    switch (img.depth())
-    {
-    case CV_8U:  fillGray<uchar>(img, center, halfW, halfH, stride, buf.data()); break;
-    case CV_16U: fillGray<ushort>(img, center, halfW, halfH, stride, buf.data()); break;
-    case CV_32F: fillGray<float>(img, center, halfW, halfH, stride, buf.data()); break;
-    default:     fillGray<double>(img, center, halfW, halfH, stride, buf.data()); break;
-    }
+    fillGray(img, center, halfW, halfH, stride, buf.data());
     // the pixels outside the corner's cell (the rim too: no gradient reaches across its border)
     int outsideCell = 0;
     for (int j = -halfH - 1; cell && cell->n > 0 && j <= halfH + 1; j++)

@@ -7,8 +7,8 @@
 // compiled for (model_kernel*.cpp), so that no function compiled for one instruction set is shared
 // with another through the linker. With GCC/Clang it is a generic vector that the compiler maps to
 // the target (4 SSE, 2 AVX or 1 AVX-512 registers: the independent parts hide the latency of the
-// formulas' long chains; on AVX2 (Zen 3) 16 floats took 0.92-0.95x the time of 32 per corner at
-// winSize 3-7 and the same at 11-15, 8 floats 1.05-1.15x); elsewhere a plain array the compiler may vectorise.
+// formulas' long chains; 16 against 8 and 32: doc/results/thresholds.md); elsewhere a plain array the
+// compiler may vectorise.
 #ifndef OPENCV_SUBPIX_FLOAT_CHUNK_HPP
 #define OPENCV_SUBPIX_FLOAT_CHUNK_HPP
 #ifndef SUBPIX_SIMD_NS

@@ -5,6 +5,7 @@
 // The gradient fallback: cv::cornerSubPix for the corners no model explains.
 #include "precomp.hpp"
 #include "corner_fit.hpp"
+#include "gray.hpp"
 
 namespace cv { namespace subpix {
 
@@ -25,10 +26,7 @@ bool gradientCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const T
         const Point p(cvRound(c0.x), cvRound(c0.y));
         const Rect roi = Rect(p.x - 2 * win.width - 3, p.y - 2 * win.height - 3, 4 * win.width + 7, 4 * win.height + 7) &
                          Rect(0, 0, img.cols, img.rows);
-        Mat patch, gray;
-        img(roi).convertTo(patch, CV_32F);
-        if (patch.channels() == 1) gray = patch;
-        else cvtColor(patch, gray, patch.channels() == 3 ? COLOR_BGR2GRAY : COLOR_BGRA2GRAY);
+        const Mat gray = grayPatch(img, roi);
         if (!fits(gray)) return false;
         c[0] -= Point2f((float)roi.x, (float)roi.y);
         cornerSubPix(gray, c, win, zeroZone, crit);

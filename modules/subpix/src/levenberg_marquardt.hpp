@@ -28,7 +28,7 @@ namespace cv { namespace subpix {
 /** Cholesky factorisation M = L L^T of the block of the free parameters (bit i of free: parameter
 i) of a symmetric N x N matrix, damped: of M + mu diag(M) (diagonal entries at least 1e-12 for the
 damping); ok = false when that block is not positive definite. The factorisation and the solve run
-at the block's size as a compile-time constant (a 7 x 7 block: 0.11 instead of 0.29 us). */
+at the block's size as a compile-time constant (faster than at a run-time size: thresholds.md). */
 template<int N> struct FreeCholesky
 {
     typedef Eigen::Matrix<double, N, N> Mat;

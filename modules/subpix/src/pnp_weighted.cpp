@@ -214,12 +214,39 @@ int targetShape(const std::vector<Point3d>& objA)
     return ev[2] <= 1e-10 * ev[0] ? 1 : 2;
 }
 
-} // namespace
-
-bool solvePnPWeighted(InputArray _obj, InputArray _img, InputArray _K, InputArray _dist, InputArray _w,
-                      OutputArray _rvec, OutputArray _tvec, bool useExtrinsicGuess, TermCriteria criteria)
+//! log of the chi-square survival function P(X > x) for an even number k of degrees of freedom:
+//! exp(-x/2) sum_{j < k/2} (x/2)^j / j!, summed in logs (no underflow for large k or x)
+double logChi2SurvivalEven(double x, int k)
 {
-    CV_INSTRUMENT_REGION();
+    const double h = 0.5 * std::max(x, 0.0);
+    double mx = -HUGE_VAL;
+    std::vector<double> terms(k / 2);
+    for (int j = 0; j < k / 2; j++)
+    {
+        terms[j] = (j > 0 ? j * std::log(h) : 0.0) - std::lgamma(j + 1.0) - h;
+        mx = std::max(mx, terms[j]);
+    }
+    double sum = 0;
+    for (double lt : terms) sum += std::exp(lt - mx);
+    return mx + std::log(sum);
+}
+
+//! d(Rodrigues vector)/d(omega) for the left perturbation exp(omega) R, R = exp([r]x): the
+//! inverse left Jacobian of SO(3), I - [r]x / 2 + (1/th^2 - (1 + cos th) / (2 th sin th)) [r]x^2
+Matx33d rodriguesFromLeft(const Vec3d& r)
+{
+    const double th = norm(r);
+    // the coefficient's series 1/12 + th^2/720 below 1e-4 rad (the closed form cancels there)
+    const double c = th < 1e-4 ? 1.0 / 12 + th * th / 720 : 1 / (th * th) - (1 + std::cos(th)) / (2 * th * std::sin(th));
+    const Matx33d S = skew(r);
+    return Matx33d::eye() - 0.5 * S + c * (S * S);
+}
+
+//! the pose of solvePnPWeighted(Ex); cov (with factor) the covariance of (rvec, tvec) when asked
+bool weightedPose(InputArray _obj, InputArray _img, InputArray _K, InputArray _dist, InputArray _w,
+                  OutputArray _rvec, OutputArray _tvec, bool useExtrinsicGuess, TermCriteria criteria,
+                  Matx66d* cov, double* factor)
+{
     // validate once, up front
     int n = 0, ni = 0;
     const std::vector<Point3d> obj = readPoints<Point3d>(_obj, 3, n);
@@ -247,7 +274,8 @@ bool solvePnPWeighted(InputArray _obj, InputArray _img, InputArray _K, InputArra
     std::vector<Point2d> undA;
     refinementPoints(all, obj, und, pts, objA, undA);
     const int m = (int)pts.size();
-    if (m < 3) return false;
+    // (the covariance needs a residual with degrees of freedom left: 2m - 6 > 0)
+    if (m < (cov ? 4 : 3)) return false;
     // geometry of the target: collinear (degenerate), planar or not
     const int shape = targetShape(objA);
     if (shape == 0) return false;
@@ -282,14 +310,65 @@ bool solvePnPWeighted(InputArray _obj, InputArray _img, InputArray _K, InputArra
     subpix::levenbergMarquardt(pb, x, ne, lm);
     const Matx33d R = x.R;
     const Vec3d t = x.t;
-    const double cost = normalEquations(pts, R, t, 0, 0);
+    Mat6 A = Mat6::Zero();
+    Vec6 g = Vec6::Zero();
+    const double cost = normalEquations(pts, R, t, cov ? &A : 0, cov ? &g : 0);  // (the information for the covariance only)
     Mat rOut;
     Rodrigues(Mat(R), rOut);
     const Vec3d rr(rOut.ptr<double>());
     if (!(std::isfinite(rr[0] + rr[1] + rr[2] + t[0] + t[1] + t[2]) && std::isfinite(cost)))
         return false;
+    if (cov)
+    {
+        // the inverse of the information J^T W J at the pose, in (omega, t) ...
+        const Eigen::LLT<Mat6> llt(A);
+        if (llt.info() != Eigen::Success) return false;
+        const Mat6 Cw = llt.solve(Mat6::Identity());
+        // ... scaled by the residual's variance factor chi^2 / (2m - 6): always for scalar weights
+        // (they carry no scale), for covariances only where the residual rejects them as too small
+        // (its chi-square test at 1 %: a covariance is not inflated by the test's own noise)
+        const int dof = 2 * m - 6;
+        *factor = cost / dof;
+        const bool scale = !pts[0].cov || logChi2SurvivalEven(cost, dof) < std::log(0.01);
+        // ... and mapped to (rvec, tvec): d rvec / d omega, d tvec / d t = I
+        Matx66d T = Matx66d::eye();
+        const Matx33d Jr = rodriguesFromLeft(rr);
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++) T(i, j) = Jr(i, j);
+        Matx66d C;
+        for (int i = 0; i < 6; i++)
+            for (int j = 0; j < 6; j++) C(i, j) = (scale ? *factor : 1.0) * Cw(i, j);
+        *cov = T * C * T.t();
+        *cov = 0.5 * (*cov + cov->t());  // (symmetric to the last bit)
+        if (!checkRange(Mat(*cov))) return false;
+    }
     Mat(rr).copyTo(_rvec);
     Mat(t).copyTo(_tvec);
+    return true;
+}
+
+} // namespace
+
+bool solvePnPWeighted(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix, InputArray distCoeffs,
+                      InputArray weights, OutputArray rvec, OutputArray tvec, bool useExtrinsicGuess, TermCriteria criteria)
+{
+    CV_INSTRUMENT_REGION();
+    return weightedPose(objectPoints, imagePoints, cameraMatrix, distCoeffs, weights, rvec, tvec, useExtrinsicGuess,
+                        criteria, 0, 0);
+}
+
+bool solvePnPWeightedEx(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix, InputArray distCoeffs,
+                        InputArray weights, OutputArray rvec, OutputArray tvec, OutputArray covariance,
+                        double& varianceFactor, bool useExtrinsicGuess, TermCriteria criteria)
+{
+    CV_INSTRUMENT_REGION();
+    Matx66d C;
+    double f = 0;
+    if (!weightedPose(objectPoints, imagePoints, cameraMatrix, distCoeffs, weights, rvec, tvec, useExtrinsicGuess,
+                      criteria, &C, &f))
+        return false;
+    Mat(C).copyTo(covariance);
+    varianceFactor = f;
     return true;
 }
 
@@ -298,6 +377,12 @@ bool solvePnPWeighted(InputArray _obj, InputArray _img, InputArray _K, InputArra
 bool solvePnPWeighted(InputArray, InputArray, InputArray, InputArray, InputArray, OutputArray, OutputArray, bool, TermCriteria)
 {
     CV_Error(Error::StsNotImplemented, "solvePnPWeighted needs OpenCV's calib3d (4.x) or geometry (5.x) module");
+}
+
+bool solvePnPWeightedEx(InputArray, InputArray, InputArray, InputArray, InputArray, OutputArray, OutputArray, OutputArray,
+                        double&, bool, TermCriteria)
+{
+    CV_Error(Error::StsNotImplemented, "solvePnPWeightedEx needs OpenCV's calib3d (4.x) or geometry (5.x) module");
 }
 
 #endif

@@ -77,10 +77,19 @@ namespace {
 distortion and pose onto the plane Z = 0, where cell(i, j) (the cell [i s, (i+1) s) x [j s, (j+1) s),
 0 <= i < cells.width, 0 <= j < cells.height) says whether it is dark; the rest of the plane is
 bright. Then the Gaussian PSF and the integration over each pixel's area. */
-template<typename IsDark>
-void renderTarget(OutputArray _image, Rect roi, const BoardCamera& cam, Size cells, double cellSize, double gMin,
-                  double gMax, double psfSigma, int supersample, IsDark isDark)
+//! the target's cells (their number and side) and the gray levels of the dark ones and the rest
+struct TargetLook
 {
+    Size cells;
+    double cellSize, gMin, gMax;
+};
+
+template<typename IsDark>
+void renderTarget(OutputArray _image, Rect roi, const BoardCamera& cam, const TargetLook& look, double psfSigma,
+                  int supersample, IsDark isDark)
+{
+    const Size cells = look.cells;
+    const double cellSize = look.cellSize, gMin = look.gMin, gMax = look.gMax;
     const double boardW = cells.width * cellSize, boardH = cells.height * cellSize;
     // supersampled grid over the roi plus a margin for the PSF
     const int S = supersample;
@@ -141,7 +150,7 @@ void renderChessboard(OutputArray _image, Rect roi, InputArray _K, InputArray _d
     CV_CheckGE(boardSquares.width, 1, "renderChessboard: the board needs at least one square");
     CV_CheckGE(boardSquares.height, 1, "renderChessboard: the board needs at least one square");
     const BoardCamera cam(_K, _dist, _rvec, _tvec, fisheye, "renderChessboard");
-    renderTarget(_image, roi, cam, boardSquares, squareSize, gMin, gMax, psfSigma, supersample,
+    renderTarget(_image, roi, cam, TargetLook{boardSquares, squareSize, gMin, gMax}, psfSigma, supersample,
                  [](long i, long j) { return (i + j) % 2 == 0; });
 }
 
@@ -154,7 +163,7 @@ void renderPlanarTarget(OutputArray _image, Rect roi, InputArray _K, InputArray 
     const Mat pattern = _pattern.getMat();
     CV_Check(pattern.type(), pattern.type() == CV_8UC1 && !pattern.empty(), "renderPlanarTarget: pattern must be a non-empty CV_8UC1 matrix");
     const BoardCamera cam(_K, _dist, _rvec, _tvec, fisheye, "renderPlanarTarget");
-    renderTarget(_image, roi, cam, pattern.size(), cellSize, gMin, gMax, psfSigma, supersample,
+    renderTarget(_image, roi, cam, TargetLook{pattern.size(), cellSize, gMin, gMax}, psfSigma, supersample,
                  [&](long i, long j) { return pattern.at<uchar>((int)j, (int)i) < 128; });
 }
 

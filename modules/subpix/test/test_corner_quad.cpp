@@ -4,6 +4,8 @@
 #include "test_precomp.hpp"
 #include "../src/normal_cdf.hpp"
 #include "../src/quad_model.hpp"
+#include "../src/corner_fit.hpp"
+#include "../src/gray.hpp"
 
 namespace opencv_test { namespace {
 using namespace subpix_test;
@@ -178,6 +180,69 @@ TEST(Subpix_CornerSubPixQuad, what_it_cannot_fit_keeps_its_input)
             EXPECT_EQ(c0[i], c[i]) << k.what;
         }
     }
+}
+
+// One gray conversion for every API: a BGR or BGRA image reaches the corner fit, the quad fit and
+// the gradient fallback as 0.114 B + 0.587 G + 0.299 R, not rounded (cvtColor rounds 8-bit gray
+// to integers): the corner fit's window and the patches of the others hold the same levels, and
+// each API gives on a colour image exactly what it gives on that gray image.
+TEST(Subpix_Gray, every_api_reads_a_colour_image_with_the_same_gray_levels)
+{
+    MarkerScene ms;
+    const Mat g = ms.renderFloat();
+    RNG rng(11);
+    for (int cn : {3, 4})
+        for (int depth : {CV_8U, CV_16U, CV_32F, CV_64F})
+        {
+            // a colour image whose channels differ (a tint and per-channel noise) and its gray by the rule
+            Mat colour(g.size(), CV_MAKETYPE(depth, cn)), gray(g.size(), CV_32F);
+            const double scale = depth == CV_16U ? 200.0 : 1.0;
+            for (int y = 0; y < g.rows; y++)
+                for (int x = 0; x < g.cols; x++)
+                {
+                    double ch[4];
+                    for (int k = 0; k < cn; k++)
+                        ch[k] = scale * std::min(255.0, std::max(0.0, g.at<float>(y, x) * (0.8 + 0.1 * k) + rng.gaussian(3.0)));
+                    for (int k = 0; k < cn; k++)  // (the values the image holds)
+                        ch[k] = depth == CV_8U || depth == CV_16U ? std::round(ch[k]) : (double)(float)ch[k];
+                    for (int k = 0; k < cn; k++)
+                    {
+                        switch (depth)
+                        {
+                        case CV_8U:  colour.ptr<uchar>(y)[x * cn + k] = (uchar)ch[k]; break;
+                        case CV_16U: colour.ptr<ushort>(y)[x * cn + k] = (ushort)ch[k]; break;
+                        case CV_32F: colour.ptr<float>(y)[x * cn + k] = (float)ch[k]; break;
+                        default:     colour.ptr<double>(y)[x * cn + k] = ch[k]; break;
+                        }
+                    }
+                    gray.at<float>(y, x) = (float)(0.114 * ch[0] + 0.587 * ch[1] + 0.299 * ch[2]);
+                }
+            const std::string what = format("depth %d, %d channels", depth, cn);
+            // the corner fit's window and the other APIs' patch
+            subpix::WindowData w;
+            const Point2d at(60.4, 33.2);
+            ASSERT_TRUE(w.load(colour, at, Size(5, 5), Size(-1, -1))) << what;
+            int compared = 0;
+            for (int j = -6; j <= 6; j++)
+                for (int i = -6; i <= 6; i++, compared++)
+                    ASSERT_EQ(gray.at<float>(w.center.y + j, w.center.x + i), w.row(j)[i]) << what << " window " << i << "," << j;
+            EXPECT_EQ(13 * 13, compared);
+            const Rect roi(20, 10, 50, 40);
+            EXPECT_EQ(0, cv::norm(subpix::grayPatch(colour, roi), gray(roi), NORM_INF)) << what;
+            if (depth != CV_32F) continue;
+            // the APIs on the colour image and on its gray: the same corners and results
+            const TermCriteria crit(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-6);
+            std::vector<Point2f> qc = ms.start(1.0, 5), qg = qc, mc = qc, mg = qc;
+            Mat qrc, qrg, mrc, mrg;
+            cornerSubPixQuad(colour, qc, 5, crit, qrc);
+            cornerSubPixQuad(gray, qg, 5, crit, qrg);
+            EXPECT_EQ(0, cv::norm(qrc, qrg, NORM_INF)) << what;
+            EXPECT_EQ(qg, qc) << what;
+            cornerSubPixModelEx(colour, mc, Size(5, 5), Size(-1, -1), crit, mrc);
+            cornerSubPixModelEx(gray, mg, Size(5, 5), Size(-1, -1), crit, mrg);
+            EXPECT_EQ(0, cv::norm(mrc, mrg, NORM_INF)) << what;
+            EXPECT_EQ(mg, mc) << what;
+        }
 }
 
 TEST(Subpix_CornerSubPixQuad, bad_input)

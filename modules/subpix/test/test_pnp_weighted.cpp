@@ -2,6 +2,7 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 #include "test_precomp.hpp"
+#include "test_pose_views.hpp"
 
 namespace opencv_test { namespace {
 
@@ -27,11 +28,14 @@ struct PnPScene
     }
 };
 
+// the angle of Ra^T Rb from its sine and cosine parts (cv::Rodrigues of a matrix returns 0 below
+// 1e-5 rad, which would make the bounds below vacuous)
 static double rotErrDeg(const Vec3d& a, const Vec3d& b)
 {
     Mat Ra, Rb; Rodrigues(Mat(a), Ra); Rodrigues(Mat(b), Rb);
-    Mat dR = Ra.t() * Rb, r; Rodrigues(dR, r);
-    return cv::norm(r) * 180 / CV_PI;
+    const Matx33d D(Mat(Ra.t() * Rb));
+    const double s = 0.5 * std::sqrt(std::pow(D(2, 1) - D(1, 2), 2) + std::pow(D(0, 2) - D(2, 0), 2) + std::pow(D(1, 0) - D(0, 1), 2));
+    return std::atan2(s, 0.5 * (D(0, 0) + D(1, 1) + D(2, 2) - 1)) * 180 / CV_PI;
 }
 
 TEST(Subpix_PnPWeighted, exact_pose_at_zero_noise)
@@ -149,6 +153,84 @@ TEST(Subpix_PnPWeighted, bad_input)
     projectPoints(line, sc.rvec, sc.tvec, kK, noArray(), lineImg);
     EXPECT_FALSE(solvePnPWeighted(line, lineImg, kK, noArray(), noArray(), r, t));
     EXPECT_EQ(r0, r); EXPECT_EQ(t0, t);  // untouched on failure
+}
+
+// the whitened pose error d = e^T C^-1 e over views of known image noise (test_pose_views.hpp):
+// chi-square with 6 degrees of freedom when C is right (mean 6; its standard error over 500 views
+// 0.15); rotations up to 1.7 rad, where the Rodrigues vector's Jacobian d rvec / d omega is far from
+// the identity
+struct PoseCoverage
+{
+    double meanD2 = 0, medianFactor = 0;
+
+    PoseCoverage(subpix_pose_views::Given given, int views, uint64 seed)
+    {
+        RNG rng(seed);
+        std::vector<double> d2, factor;
+        for (int v = 0; v < views; v++)
+        {
+            const subpix_pose_views::NoisyView nv = subpix_pose_views::noisyView(rng, kK, given);
+            Vec3d r, t;
+            Mat C;
+            double f = 0;
+            if (!solvePnPWeightedEx(nv.obj, nv.img, kK, noArray(), nv.cov, r, t, C, f) || C.rows != 6 || C.cols != 6 || C.type() != CV_64F)
+            {
+                d2.push_back(1e9);
+                continue;
+            }
+            d2.push_back(subpix_pose_views::whitenedPoseError(r, t, nv.rvec, nv.tvec, C));
+            factor.push_back(f);
+        }
+        for (double x : d2) meanD2 += x / views;
+        std::sort(factor.begin(), factor.end());
+        medianFactor = factor.empty() ? 0 : factor[factor.size() / 2];
+    }
+};
+
+TEST(Subpix_PnPWeighted, pose_covariance_coverage)
+{
+    // right covariances: chi-square 6 on average, the residual confirms them (factor ~1)
+    const PoseCoverage right(subpix_pose_views::COVARIANCES_EXACT, 500, 11);
+    EXPECT_NEAR(right.meanD2, 6, 0.9);
+    EXPECT_NEAR(right.medianFactor, 1, 0.1);
+    // covariances nine times too small: the residual's test rejects them and scales the pose's
+    const PoseCoverage small(subpix_pose_views::COVARIANCES_NINE_TIMES_TOO_SMALL, 500, 12);
+    EXPECT_NEAR(small.meanD2, 6, 0.9);
+    EXPECT_NEAR(small.medianFactor, 9, 1.0);
+    // unit weights: the scale from the residual alone
+    const PoseCoverage unit(subpix_pose_views::UNIT_WEIGHTS, 500, 13);
+    EXPECT_NEAR(unit.meanD2, 6, 0.9);
+    // gross errors with zero weight change nothing
+    const PoseCoverage outl(subpix_pose_views::OUTLIERS_ZERO_WEIGHT, 500, 14);
+    EXPECT_NEAR(outl.meanD2, 6, 0.9);
+}
+
+TEST(Subpix_PnPWeighted, pose_covariance_outputs)
+{
+    PnPScene sc(true, 54, 0.3, 21);
+    Vec3d r, t, r1, t1;
+    Mat C;
+    double f = -1;
+    ASSERT_TRUE(solvePnPWeightedEx(sc.obj, sc.img, kK, noArray(), noArray(), r, t, C, f));
+    ASSERT_TRUE(solvePnPWeighted(sc.obj, sc.img, kK, noArray(), noArray(), r1, t1));
+    EXPECT_EQ(r, r1); EXPECT_EQ(t, t1);  // the same pose
+    ASSERT_EQ(C.size(), Size(6, 6)); ASSERT_EQ(C.type(), CV_64F);
+    EXPECT_EQ(cv::norm(C, C.t(), NORM_INF), 0);
+    Mat ev; eigen(C, ev);
+    EXPECT_GT(ev.at<double>(5), 0);
+    EXPECT_GT(f, 0);
+    // with image covariances the factor is the whitened residual per degree of freedom: dimensionless
+    Mat cov(54, 4, CV_64F, Scalar(0));
+    cov.col(0).setTo(0.09); cov.col(3).setTo(0.09);
+    ASSERT_TRUE(solvePnPWeightedEx(sc.obj, sc.img, kK, noArray(), cov, r, t, C, f));
+    EXPECT_NEAR(f, 1, 0.35);
+    // documented false: fewer than 4 weighted points for the covariance (3 suffice for the pose)
+    PnPScene gen(false, 20, 0.3, 22);
+    std::vector<double> three(20, 0.0); three[0] = three[5] = three[11] = 1;
+    const Vec3d r0(9, 9, 9);
+    r = r0;
+    EXPECT_FALSE(solvePnPWeightedEx(gen.obj, gen.img, kK, noArray(), three, r, t, C, f));
+    EXPECT_EQ(r, r0);
 }
 
 TEST(Subpix_PnPWeighted, input_layouts)

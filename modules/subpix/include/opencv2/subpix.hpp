@@ -46,119 +46,16 @@ window around the initial corner by Gauss–Newton iterations with Levenberg–M
   the remainder term \f$\Delta\f$, with \f$\operatorname{erf}(x)\f$ replaced by
   \f$\tanh(\rho_t x)\f$.
 
-The sensor's pixel integration (a box of variance 1/12 px²) is folded into \f$\sigma\f$ by
-default, or integrated by Gauss–Legendre quadrature (CornerModelParams::pixelQuadrature).
-
-The fit of one window (paper Sec. 3.2–3.3, with a schedule of its own):
-1. initial values: the corner from one step of the gradient normal equations of cv::cornerSubPix,
-   \f$\alpha, \beta\f$ from the two peaks of the histogram of gradient orientations,
-   \f$\lambda, \kappa\f$ by regression of the gray levels far from both edges, \f$\sigma\f$ from the
-   gradient profile (\f$\sum|g| / \sum|g|^2 = \sqrt\pi\,\sigma/\lambda\f$ across a blurred step), the
-   two together where the regression's pixels still show the blur (small windows: the mean of
-   \f$\mathrm{erf}(d/\sqrt2\sigma)\f$ over their distances \f$d\f$ to each edge scales \f$\lambda\f$);
-2. coarse stage: Levenberg–Marquardt (damping by the gain ratio, @cite Nielsen1999) on every other
-   row and column of the window until the corner moves by less than max(criteria.epsilon, 0.005 px)
-   (and the step's predicted decrease of the cost is within 50 residual variances: a corner that
-   stays put while the blur or the edges still move far has not converged), or the steps shrink fast
-   enough that the move they leave is (a step s at the rate q of the previous one leaves
-   s q / (1 - q)); its first step (the exact model's X-corner, from 7×7) is taken on the tanh form,
-   whose pass costs less, and kept when the exact cost after it is below the tanh form's before it;
-   on that grid the blur stays above 0.5 px (a sharper edge falls between its samples, and the grid's
-   cost has minima the window's has not), the next stage frees it;
-3. final step: one Gauss–Newton step on all pixels of the window from the coarse solution
-   (Levenberg–Marquardt iterations instead when it would move the corner by more than 0.25 px);
-   windows up to 15×15 (whose every other row and column hold fewer than 50 pixels) run the coarse
-   stage on all pixels instead, and its last step, taken on the linearised model, is the final one;
-4. model check (the fit must explain its window, else #CORNER_MODEL_MISMATCH): the blur is not
-   below the pixel's own (0.2 px), the corner is not held at the maxShift boundary, and the RMSE
-   is below 20 % of the contrast or within \f$1.4 + 3/\sqrt N\f$ of the noise level the window
-   itself shows (the median absolute response of Immerkær's operator, the product of the second
-   differences along x and y, @cite Immerkaer1996);
-5. corner type (#CornerType) and window: the X-corner or the L-corner model, whichever the gray
-   levels far from both edges suggest (two levels on opposite quadrants, or one quadrant against
-   the other three); when it does not pass the check, the same type on the central half of the
-   window (a neighbouring corner, curved edges or uneven light at the rim), then the other type on
-   the whole window and on its half; a fit that passes with an uncertain position (the larger
-   standard deviation of its covariance above 0.5 px: a minimum of a window whose centre is far
-   from the corner) is repeated from it on the window centred there, and the fit with the smaller
-   covariance is kept;
-6. gradient fallback: a window that no model explains, or whose contrast is within its noise
-   (#CORNER_LOW_CONTRAST), but whose gradients are not those of a single edge is refined by cv::cornerSubPix itself (#CORNER_GRADIENT, the same point as
-   cv::cornerSubPix, its own shift limit), so the drop-in is never worse than cv::cornerSubPix;
-   where the caller's window gave no initial values at all (a strongly blurred L-corner whose
-   apex is off the window's centre shows one broad peak of orientations), the model is fitted
-   once more on the window centred at that point first.
-Pixels farther than 4\f$\sigma\f$ from both edges enter as the ideal step (\f$C_f = \pm1\f$,
-\f$\Phi(-4) = 3\cdot10^{-5}\f$). The per-pixel work runs on 32 pixels at a time, compiled for the
-baseline instruction set and, on x86-64, for AVX2+FMA, chosen at run time (cv::checkHardwareSupport;
-results are bit-identical for any number of threads, and may differ in the last float digits
-between instruction sets).
-
-Known lens (CornerModelParams::cameraMatrix, distCoeffs, fisheye): the distortion bends the edges
-inside a window, which the straight-edge model cannot follow (a bias of 0.05 px at k1 = −5 in the
-setting of paper Fig. 9). When the lens is given, every pixel of the window is mapped to its ray
-through the lens and the rays to the gnomonic (pinhole) projection about the ray of the window's
-centre, where the scene's straight lines are straight, scaled to agree with the pixel grid at the
-centre; the model (straight edges, the image's blur) is fitted there, and the corner and its
-covariance are mapped back to the image. The corners stay in image pixels; the angles and curvatures
-in the result are those of the straightened frame, which matches the image's directions at the
-window's centre. Without a lens the fit is unchanged.
-
-Uneven light (CornerModelParams::illumination, #CornerIllumination): a brightness ramp along an edge
-projects onto the position derivative of an X-corner, whose edge polarity flips at the corner, so
-a ramp of 10 % of the contrast per 31 px moves the paper's fit by ten times its Cramér–Rao bound.
-The model gains an offset plane and a gain plane,
-\f[
-I(u, v) = (\kappa + \kappa_u u + \kappa_v v) + (\lambda + \lambda_u u + \lambda_v v)\,C_f(u, v)
-\f]
-(u, v: pixel offsets from the window centre; the result's gain and offset are those at the corner).
-Their slopes are partly confounded with the position, so they are freed only where the window
-shows them: at the final step the normal equations (with the planes' columns) give the decrease
-of the cost a Gauss–Newton step would gain by freeing the offset plane, and then also the gain
-plane (a falloff has both: it scales the offset with the gain); each is freed when that decrease exceeds \f$\chi^2_2(0.99) = 9.21\f$ residual variances (a score
-test). The model check compares the flat parts of the window with the planes' levels, and rejects
-a gain plane that changes the gain by half of it within the window.
-
-Clipped pixels (CornerModelParams::censorClipped): pixels at the clipping levels (0 and 255 for 8U,
-0 and 65535 for 16U, or CornerModelParams::clipLow / clipHigh) tell only that the true level is
-beyond them. They enter the fit as censored observations (a Tobit likelihood, \cite Tobin1958): a
-pixel read at the upper level \f$h\f$ contributes \f$-\log\Phi((\mu - h)/\sigma_n)\f$, \f$\mu\f$ the
-model's gray level and \f$\sigma_n\f$ the window's noise (estimated where no pixel is clipped; the
-level is \f$h - 0.5\f$ for integer depths, where rounding reads \f$h\f$ from there up), and
-likewise at the lower level. So an overexposed square's level is fitted from its blurred edge and
-no longer pulls the corner, and levels within the noise's reach of the limits (a dark square at a
-few gray levels) are not biased by the clipped or by the truncated noise. The covariance is that of
-the censored likelihood. The initial values and the gradient test still see every pixel; a censored
-fit that leaves the clipped side's level at the clipping level (the likelihood has a minimum there,
-near the levels as read) is repeated from the same start with that level raised beyond it, and the
-fit of lower cost is kept; so is one whose level lies farther beyond the clip with a residual above
-the window's noise (a minimum of lower gain and blur). The model check takes a censored side's
-fitted level as any level beyond its clipping level, and wants every quadrant whose fitted level is
-on the visible side of the clip to show uncensored pixels (4, 0.5 px inside both edges: an X-corner
-fitted to a clipped L-corner puts its second dark quadrant where the window reads only the clip). A window where fewer than a tenth of the pixels (or 25) would be left
-uncensored is fitted as it reads; there a fitted level at the clipping level is the clipping's, not
-the corner's (#CORNER_MODEL_MISMATCH: an L-corner on an overexposed ground moves by a pixel and more).
-
-Neighbouring corners (CornerModelParams::neighbourCells): the corners of one call are each other's
-neighbours. A chessboard's neighbouring corners, or a marker's other corners, lie on the corner's
-edges, and the edges through them enter the window once it is wider than about half the spacing,
-where they bias any fit of a single corner. When the lines through the nearest input corner on
-either side along a fitted edge (within 12° of it; a side without one mirrors the other, as a
-board's outer squares end a spacing beyond its last corners), drawn along the other edge, come into
-the window, the corner is fitted again on its cell: the pixels on its side of those lines, a margin of
-\f$3\sigma\f$, half a pixel and the neighbour's uncertainty away (0.3 px where the neighbour's own
-first fit converged and is taken, 1 px where the caller's corner is).
-The result then no longer degrades as the window grows past the spacing. All corners are first fitted
-on the caller's window, then the cells are drawn from those fits, so the results do not depend on the
-order or the threads; corners passed one at a time are fitted whole. Where no fit on the cell explains
-it, the first fit is kept when it did. With a known lens the cell's lines are straight in the image
-(the bend of the distortion within a window is left to the margin).
-
-Marker outlines (cornerSubPixQuad()): a window at a marker's outer corner sees only the first pixels
-of its two edges (it cannot reach past the marker's black border cell, where the bits begin), while
-the corners of a quadrilateral are the intersections of its edges, each seen over its whole
-length. cornerSubPixQuad() fits the four blurred edges of each outline whole, the same Gaussian
-edge profile as the corner model's far from its apex, and returns their intersections.
+The fit and its options, one line each; @ref tutorial_subpix_corner_model has their details:
+- fit of one window (paper Sec. 3.2–3.3): initial values, coarse stage, final step, model check
+  (#CORNER_MODEL_MISMATCH), corner type (#CornerType), gradient fallback (#CORNER_GRADIENT), see
+  @ref tutorial_subpix_corner_model_fit "How the fit works";
+- pixel integration: folded into \f$\sigma\f$, or Gauss–Legendre quadrature (CornerModelParams::pixelQuadrature);
+- Known lens: the fit in the pinhole view where the edges are straight (CornerModelParams::cameraMatrix);
+- Uneven light: offset and gain planes, freed where the window shows them (CornerModelParams::illumination);
+- Clipped pixels: censored observations, a Tobit likelihood (CornerModelParams::censorClipped);
+- Neighbouring corners: the call's other corners bound a window to its cell (CornerModelParams::neighbourCells);
+- Marker outlines: the four edges of a quadrilateral fitted whole (cornerSubPixQuad()).
 */
 
 namespace cv
@@ -181,7 +78,10 @@ Values below #CORNER_FAILED mean the corner was refined (its position was update
 */
 enum CornerStatus
 {
-    CORNER_CONVERGED    = 0,  //!< converged: the coarse stage's last step moved the corner by less than max(criteria.epsilon, 0.005 px) (or the steps shrank fast enough) and the final step was taken (see @ref subpix), or the last Levenberg–Marquardt step moved it by less than criteria.epsilon; and the model explains the window (see #CORNER_MODEL_MISMATCH)
+    /** Converged: either the coarse stage's last step moved the corner by less than max(criteria.epsilon, 0.005 px)
+    (or the steps shrank fast enough) and the final step was taken (see @ref tutorial_subpix_corner_model_fit), or
+    the last Levenberg–Marquardt step moved it by less than criteria.epsilon. */
+    CORNER_CONVERGED    = 0,  //!< converged, and the model explains the window (see #CORNER_MODEL_MISMATCH)
     CORNER_MAX_ITER     = 1,  //!< refined, but criteria.maxCount iterations were reached before convergence
     CORNER_CLIPPED      = 2,  //!< refined from a window clipped by the image border (fewer pixels)
     CORNER_GRADIENT     = 3,  //!< refined by the gradient method of cv::cornerSubPix: no corner model explains the window, or its contrast is below what a model fit needs (CornerModelParams::gradientFallback)
@@ -261,7 +161,10 @@ frees each plane only where the window shows it. */
 enum CornerIllumination
 {
     CORNER_LIGHT_UNIFORM = 0, //!< the paper's model: constant offset and gain (Eq. 1)
-    CORNER_LIGHT_AUTO    = 1, //!< free the offset plane where it lowers the cost significantly, then the gain plane where it lowers it further (score test, \f$\chi^2_2\f$ at p = 0.01) in windows of at least 17×17 pixels (winSize 8) without a lens (CornerModelParams::cameraMatrix); else as #CORNER_LIGHT_UNIFORM
+    /** Score test (\f$\chi^2_2\f$ at p = 0.01): the offset plane is freed where it lowers the cost
+    significantly, then the gain plane where it lowers it further, in windows of at least 17×17 pixels
+    (winSize 8) without a lens (CornerModelParams::cameraMatrix). */
+    CORNER_LIGHT_AUTO    = 1, //!< free each plane only where the window shows it; else as #CORNER_LIGHT_UNIFORM
     CORNER_LIGHT_PLANES  = 2  //!< both planes always free (13 parameters with curved edges)
 };
 
@@ -289,7 +192,7 @@ struct CV_EXPORTS_W_SIMPLE CornerModelParams
     CV_PROP_RW bool   useThreads;      //!< refine the corners in parallel (cv::parallel_for_); results do not depend on it
     CV_PROP_RW int    cornerType;      //!< #CornerType to fit: #CORNER_TYPE_AUTO (X or L per corner), #CORNER_TYPE_X or #CORNER_TYPE_L
     CV_PROP_RW bool   gradientFallback; //!< refine the corners no model explains, or of too low a contrast for a fit, by the gradient method of cv::cornerSubPix (#CORNER_GRADIENT); false: keep them (#CORNER_MODEL_MISMATCH, #CORNER_LOW_CONTRAST)
-    /** The calibrated lens, for corners whose edges the lens distortion bends (see @ref subpix, "Known lens"):
+    /** The calibrated lens, for corners whose edges the lens distortion bends (see @ref tutorial_subpix_corner_model_lens):
     the 3×3 camera matrix of the image the corners are in. Empty (the default): no lens, the
     edges are fitted straight in the image. */
     CV_PROP_RW Mat    cameraMatrix;
@@ -299,7 +202,7 @@ struct CV_EXPORTS_W_SIMPLE CornerModelParams
     CV_PROP_RW bool   censorClipped;   //!< pixels at the clipping levels are censored observations (a Tobit likelihood: an overexposed square's true level is only known to be beyond the level)
     CV_PROP_RW double clipLow;         //!< with censorClipped: pixels <= clipLow or >= clipHigh are censored; clipLow = clipHigh = 0 (default): the depth's limits, 0 and 255 for 8U, 0 and 65535 for 16U, none for float images
     CV_PROP_RW double clipHigh;        //!< see clipLow
-    CV_PROP_RW bool   neighbourCells;  //!< the other corners of the call on a corner's fitted edges bound its window (see @ref subpix, "Neighbouring corners"); false: every window is fitted whole
+    CV_PROP_RW bool   neighbourCells;  //!< the other corners of the call on a corner's fitted edges bound its window (see @ref tutorial_subpix_corner_model_neighbours); false: every window is fitted whole
 };
 
 /** @brief Refines corner locations by fitting a blurred-corner model; a drop-in for cv::cornerSubPix.
@@ -320,7 +223,7 @@ left out of the fit; (-1,-1) means there is no such region.
 @param criteria Iteration stop: at most criteria.maxCount Gauss–Newton iterations (100 when the
 COUNT flag is not set), stopping when the corner moves by less than criteria.epsilon in one step
 (the coarse stage stops at max(criteria.epsilon, 0.005 px), then one step on all pixels follows;
-see @ref subpix for windows up to 15×15).
+see @ref tutorial_subpix_corner_model_fit for windows up to 15×15).
  */
 CV_EXPORTS_W void cornerSubPixModel(InputArray image, InputOutputArray corners, Size winSize,
                                     Size zeroZone, TermCriteria criteria);
@@ -499,6 +402,37 @@ CV_EXPORTS_W bool solvePnPWeighted(InputArray objectPoints, InputArray imagePoin
                                    InputArray distCoeffs, InputArray weights, OutputArray rvec, OutputArray tvec,
                                    bool useExtrinsicGuess = false,
                                    TermCriteria criteria = TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-12));
+
+/** @brief solvePnPWeighted() with the covariance of the pose it returns.
+
+The covariance of \f$(r, t)\f$ (rvec, tvec) to first order: the inverse of the information
+\f$J^T W J\f$ of the weighted residual at the pose, with \f$J\f$ its Jacobian in a rotation
+perturbation \f$\omega\f$ (\f$R \leftarrow \exp([\omega]_\times) R\f$) and \f$t\f$, mapped to
+the Rodrigues vector by \f$\partial r / \partial \omega = J_l^{-1}(r)\f$, the inverse left
+Jacobian of SO(3). With m points of non-zero weight the residual has \f$2m - 6\f$ degrees of
+freedom and varianceFactor is its cost over them, \f$\hat s^2 = \chi^2 / (2m - 6)\f$:
+- weights 2×2 image covariances (those of cornerSubPixModelEx(), columns #CORNER_COL_COV_XX..YY):
+  \f$\chi^2\f$ is the whitened residual, about \f$2m - 6\f$ when the covariances are right; the
+  covariance is \f$(J^T W J)^{-1}\f$, multiplied by \f$\hat s^2\f$ only where \f$\chi^2\f$ lies
+  beyond its 99 % point (the residual shows the image covariances to be too small);
+- scalar weights or none (they set no scale): always \f$\hat s^2 (J^T W J)^{-1}\f$.
+
+cv::solvePnP returns no covariance; this is the estimate users form from cv::projectPoints'
+Jacobian, here in the weighted problem that was solved and with the image covariances' scale.
+
+@param objectPoints, imagePoints, cameraMatrix, distCoeffs, weights, rvec, tvec, useExtrinsicGuess, criteria
+As solvePnPWeighted().
+@param covariance Output 6×6 CV_64F covariance of (rvec, tvec), in their units (rad, the object
+points' unit).
+@param varianceFactor Output \f$\hat s^2\f$ (dimensionless with covariances; with scalar weights
+the variance of a unit-weight residual in the object points' unit, squared).
+@return false, with every output untouched, as solvePnPWeighted(), and when fewer than 4 points
+have non-zero weight or the information matrix is singular.
+ */
+CV_EXPORTS_W bool solvePnPWeightedEx(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
+                                     InputArray distCoeffs, InputArray weights, OutputArray rvec, OutputArray tvec,
+                                     OutputArray covariance, CV_OUT double& varianceFactor, bool useExtrinsicGuess = false,
+                                     TermCriteria criteria = TermCriteria(TermCriteria::COUNT + TermCriteria::EPS, 100, 1e-12));
 
 /** @brief Renders a chessboard seen by a pinhole camera with lens distortion: the exact synthetic
 images used by the module's tests, benchmarks and samples.

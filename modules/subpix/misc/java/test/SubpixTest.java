@@ -103,6 +103,20 @@ public class SubpixTest extends OpenCVTestCase {
         assertEquals(-5.0, tv[0], 0.05);
         assertEquals(-3.5, tv[1], 0.05);
         assertEquals(12.0, tv[2], 0.1);
+        // the pose's covariance, from the corners' covariances (a 6 x 6 matrix, positive diagonal)
+        Mat cov = new Mat(truth.length, 4, CvType.CV_64F);
+        for (int i = 0; i < truth.length; i++) {
+            double xy = results.get(i, Subpix.CORNER_COL_COV_XY)[0];
+            cov.put(i, 0, results.get(i, Subpix.CORNER_COL_COV_XX)[0], xy, xy, results.get(i, Subpix.CORNER_COL_COV_YY)[0]);
+        }
+        Mat r2 = new Mat(), t2 = new Mat(), C = new Mat();
+        double[] factor = new double[1];
+        assertTrue(Subpix.solvePnPWeightedEx(new MatOfPoint3f(obj), c, K, new Mat(), cov, r2, t2, C, factor));
+        assertEquals(6, C.rows());
+        assertEquals(6, C.cols());
+        for (int i = 0; i < 6; i++) assertTrue(C.get(i, i)[0] > 0);
+        assertTrue(factor[0] > 0);
+        assertEquals(tv[2], t2.get(2, 0)[0], 0.1);
     }
 
     public void testBadInputThrows() {

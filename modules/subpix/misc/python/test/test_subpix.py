@@ -1,6 +1,7 @@
 #!/usr/bin/env python
 # Python bindings of the subpix module: the in-tree cv2's (run by OpenCV's modules/python/test/test.py)
 # or, beside a cv2 without the module (opencv-python from PyPI), the pip package subpix's (pytest).
+import os
 import numpy as np
 import cv2 as cv
 
@@ -28,6 +29,17 @@ def scene(shift=(0.8, -0.6), noise=0.0, seed=1):
     truth = np.array([31.3, 32.6])
     init = np.array([[truth + np.array(shift)]], np.float32)
     return img, truth, init
+
+
+def opencv_sample(test, name):
+    # OpenCV's samples/data: the test runner's --repo, or OPENCV_SAMPLES_DATA (the pip package's tests)
+    if os.environ.get('OPENCV_SAMPLES_DATA'):
+        path = os.path.join(os.environ['OPENCV_SAMPLES_DATA'], name)
+    else:
+        path = test.find_file('samples/data/' + name)
+    img = cv.imread(path, cv.IMREAD_GRAYSCALE)
+    test.assertIsNotNone(img, 'cannot read ' + path)
+    return img
 
 
 class subpix_test(NewOpenCVTests):
@@ -77,6 +89,29 @@ class subpix_test(NewOpenCVTests):
         corners, res = sp.cornerSubPixModelEx(img, init.copy(), (8, 8), (-1, -1), crit, params=prm)
         self.assertEqual(res[0, sp.CORNER_COL_STATUS], sp.CORNER_GRADIENT)
         np.testing.assert_array_equal(corners, cv.cornerSubPix(img, init.copy(), (8, 8), (-1, -1), crit))
+
+    def test_drop_in_never_moves_a_point_beyond_its_window(self):
+        # goodFeaturesToTrack on OpenCV's photos: cv::cornerSubPix drifts some points farther than
+        # winSize (it resets only beyond winSize on an axis); the drop-in keeps their input
+        # (CORNER_DIVERGED) and moves no point farther than its window
+        crit = (cv.TERM_CRITERIA_EPS + cv.TERM_CRITERIA_COUNT, 100, 1e-4)
+        far_csp = 0
+        for name in ('building.jpg', 'blox.jpg', 'pic3.png', 'home.jpg'):
+            gray = opencv_sample(self, name)
+            c0 = cv.goodFeaturesToTrack(gray, 200, 0.01, 10)
+            for win in (5, 10):
+                g = cv.cornerSubPix(gray, c0.copy(), (win, win), (-1, -1), crit)
+                m, res = sp.cornerSubPixModelEx(gray, c0.copy(), (win, win), (-1, -1), crit)
+                dg = np.linalg.norm((g - c0).reshape(-1, 2), axis=1)
+                dm = np.linalg.norm((m - c0).reshape(-1, 2), axis=1)
+                far_csp += int(np.sum(dg > win))
+                self.assertEqual(int(np.sum(dm > win)), 0, '%s, win %d' % (name, win))
+                failed = res[:, sp.CORNER_COL_STATUS] >= sp.CORNER_FAILED
+                np.testing.assert_array_equal(m.reshape(-1, 2)[failed], c0.reshape(-1, 2)[failed])
+                # every point cv::cornerSubPix moved beyond the window and the fallback would return: kept
+                grad_far = (dg > win) & (res[:, sp.CORNER_COL_TYPE] == sp.CORNER_TYPE_GRADIENT)
+                self.assertTrue(np.all(res[grad_far, sp.CORNER_COL_STATUS] == sp.CORNER_DIVERGED))
+        self.assertGreater(far_csp, 10)  # (the photos hold such points: the test can fail)
 
     def test_planar_target_renderer(self):
         # a chessboard pattern of cells renders exactly as renderChessboard
@@ -225,6 +260,22 @@ class subpix_test(NewOpenCVTests):
         self.assertTrue(ok)
         self.assertLess(np.linalg.norm(r.reshape(3) - rvec), 1e-8)
         self.assertLess(np.linalg.norm(t.reshape(3) - tvec), 1e-8)
+        # the pose's covariance: from 2x2 image covariances (the outlier's all zero) on noisy points
+        rng = np.random.default_rng(3)
+        noisy = img.reshape(-1, 2) + rng.normal(0, 0.3, (54, 2))
+        cov = np.tile([0.09, 0.0, 0.0, 0.09], (54, 1))
+        cov[5] = 0
+        ok, r, t, C, factor = sp.solvePnPWeightedEx(obj, noisy, K, None, cov)
+        self.assertTrue(ok)
+        self.assertEqual(C.shape, (6, 6))
+        np.testing.assert_array_equal(C, C.T)
+        self.assertGreater(np.linalg.eigvalsh(C).min(), 0)
+        self.assertLess(abs(factor - 1), 0.4)  # chi^2 / (2m - 6) with the right covariances
+        # its standard deviations bound the error (a 6-sigma test on one view)
+        e = np.concatenate([r.reshape(3) - rvec, t.reshape(3) - tvec])
+        self.assertLess(e @ np.linalg.solve(C, e), 36)
+        with self.assertRaises(sp.error):
+            sp.solvePnPWeightedEx(obj, noisy[:10], K, None, None)
 
 
 if __name__ == '__main__':
