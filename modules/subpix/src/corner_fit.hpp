@@ -97,6 +97,11 @@ struct CV_EXPORTS WindowData  // (exported for the tests)
     double censorLow = 0, censorHigh = 0;  // the true gray level is below / above these (gray levels)
     double censorNoise = 0;                // the noise sigma of the censored likelihood
     void censor(float lo, float hi, double rounding, double noiseFloor);
+    //! the clipping level a gray level is at (censor's clipLow, clipHigh): -1 lower, +1 upper, 0 none
+    float clipSide(float g) const;
+    //! for each pixel of fitPixels(false), its place (j + halfH) (2 halfW + 1) + i + halfW on the
+    //! window's grid; false when that is not known (pixels of a straightened frame without a ray)
+    bool fitGrid(std::vector<int>& idx) const;
     //! pixels at a clipping level, none censored (too few would be left): fitted as they read
     bool clippedAsRead() const
     {
@@ -173,6 +178,7 @@ struct FitSettings
     double minContrast = 0;
     double quantNoise = 0;  // rounding noise of integer depths, 1/sqrt(12) gray levels
     const Lens* lens = 0;   // the calibrated lens (CornerModelParams::cameraMatrix), 0 for none
+    bool correlatedNoise = false;  // the reported covariance looks at the residual's correlation (CornerFit::repXX)
     float clipLow = -std::numeric_limits<float>::infinity();  // censored gray levels: <= clipLow, >= clipHigh
     float clipHigh = std::numeric_limits<float>::infinity();
 };
@@ -198,7 +204,10 @@ struct CornerFit
     double noise = 0;       // the window's noise level, 0 when the check did not need it
     double x = 0, y = 0;  // refined corner, in the fit's coordinates (WindowData::fitPixels)
     double rmse = -1, sigma = 0, alpha = 0, beta = 0, gain = 0, offset = 0;
-    double covXX = 0, covXY = 0, covYY = 0;
+    double covXX = 0, covXY = 0, covYY = 0;  // position covariance, the noise white (the fit's decisions)
+    //! the reported one: with the noise's correlation between neighbouring pixels where the residual
+    //! shows it (FitSettings::correlatedNoise, correlatedNoiseCovariance), else cov
+    double repXX = 0, repXY = 0, repYY = 0;
     double curvA = 0, curvB = 0;
     double offsetU = 0, offsetV = 0, gainU = 0, gainV = 0;  // slopes of the illumination planes (fit coordinates)
     double initAlpha = 0, initBeta = 0, initSigma = 0;       // the initial edges and blur (0: no start)
@@ -474,6 +483,18 @@ inline void PixelQuadrature::set(int n)
         }
 }
 
+//! model value K + Lambda C at pixel (u, v) of parameters p, from the pixel's average C of C_f and
+//! dC[0..NGEOM) of its derivatives (the offset and gain planes K, Lambda at the pixel centre), and
+//! its Jacobian J[0..NPARAMS) (parameter order P_*)
+template<typename T> inline double modelFromAverage(const double* p, double u, double v, double C, const T* dC, double* J)
+{
+    const double Lambda = p[P_GAIN] + p[P_GAIN_U] * u + p[P_GAIN_V] * v;
+    for (int i = 0; i < NGEOM; i++) J[i] = Lambda * dC[i];
+    const double lin[NLINEAR] = {C, 1, u, v, u * C, v * C};
+    for (int i = 0; i < NLINEAR; i++) J[P_GAIN + i] = lin[i];
+    return p[P_OFFSET] + p[P_OFFSET_U] * u + p[P_OFFSET_V] * v + Lambda * C;
+}
+
 //! model value K + Lambda C_f at pixel (u, v) (the offset and gain planes K, Lambda at the pixel
 //! centre) and its Jacobian J[0..NPARAMS) (parameter order P_*)
 inline double modelAt(const CornerModel& f, const PixelQuadrature& quad, double u, double v, double* J)
@@ -487,12 +508,7 @@ inline double modelAt(const CornerModel& f, const PixelQuadrature& quad, double 
         C += w * f.eval(u + quad.offsets[q].x, v + quad.offsets[q].y, d);
         for (int i = 0; i < NGEOM; i++) dC[i] += w * d[i];
     }
-    const double* p = f.p;
-    const double Lambda = p[P_GAIN] + p[P_GAIN_U] * u + p[P_GAIN_V] * v;
-    for (int i = 0; i < NGEOM; i++) J[i] = Lambda * dC[i];
-    const double lin[NLINEAR] = {C, 1, u, v, u * C, v * C};
-    for (int i = 0; i < NLINEAR; i++) J[P_GAIN + i] = lin[i];
-    return p[P_OFFSET] + p[P_OFFSET_U] * u + p[P_OFFSET_V] * v + Lambda * C;
+    return modelFromAverage(f.p, u, v, C, dC, J);
 }
 
 }} // namespace cv::subpix

@@ -99,6 +99,8 @@ static void fitToImage(const WindowData& w, Point2d c0, double maxShift, CornerF
     }
     const Matx22d C = J * Matx22d(fit.covXX, fit.covXY, fit.covXY, fit.covYY) * J.t();
     fit.covXX = C(0, 0); fit.covXY = 0.5 * (C(0, 1) + C(1, 0)); fit.covYY = C(1, 1);
+    const Matx22d R = J * Matx22d(fit.repXX, fit.repXY, fit.repXY, fit.repYY) * J.t();
+    fit.repXX = R(0, 0); fit.repXY = 0.5 * (R(0, 1) + R(1, 0)); fit.repYY = R(1, 1);
 }
 
 //! the larger eigenvalue of a fit's position covariance (px^2)

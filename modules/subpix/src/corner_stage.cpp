@@ -478,6 +478,16 @@ void ModelFit::run(const double* p0, CornerFit& out)
     out.iterations = fs.iterations;
     result(out);
     if (out.status < CORNER_FAILED && sd.x.n > 0) ridgeDeviation(fineIters, out);
+    out.repXX = out.covXX; out.repXY = out.covXY; out.repYY = out.covYY;
+    CornerModel f;
+    Matx22d extra;
+    if (out.status < CORNER_FAILED && s.correlatedNoise && f.set(s.params.model, fs.p, s.params.tanhRho, shape) &&
+        correlatedNoiseCovariance(f, quad, sd, w, fs.ne, fs.free, extra))
+    {
+        // (kept where it leaves a covariance: the term of a negative correlation may exceed the white one)
+        const double xx = out.covXX + extra(0, 0), xy = out.covXY + extra(0, 1), yy = out.covYY + extra(1, 1);
+        if (xx > 0 && yy > 0 && xx * yy - xy * xy > 0) { out.repXX = xx; out.repXY = xy; out.repYY = yy; }
+    }
 }
 
 void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int shape, const double* p0, CornerFit& out,

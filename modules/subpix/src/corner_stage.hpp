@@ -89,6 +89,15 @@ inline void accumulate(const CornerModel& f, const PixelQuadrature& quad, StageD
     accumulate(f, quad, sd, ne, (free & FREE_CURVED) != 0, (free & FREE_PLANES) != 0);
 }
 
+/** The position covariance's term of noise correlated between neighbouring pixels (JPEG,
+demosaicing, sharpening) at the fit's parameters f over the stage's pixels (all of the window's,
+sd) with ne's A = J^T J on the free parameters: the sandwich A^-1 J^T Sigma J A^-1 of the
+least-squares position, less its white part, with Sigma the residual's autocovariance at the lags
+within kNoiseLag px on the window's pixel grid (stationary across the window). extra is that term;
+true when the autocorrelation is significant (kCorrelationChi2), else the noise is taken as white. */
+bool correlatedNoiseCovariance(const CornerModel& f, const PixelQuadrature& quad, StageData& sd, const WindowData& w,
+                               const Normal& ne, unsigned free, Matx22d& extra);
+
 //! the fit's schedule for one corner type from the initial parameters p0 (coarse stage, final
 //! step, curved edges, covariance); offset: the caller's corner (the maxShift bound)
 void fitModel(const WindowData& w, Point2d offset, const FitSettings& s, int shape, const double* p0, CornerFit& out,

@@ -99,9 +99,9 @@ private:
         row[CORNER_COL_OFFSET] = fit.offset;
         row[CORNER_COL_CURV_A] = fit.curvA;
         row[CORNER_COL_CURV_B] = fit.curvB;
-        row[CORNER_COL_COV_XX] = fit.covXX;
-        row[CORNER_COL_COV_XY] = fit.covXY;
-        row[CORNER_COL_COV_YY] = fit.covYY;
+        row[CORNER_COL_COV_XX] = fit.repXX;
+        row[CORNER_COL_COV_XY] = fit.repXY;
+        row[CORNER_COL_COV_YY] = fit.repYY;
         row[CORNER_COL_OFFSET_U] = fit.offsetU;
         row[CORNER_COL_OFFSET_V] = fit.offsetV;
         row[CORNER_COL_GAIN_U] = fit.gainU;
@@ -190,6 +190,7 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
     CV_Check(count, count >= 0, "cornerSubPixModel: corners must be std::vector<Point2f> or an N×1 / 1×N CV_32FC2 / CV_64FC2 matrix");
 
     subpix::FitSettings s = fitSettings(img.depth(), winSize, criteria, params);
+    s.correlatedNoise = _results.needed();  // (only the results report a covariance)
     // the calibrated lens: only a distorting one changes the fit (a pinhole's lines are straight)
     std::unique_ptr<subpix::Lens> lens;
     if (!params.cameraMatrix.empty())

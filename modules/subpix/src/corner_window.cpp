@@ -186,7 +186,7 @@ void WindowData::censor(float lo, float hi, double rounding, double noiseFloor)
     if (minValue > lo + kClipTolerance && maxValue < hi - kClipTolerance) return;  // no pixel at a clipping level
     clipLow = lo; clipHigh = hi;  // (windowNoise leaves the clipped pixels out)
     const PixelSet all = fitPixels(false), coarse = fitPixels(true);
-    auto side = [&](float g) { return g <= lo + kClipTolerance ? -1.f : g >= hi - kClipTolerance ? 1.f : 0.f; };
+    auto side = [this](float g) { return clipSide(g); };
     int n = 0;
     for (int m = 0; m < all.n; m++) n += side(all.g[m]) == 0;
     if (n == all.n || n < std::max(25, (int)(kMinUncensoredShare * all.n))) return;
@@ -207,6 +207,24 @@ void WindowData::censor(float lo, float hi, double rounding, double noiseFloor)
     censorNoise = std::max(windowNoise(*this), noiseFloor);
     censored = censorNoise > 0 && std::isfinite(censorNoise);  // (else fitted as it reads)
     for (float sd : xside) (sd > 0 ? censoredHigh : censoredLow) = censored;
+}
+
+float WindowData::clipSide(float g) const
+{
+    return g <= clipLow + kClipTolerance ? -1.f : g >= clipHigh - kClipTolerance ? 1.f : 0.f;
+}
+
+bool WindowData::fitGrid(std::vector<int>& idx) const
+{
+    // fitPixels(false) is u, v (or their straightened su, sv: the same pixels where all have a ray),
+    // less the censored ones, in their order
+    idx.clear();
+    if (straight && su.size() != u.size()) return false;
+    const int W = 2 * halfW + 1;
+    for (size_t k = 0; k < u.size(); k++)
+        if (!censored || clipSide(val[k]) == 0)
+            idx.push_back(((int)v[k] + halfH) * W + (int)u[k] + halfW);
+    return (int)idx.size() == fitPixels(false).n;
 }
 
 double windowNoise(const WindowData& w)

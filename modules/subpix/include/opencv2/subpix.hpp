@@ -134,7 +134,7 @@ enum CornerResultColumn
     CORNER_COL_GAIN       = 5,  //!< gain \f$\lambda\f$: half the bright-dark difference (gray levels)
     CORNER_COL_OFFSET     = 6,  //!< offset \f$\kappa\f$: mean of bright and dark levels (gray levels)
     CORNER_COL_ITERATIONS = 7,  //!< Gauss–Newton iterations (Jacobian evaluations) used
-    CORNER_COL_COV_XX     = 8,  //!< covariance of the corner position \f$\hat\sigma^2 (J^TJ)^{-1}\f$, xx (px²)
+    CORNER_COL_COV_XX     = 8,  //!< covariance of the corner position \f$\hat\sigma^2 (J^TJ)^{-1}\f$, plus, where the residual's autocorrelation at lags within 2 px is significant (noise correlated by JPEG, demosaicing, sharpening), the sandwich's term \f$(J^TJ)^{-1} J^T (\hat\Sigma - \hat\sigma^2 I) J (J^TJ)^{-1}\f$ with \f$\hat\Sigma\f$ that autocovariance; xx (px²)
     CORNER_COL_COV_XY     = 9,  //!< covariance, xy (px²)
     CORNER_COL_COV_YY     = 10, //!< covariance, yy (px²)
     CORNER_COL_SHIFT      = 11, //!< distance between the input and the refined corner (px)
