@@ -135,9 +135,9 @@ std::string coverage(int trials)
     std::ostringstream o;
     o << header("Coverage of the corner covariance under camera noise", "subpix_bench coverage --trials " + std::to_string(trials));
     o << "The Sec. 4.1 protocol of accuracy.md and robustness.md (σ_f = 1.5 px, σ_n = 5, window 31×31, " << trials
-      << " trials per row, the same images for both methods). d² = eᵀC⁻¹e with e the error of the default call and C its "
-         "reported position covariance (CORNER_COL_COV_XX, XY, YY; with the residual's autocorrelation at lags within 2 px "
-         "where it is significant): χ² with 2 degrees of freedom when C is right, mean 2 "
+      << " trials per row, the same images for both methods). d² = eᵀC⁻¹e with e the error of cornerSubPixModelEx (the default parameters and correlatedNoise) and C its "
+         "reported position covariance (CORNER_COL_COV_XX, XY, YY; CornerModelParams::correlatedNoise: with the residual's "
+         "autocorrelation at lags within 2 px where it is significant): χ² with 2 degrees of freedom when C is right, mean 2 "
          "(target 2 ± 15 %), 1 % beyond its 99 % point 9.21. Before that term (white noise assumed) the means were 2.25, 2.00, "
          "2.09, 1.92, 2.22, 2.12, 4.55, 6.08, 1.90, 8.84, 9.48 and 0.90 in the rows' order (commit 15c00c8). Poisson: variance r² + k g (g the gray level) with the noise σ_n at "
          "g = 128 and the read noise r 40 % of it. Bayer: a BGGR mosaic of the scene (channel sensitivities B 0.6, G 1, R 0.75), "
@@ -163,7 +163,9 @@ std::string coverage(int trials)
             if (!okc || ec > 0.5) sc.failures++; else sc.err.push_back(ec);
             std::vector<Point2f> c(1, Point2f((float)tr.init.x, (float)tr.init.y));
             Mat res;
-            cornerSubPixModelEx(tr.image, c, Size(kWin, kWin), Size(-1, -1), kCrit, res);
+            CornerModelParams prm;
+            prm.correlatedNoise = true;
+            cornerSubPixModelEx(tr.image, c, Size(kWin, kWin), Size(-1, -1), kCrit, res, prm);
             const Point2d e(c[0].x - tr.truth.x, c[0].y - tr.truth.y);
             const double xx = res.at<double>(0, CORNER_COL_COV_XX), xy = res.at<double>(0, CORNER_COL_COV_XY), yy = res.at<double>(0, CORNER_COL_COV_YY);
             const double det = xx * yy - xy * xy;

@@ -300,7 +300,9 @@ std::string poseCovariance(int trials)
             else
                 ocv.failed++;
             Mat res, w;
-            cornerSubPixModelEx(v.img, cb, Size(v.win, v.win), Size(-1, -1), kCrit, res);
+            CornerModelParams prm;
+            prm.correlatedNoise = true;  // (the corners' covariance with the noise's correlation)
+            cornerSubPixModelEx(v.img, cb, Size(v.win, v.win), Size(-1, -1), kCrit, res, prm);
             cornerWeights(res, w);
             Mat cov(res.rows, 4, CV_64F, Scalar(0));
             for (int i = 0; i < res.rows; i++)

@@ -499,6 +499,7 @@ MethodRun runRounds(const Method& m, const Views& vs, const Options& o, int win,
         prm.model = m.kind == 3 ? CORNER_MODEL_TANH : CORNER_MODEL_EXACT;
         prm.curvedEdges = m.kind == 4;
         prm.neighbourCells = o.cells;
+        prm.correlatedNoise = true;  // (the residual budget's corner noise: JPEG photos correlate it)
         if (round > 1) { prm.cameraMatrix = r.cal.K; prm.distCoeffs = r.cal.D; prm.fisheye = o.lensModel == LENS_FISHEYE; }
         std::vector<std::vector<Point2f> > rp;
         std::vector<std::vector<Point3f> > ro;

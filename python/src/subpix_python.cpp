@@ -459,7 +459,8 @@ NB_MODULE(_subpix, m)
         .def_rw("censorClipped", &P::censorClipped, "pixels at the clipping levels are censored observations (Tobit)")
         .def_rw("clipLow", &P::clipLow, "censoring level; clipLow = clipHigh = 0: the depth's limits")
         .def_rw("clipHigh", &P::clipHigh, "see clipLow")
-        .def_rw("neighbourCells", &P::neighbourCells, "the call's other corners bound each corner's window");
+        .def_rw("neighbourCells", &P::neighbourCells, "the call's other corners bound each corner's window")
+        .def_rw("correlatedNoise", &P::correlatedNoise, "the covariance counts the noise's correlation between neighbouring pixels");
 
     // ---- functions (signatures of the cv2 bindings: required inputs first, then the optional
     // outputs and defaulted arguments in their C++ order)

@@ -119,7 +119,7 @@ def test_outputs_and_results():
 def test_params_fields():
     p = sp.CornerModelParams()
     assert p.model == sp.CORNER_MODEL_EXACT and p.cornerType == sp.CORNER_TYPE_AUTO
-    assert p.useThreads and p.gradientFallback and p.censorClipped and p.neighbourCells
+    assert p.useThreads and p.gradientFallback and p.censorClipped and p.neighbourCells and not p.correlatedNoise
     assert p.cameraMatrix is None and p.distCoeffs is None
     K = np.array([[400.0, 0, 320], [0, 400, 240], [0, 0, 1]])
     p.cameraMatrix = K

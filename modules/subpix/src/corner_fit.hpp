@@ -178,7 +178,7 @@ struct FitSettings
     double minContrast = 0;
     double quantNoise = 0;  // rounding noise of integer depths, 1/sqrt(12) gray levels
     const Lens* lens = 0;   // the calibrated lens (CornerModelParams::cameraMatrix), 0 for none
-    bool correlatedNoise = false;  // the reported covariance looks at the residual's correlation (CornerFit::repXX)
+    bool correlatedNoise = false;  // CornerModelParams::correlatedNoise, with results asked for (CornerFit::repXX)
     float clipLow = -std::numeric_limits<float>::infinity();  // censored gray levels: <= clipLow, >= clipHigh
     float clipHigh = std::numeric_limits<float>::infinity();
 };

@@ -190,7 +190,7 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
     CV_Check(count, count >= 0, "cornerSubPixModel: corners must be std::vector<Point2f> or an N×1 / 1×N CV_32FC2 / CV_64FC2 matrix");
 
     subpix::FitSettings s = fitSettings(img.depth(), winSize, criteria, params);
-    s.correlatedNoise = _results.needed();  // (only the results report a covariance)
+    s.correlatedNoise = params.correlatedNoise && _results.needed();  // (only the results report a covariance)
     // the calibrated lens: only a distorting one changes the fit (a pinhole's lines are straight)
     std::unique_ptr<subpix::Lens> lens;
     if (!params.cameraMatrix.empty())

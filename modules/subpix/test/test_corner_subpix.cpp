@@ -193,7 +193,9 @@ static double meanWhitenedError(bool demosaic, int trials)
         const Point2d truth = sc.truth();
         std::vector<Point2f> c(1, Point2f((float)truth.x + 0.4f, (float)truth.y - 0.3f));
         Mat res;
-        cornerSubPixModelEx(img, c, Size(15, 15), Size(-1, -1), kCrit, res);
+        CornerModelParams prm;
+        prm.correlatedNoise = true;
+        cornerSubPixModelEx(img, c, Size(15, 15), Size(-1, -1), kCrit, res, prm);
         if (statusOf(res) >= CORNER_FAILED) continue;
         const double a = res.at<double>(0, CORNER_COL_COV_XX), b = res.at<double>(0, CORNER_COL_COV_XY),
                      cc = res.at<double>(0, CORNER_COL_COV_YY), det = a * cc - b * b;

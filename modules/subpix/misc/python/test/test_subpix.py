@@ -157,6 +157,7 @@ class subpix_test(NewOpenCVTests):
         crit = (cv.TERM_CRITERIA_EPS + cv.TERM_CRITERIA_COUNT, 100, 1e-4)
         prm = sp.CornerModelParams()
         self.assertTrue(prm.neighbourCells)
+        self.assertFalse(prm.correlatedNoise)  # (the covariance's correlated-noise term is asked for)
         rms = []
         for cells in (True, False):
             prm.neighbourCells = cells
