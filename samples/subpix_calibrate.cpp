@@ -10,6 +10,9 @@
 //   subpix_calibrate --rendered D [--views N] [--supersample S] [--win N] [--out calib.yml]   (rendered
 //                    chessboard views, the board D m away: 0.4 gives squares of about 32 px, 1.0 of
 //                    about 13 px; S x S points per pixel, 4 by default)
+//   --mrcal-corners FILE (chessboards): writes mrcal's corners cache of the cornerSubPixModel EXACT
+//                    corners with their weights, and FILE's name with ".cornersubpix" before its
+//                    extension for cv::cornerSubPix's (see writeMrcalCorners)
 //
 // With no images it uses OpenCV's sample photos samples/data/left*.jpg (9x6 board), looked up in
 // $SUBPIX_DATA, then in the OpenCV source fetched by scripts/fetch_opencv.sh, and renders views of
@@ -29,6 +32,7 @@
 #if defined(__unix__) || defined(__APPLE__)
 #  include <unistd.h>
 #endif
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -295,6 +299,7 @@ struct Options
     int views = 12;
     int supersample = 4;     // --supersample: the rendered views' points per pixel (per axis)
     int lensModel = LENS_STANDARD;
+    std::string mrcalCorners;  // --mrcal-corners: the corners cache to write, empty for none
 };
 
 //! -1: parsed; else the exit code (help printed: 0, bad argument: 2)
@@ -309,6 +314,7 @@ int parseArgs(int argc, char** argv, Options& o)
         else if (a == "--out" && i + 1 < argc) o.out = argv[++i];
         else if (a == "--charuco") o.charuco = true;
         else if (a == "--whole-windows") o.cells = false;
+        else if (a == "--mrcal-corners" && i + 1 < argc) o.mrcalCorners = argv[++i];
         else if (a == "--rendered" && i + 1 < argc)
         {
             o.renderDepth = std::atof(argv[++i]);
@@ -330,8 +336,10 @@ int parseArgs(int argc, char** argv, Options& o)
         }
         else if (a == "-h" || a == "--help")
         {
-            std::cout << "usage: subpix_calibrate [--board WxH] [--square S] [--win N] [--model standard|rational|fisheye] [--whole-windows] [--out FILE] images...|folder\n"
-                         "       (--whole-windows: the model fits each window whole, CornerModelParams::neighbourCells = false)\n"
+            std::cout << "usage: subpix_calibrate [--board WxH] [--square S] [--win N] [--model standard|rational|fisheye] [--whole-windows] [--mrcal-corners FILE] [--out FILE] images...|folder\n"
+                         "       (--whole-windows: the model fits each window whole, CornerModelParams::neighbourCells = false;\n"
+                         "       --mrcal-corners: mrcal's corners cache (filename x y weight) of the EXACT corners, and of cv::cornerSubPix's\n"
+                         "       in FILE with .cornersubpix before its extension)\n"
                          "       subpix_calibrate --charuco [--views N] [--win N] [--out FILE]   (rendered ChArUco views)\n"
                          "       subpix_calibrate --rendered D [--views N] [--supersample S] [--win N] [--out FILE]   (rendered 9x6 chessboard views, D m away;\n"
                          "       S x S points per pixel, 4 by default: 16 renders the edges exactly, 4 places them within 1/8 px)\n";
@@ -339,6 +347,7 @@ int parseArgs(int argc, char** argv, Options& o)
         }
         else o.inputs.push_back(a);
     }
+    if (o.charuco && !o.mrcalCorners.empty()) { std::cerr << "--mrcal-corners writes whole chessboards: not with --charuco\n"; return 2; }
     return -1;
 }
 
@@ -456,6 +465,11 @@ struct MethodRun
     std::vector<std::vector<Point3f> > objs;
     std::vector<std::vector<Vec3d> > covs;  // the model methods: each corner's covariance (xx, xy, yy; px^2)
     std::vector<int> keptIdx;  // the views the method has corners in (findChessboardCornersSB may miss some)
+    //! every view's corners in board order, those the self-check rejected too, and each corner's
+    //! sigma (px, the root of the covariance's mean eigenvalue; 0: no covariance, -1: rejected);
+    //! an empty view: no corners (for --mrcal-corners)
+    std::vector<std::vector<Point2f> > allPts;
+    std::vector<std::vector<double> > allSigma;
     int removed = 0, rounds = 1;
     double ms = 0;  // refinement (and self-check) time of the first round, without the overlay figure
     Calibration cal;
@@ -479,6 +493,8 @@ MethodRun runFixed(const Method& m, const Views& vs, const Options& o, int win, 
         else if (m.kind == 5) ok = findChessboardCornersSB(vs.images[v], o.board, c, CALIB_CB_ACCURACY);
         r.ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         if (ok) { r.pts.push_back(c); r.objs.push_back(m.kind == 5 ? vs.obj : vs.objects[v]); r.keptIdx.push_back((int)v); }
+        r.allPts.push_back(ok ? c : std::vector<Point2f>());
+        r.allSigma.push_back(std::vector<double>(ok ? c.size() : 0, 0.0));
     }
     if (r.pts.size() >= 3) r.cal = calibrate(r.objs, r.pts, vs.imageSize, o.lensModel);
     return r;
@@ -504,6 +520,8 @@ MethodRun runRounds(const Method& m, const Views& vs, const Options& o, int win,
         std::vector<std::vector<Point2f> > rp;
         std::vector<std::vector<Point3f> > ro;
         std::vector<std::vector<Vec3d> > rc;
+        std::vector<std::vector<Point2f> > ap;
+        std::vector<std::vector<double> > as;
         int rem = 0;
         double roundMs = 0;
         for (size_t v = 0; v < vs.detected.size(); v++)
@@ -519,24 +537,66 @@ MethodRun runRounds(const Method& m, const Views& vs, const Options& o, int win,
             std::vector<Point2f> kc;
             std::vector<Point3f> ko;
             std::vector<Vec3d> kv;
+            std::vector<double> sig(c.size(), -1.0);
             for (int i = 0; i < w.rows; i++)
                 if (w.at<double>(i) > 0)
                 {
                     kc.push_back(c[i]); ko.push_back(vs.objects[v][i]);
                     kv.push_back(Vec3d(res.at<double>(i, CORNER_COL_COV_XX), res.at<double>(i, CORNER_COL_COV_XY), res.at<double>(i, CORNER_COL_COV_YY)));
+                    sig[i] = std::sqrt(std::max(0.0, 0.5 * (kv.back()[0] + kv.back()[2])));
                 }
             rem += (int)(c.size() - kc.size());
-            rp.push_back(kc); ro.push_back(ko); rc.push_back(kv);
+            rp.push_back(kc); ro.push_back(ko); rc.push_back(kv); ap.push_back(c); as.push_back(sig);
         }
         if (round == 1) r.ms = roundMs;
         const Calibration next = calibrate(ro, rp, vs.imageSize, o.lensModel);
         roundRows.push_back(format("| %d | %s | %s | %.4f | %d | %.1f |", round, m.name, round == 1 ? "none" : "previous round's",
                                    next.rms, rem, roundMs));
         if (round > 1 && !(next.rms < r.cal.rms * (1 - kMinRmsGain))) break;  // no better: keep the previous round
-        r.cal = next; r.pts.swap(rp); r.objs.swap(ro); r.covs.swap(rc); r.removed = rem; r.rounds = round;
+        r.cal = next; r.pts.swap(rp); r.objs.swap(ro); r.covs.swap(rc); r.allPts.swap(ap); r.allSigma.swap(as);
+        r.removed = rem; r.rounds = round;
         if (r.cal.rms < 0) break;
     }
     return r;
+}
+
+/** mrcal's corners cache (a vnlog "# filename x y weight", read by mrcal-calibrate-cameras
+--corners-cache FILE --corners-cache-has-weights): each view's corners in board order, the self-check's
+rejects as "-" (mrcal leaves them out), a view without corners as one row "filename - - -". mrcal
+divides a point's residual by its weight's inverse: the weight is the median corner's sigma over the
+corner's own (1 where there is no covariance), so the weights say how the corners' noise differs and
+mrcal's own noise level stays in pixels of a typical corner. Both use pixel centres at integer
+coordinates. Returns the median sigma (0: no covariances), -1 if the file cannot be written. */
+double writeMrcalCorners(const std::string& path, const MethodRun& r, const Views& vs)
+{
+    std::vector<double> s;
+    for (const std::vector<double>& view : r.allSigma)
+        for (double x : view) if (x > 0) s.push_back(x);
+    double nominal = 0;
+    if (!s.empty()) { std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end()); nominal = s[s.size() / 2]; }
+    FILE* f = std::fopen(path.c_str(), "w");
+    if (!f) return -1;
+    std::fprintf(f, "# filename x y weight\n");
+    for (size_t v = 0; v < vs.used.size(); v++)
+    {
+        const char* name = vs.used[v].c_str();
+        if (v >= r.allPts.size() || r.allPts[v].empty()) { std::fprintf(f, "%s - - -\n", name); continue; }
+        for (size_t i = 0; i < r.allPts[v].size(); i++)
+        {
+            const double sig = r.allSigma[v][i];
+            if (sig < 0) std::fprintf(f, "%s %.6f %.6f -\n", name, r.allPts[v][i].x, r.allPts[v][i].y);
+            else std::fprintf(f, "%s %.6f %.6f %.6f\n", name, r.allPts[v][i].x, r.allPts[v][i].y, sig > 0 ? nominal / sig : 1.0);
+        }
+    }
+    return std::fclose(f) == 0 ? nominal : -1;
+}
+
+//! FILE with ".cornersubpix" before its extension (or at its end)
+std::string cornerSubPixCachePath(const std::string& path)
+{
+    const size_t slash = path.rfind('/'), dot = path.rfind('.');
+    const size_t at = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? path.size() : dot;
+    return path.substr(0, at) + ".cornersubpix" + path.substr(at);
 }
 
 /** Where a calibration's residual comes from: each corner's reprojection residual r against the
@@ -702,12 +762,22 @@ int main(int argc, char** argv)
     Mat bestK, bestD; double bestRms = 1e9; std::string bestName;
     std::vector<std::string> roundRows;  // the rounds of the model methods, printed after the table
     std::vector<ResidualBudget> budgets;   // the EXACT method's (one or none)
+    std::vector<std::string> mrcalNotes;   // --mrcal-corners: the files written
     for (const Method& m : methods)
     {
         const bool model = m.kind >= 2 && m.kind <= 4;
         const MethodRun r = model ? runRounds(m, vs, o, win, progress, outDir, roundRows) : runFixed(m, vs, o, win, progress);
         const Calibration& cal = r.cal;
         if (progress) std::fprintf(stderr, "\r%-60s\r", "");
+        if (!o.mrcalCorners.empty() && (m.kind == 1 || m.kind == 2))
+        {
+            const std::string path = m.kind == 2 ? o.mrcalCorners : cornerSubPixCachePath(o.mrcalCorners);
+            const double nominal = writeMrcalCorners(path, r, vs);
+            if (nominal < 0) { std::cerr << "error: cannot write " << path << "\n"; return 1; }
+            mrcalNotes.push_back(nominal > 0 ? format("wrote %s (mrcal's corners cache of %s: weight %.4f px / the corner's sigma, "
+                                                      "the self-check's rejects as -)", path.c_str(), m.name, nominal)
+                                             : format("wrote %s (mrcal's corners cache of %s, weight 1)", path.c_str(), m.name));
+        }
         perViewRms.push_back(std::vector<double>(vs.detected.size(), -1.0));
         if (r.pts.size() < 3) { std::printf("| %s | (board found in %zu views only) |\n", m.name, r.pts.size()); continue; }
         if (cal.rms < 0) { std::printf("| %s | (calibration failed) |\n", m.name); continue; }
@@ -756,6 +826,7 @@ int main(int argc, char** argv)
        << "distortion_model" << lensName
        << "camera_matrix" << bestK << "distortion_coefficients" << bestD << "rms" << bestRms;
     std::cout << "wrote " << o.out << " (" << bestName << ", lowest RMS)\n";
+    for (const std::string& note : mrcalNotes) std::cout << note << "\n";
     if (vs.failures)
     {
         // the views that worked were processed; the exit code still reports the bad inputs

@@ -9,7 +9,7 @@ work=$(mktemp -d)
 fail=0
 check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
 CAL="$BUILD/samples/subpix_calibrate"
-SUBPIX_DATA="$SRC/samples/data" "$CAL" --out "$work/cal.yml" > "$work/main.txt" 2>&1; rc=$?
+SUBPIX_DATA="$SRC/samples/data" "$CAL" --mrcal-corners "$work/corners.vnl" --out "$work/cal.yml" > "$work/main.txt" 2>&1; rc=$?
 cat "$work/main.txt"
 check "main job exits 0 on the default data" "[ $rc -eq 0 ]"
 check "table has the six methods" "[ \$(grep -c '^| \\(none\\|cv::cornerSubPix\\|cornerSubPixModel\\|findChessboardCornersSB\\)' '$work/main.txt') -eq 6 ]"
@@ -22,6 +22,11 @@ check "EXACT RMS ($exact) below cornerSubPix RMS ($csp)" "awk 'BEGIN{exit !($exa
 # where the residual comes from: on the photos many times the corners' noise, on exact renders about it
 ratio=$(awk -F'|' '/^\| RMS residual px/ {getline; getline; print $4}' "$work/main.txt")
 check "photos: the residual budget (residual $ratio x the corners' noise), the sentence and the figure" "[ -n '$ratio' ] && awk 'BEGIN{exit !($ratio > 3)}' && grep -q 'the rest is the lens model, the board or the capture' '$work/main.txt' && [ -s '$work/residual_vectors.png' ] && [ \$(grep -c '^| y [123]/3 |' '$work/main.txt') -eq 3 ]"
+# mrcal's corners cache (#37 item 4; scripts/mrcal_compare.sh calibrates from it with mrcal)
+removed=$(awk -F'|' '/^\| cornerSubPixModel EXACT \|/ {print $10}' "$work/main.txt")
+check "--mrcal-corners: mrcal's format, weights around 1, the self-check's $removed rejects left out, cv::cornerSubPix's file beside it" "python3 '$REPO/test/check_mrcal_cache.py' '$work/corners.vnl' '$work/corners.cornersubpix.vnl' 54 $removed 640 480"
+"$CAL" --charuco --mrcal-corners "$work/ch.vnl" > /dev/null 2>&1; rc=$?
+check "--mrcal-corners with --charuco: exit 2, nothing written" "[ $rc -eq 2 ] && [ ! -e '$work/ch.vnl' ]"
 "$CAL" --rendered 0.4 --views 4 --supersample 12 --out "$work/exact/cal.yml" > "$work/exact.txt" 2>&1; rc=$?
 sed -n '/^Residual against/,/^Corner noise/p' "$work/exact.txt"
 ratio=$(awk -F'|' '/^\| RMS residual px/ {getline; getline; print $4}' "$work/exact.txt")
