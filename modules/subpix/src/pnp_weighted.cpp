@@ -133,6 +133,10 @@ struct PnPProblem
         const double s = 1 + norm(x.t);
         return d.squaredNorm() / (s * s);
     }
+    //! a step below eps ends the iterations whatever it predicts
+    double maxSettledDecrease(const Normal&) const { return std::numeric_limits<double>::infinity(); }
+    //! after a step taken unevaluated, the normal equations evaluated there
+    void linearised(const State& x, double, Normal& ne) const { accumulate(x, ne); }
 };
 
 //! the per-point weights: none (all 1), N scalars, or N 2x2 image covariances (Nx4, pixels)
@@ -242,12 +246,30 @@ Matx33d rodriguesFromLeft(const Vec3d& r)
     return Matx33d::eye() - 0.5 * S + c * (S * S);
 }
 
-//! the pose of solvePnPWeighted(Ex); cov (with factor) the covariance of (rvec, tvec) when asked
-bool weightedPose(InputArray _obj, InputArray _img, InputArray _K, InputArray _dist, InputArray _w,
-                  OutputArray _rvec, OutputArray _tvec, bool useExtrinsicGuess, TermCriteria criteria,
-                  Matx66d* cov, double* factor)
+//! the pose's covariance of solvePnPWeightedEx: of (rvec, tvec), and the residual's variance factor
+struct PoseCovariance
 {
-    // validate once, up front
+    Matx66d C;
+    double factor = 0;
+};
+
+//! the correspondences of solvePnPWeighted(Ex), validated once, up front (the constructor), and the
+//! pose from them (solve)
+class WeightedPnP
+{
+public:
+    WeightedPnP(InputArray obj, InputArray img, InputArray K, InputArray dist, InputArray w);
+    //! the pose into (rvec, tvec), from them when useExtrinsicGuess; cov, when asked, its covariance
+    bool solve(OutputArray rvec, OutputArray tvec, bool useExtrinsicGuess, TermCriteria criteria, PoseCovariance* cov) const;
+
+private:
+    std::vector<PnPPoint> pts_;  // the points with a weight, as the refinement uses them
+    std::vector<Point3d> objA_;  // their object points and undistorted, normalised image points
+    std::vector<Point2d> undA_;
+};
+
+WeightedPnP::WeightedPnP(InputArray _obj, InputArray _img, InputArray _K, InputArray _dist, InputArray _w)
+{
     int n = 0, ni = 0;
     const std::vector<Point3d> obj = readPoints<Point3d>(_obj, 3, n);
     CV_Check(n, n >= 0, "solvePnPWeighted: objectPoints must be N 3D points (vector<Point3f/3d>, Nx3 or Nx1 3-channel, float or double)");
@@ -263,21 +285,22 @@ bool weightedPose(InputArray _obj, InputArray _img, InputArray _K, InputArray _d
     CV_Check(K.at<double>(0, 0), checkRange(K) && std::abs(determinant(K)) > 1e-12 && K.at<double>(0, 0) != 0 && K.at<double>(1, 1) != 0,
              "solvePnPWeighted: cameraMatrix must be finite and non-singular");
     const std::vector<PnPPoint> all = readWeights(_w, K, n);
-    int iters = (criteria.type & TermCriteria::COUNT) ? std::max(0, criteria.maxCount) : 100;
-    const double eps = (criteria.type & TermCriteria::EPS) ? std::max(0.0, criteria.epsilon) : 0.0;
-
     // normalised, undistorted image points (paper: correct the distortion first)
     std::vector<Point2d> und;
     if (n > 0) undistortPoints(img, und, K, _dist);
-    std::vector<PnPPoint> pts;
-    std::vector<Point3d> objA;
-    std::vector<Point2d> undA;
-    refinementPoints(all, obj, und, pts, objA, undA);
+    refinementPoints(all, obj, und, pts_, objA_, undA_);
+}
+
+bool WeightedPnP::solve(OutputArray _rvec, OutputArray _tvec, bool useExtrinsicGuess, TermCriteria criteria, PoseCovariance* cov) const
+{
+    const std::vector<PnPPoint>& pts = pts_;
+    const int iters = (criteria.type & TermCriteria::COUNT) ? std::max(0, criteria.maxCount) : 100;
+    const double eps = (criteria.type & TermCriteria::EPS) ? std::max(0.0, criteria.epsilon) : 0.0;
     const int m = (int)pts.size();
     // (the covariance needs a residual with degrees of freedom left: 2m - 6 > 0)
     if (m < (cov ? 4 : 3)) return false;
     // geometry of the target: collinear (degenerate), planar or not
-    const int shape = targetShape(objA);
+    const int shape = targetShape(objA_);
     if (shape == 0) return false;
     const bool planar = shape == 1;
     if (planar && m < 4) return false;
@@ -294,7 +317,7 @@ bool weightedPose(InputArray _obj, InputArray _img, InputArray _K, InputArray _d
     else
     {
         Mat r0, t0;
-        const bool ok = solvePnP(objA, undA, Matx33d::eye(), noArray(), r0, t0, false, planar ? SOLVEPNP_IPPE : SOLVEPNP_SQPNP);
+        const bool ok = solvePnP(objA_, undA_, Matx33d::eye(), noArray(), r0, t0, false, planar ? SOLVEPNP_IPPE : SOLVEPNP_SQPNP);
         if (!ok || r0.empty()) return false;
         rv = Vec3d(r0.ptr<double>()); tv = Vec3d(t0.ptr<double>());
     }
@@ -328,7 +351,7 @@ bool weightedPose(InputArray _obj, InputArray _img, InputArray _K, InputArray _d
         // (they carry no scale), for covariances only where the residual rejects them as too small
         // (its chi-square test at 1 %: a covariance is not inflated by the test's own noise)
         const int dof = 2 * m - 6;
-        *factor = cost / dof;
+        cov->factor = cost / dof;
         const bool scale = !pts[0].cov || logChi2SurvivalEven(cost, dof) < std::log(0.01);
         // ... and mapped to (rvec, tvec): d rvec / d omega, d tvec / d t = I
         Matx66d T = Matx66d::eye();
@@ -337,10 +360,10 @@ bool weightedPose(InputArray _obj, InputArray _img, InputArray _K, InputArray _d
             for (int j = 0; j < 3; j++) T(i, j) = Jr(i, j);
         Matx66d C;
         for (int i = 0; i < 6; i++)
-            for (int j = 0; j < 6; j++) C(i, j) = (scale ? *factor : 1.0) * Cw(i, j);
-        *cov = T * C * T.t();
-        *cov = 0.5 * (*cov + cov->t());  // (symmetric to the last bit)
-        if (!checkRange(Mat(*cov))) return false;
+            for (int j = 0; j < 6; j++) C(i, j) = (scale ? cov->factor : 1.0) * Cw(i, j);
+        cov->C = T * C * T.t();
+        cov->C = 0.5 * (cov->C + cov->C.t());  // (symmetric to the last bit)
+        if (!checkRange(Mat(cov->C))) return false;
     }
     Mat(rr).copyTo(_rvec);
     Mat(t).copyTo(_tvec);
@@ -353,8 +376,8 @@ bool solvePnPWeighted(InputArray objectPoints, InputArray imagePoints, InputArra
                       InputArray weights, OutputArray rvec, OutputArray tvec, bool useExtrinsicGuess, TermCriteria criteria)
 {
     CV_INSTRUMENT_REGION();
-    return weightedPose(objectPoints, imagePoints, cameraMatrix, distCoeffs, weights, rvec, tvec, useExtrinsicGuess,
-                        criteria, 0, 0);
+    return WeightedPnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, weights).solve(rvec, tvec, useExtrinsicGuess,
+                                                                                          criteria, 0);
 }
 
 bool solvePnPWeightedEx(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix, InputArray distCoeffs,
@@ -362,13 +385,12 @@ bool solvePnPWeightedEx(InputArray objectPoints, InputArray imagePoints, InputAr
                         double& varianceFactor, bool useExtrinsicGuess, TermCriteria criteria)
 {
     CV_INSTRUMENT_REGION();
-    Matx66d C;
-    double f = 0;
-    if (!weightedPose(objectPoints, imagePoints, cameraMatrix, distCoeffs, weights, rvec, tvec, useExtrinsicGuess,
-                      criteria, &C, &f))
+    PoseCovariance c;
+    if (!WeightedPnP(objectPoints, imagePoints, cameraMatrix, distCoeffs, weights).solve(rvec, tvec, useExtrinsicGuess,
+                                                                                         criteria, &c))
         return false;
-    Mat(C).copyTo(covariance);
-    varianceFactor = f;
+    Mat(c.C).copyTo(covariance);
+    varianceFactor = c.factor;
     return true;
 }
 
