@@ -9,6 +9,26 @@
 
 namespace cv { namespace subpix {
 
+//! the fitted gain plane may change the gain by at most this share of it within the window (the
+//! bright and dark levels do not swap: vignetting and oblique light change it by 5-20 %)
+constexpr double kMaxGainVariation = 0.5;
+//! in a censored window each quadrant whose fitted level is on the visible side of the clip shows
+//! at least kMinVisiblePixels uncensored pixels kVisibleMargin (px) inside both its edges (on the grid
+//! the model check uses): a quadrant with none is the fit's invention, hidden on the clipped ground
+//! (thresholds.md)
+constexpr int kMinVisiblePixels = 2;
+constexpr double kVisibleMargin = 0.5;
+//! the flat parts of the model (for the level test) begin this many sigmas from the edges
+constexpr double kFlatMargin = 2.0;
+//! a quadrant's flat part is tested when it holds at least this many pixels
+constexpr int kMinFlatPixels = 4;
+//! its mean gray level may differ from the model's kappa +- lambda by this share of |lambda|
+//! (blur tails at 2 sigma: 5 %; a brightness ramp of 30 % of the contrast over the window: 30 %)
+constexpr double kLevelTolerance = 0.35;
+//! the gradient fallback needs the structure tensor's smaller eigenvalue above this share of the
+//! larger one: a straight edge (even sampled on the pixel grid) or a flat patch has no gradient corner
+constexpr double kMinTensorRatio = 0.01;
+
 bool residualWithinNoise(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise)
 {
     if (!(noise > 0)) noise = windowNoise(w);

@@ -22,6 +22,26 @@ struct PixelSet
     int n;
 };
 
+//! a set of a window's pixels held by the WindowData: coordinates (window coordinates, or the
+//! straightened frame's) and one value each (the gray level; for the censored pixels their side)
+struct PixelVectors
+{
+    std::vector<float> u, v, g;
+    int size() const { return (int)u.size(); }
+    void resize(size_t n) { u.resize(n); v.resize(n); g.resize(n); }
+    void clear() { u.clear(); v.clear(); g.clear(); }
+    void push(float pu, float pv, float pg) { u.push_back(pu); v.push_back(pv); g.push_back(pg); }
+    PixelSet set() const { return PixelSet{u.data(), v.data(), g.data(), size()}; }
+};
+
+//! one set on all the window's pixels and on its coarse grid (those with even u and v in window
+//! coordinates: the coarse stage)
+struct GridPixels
+{
+    PixelVectors all, coarse;
+    const PixelVectors& of(bool onCoarse) const { return onCoarse ? coarse : all; }
+};
+
 //! the censored pixels of a window (WindowData::censor) and their likelihood's levels and noise
 struct CensoredSet
 {
@@ -56,9 +76,11 @@ struct CV_EXPORTS WindowData  // (exported for the tests)
     Point center;
     int halfW = 0, halfH = 0, stride = 0;
     std::vector<float> buf;           // (2w+3)x(2h+3) gray values incl. a 1-pixel rim, NaN outside
-    std::vector<float> u, v, val;     // the pixels the fit uses
-    std::vector<float> cu, cv, cval;  // those with even u and v (the coarse stage)
-    Size grid = Size(-1, -1);         // u, v, cu, cv are all pixels of a window of this half-size
+    //! the window's pixels, in the order of the fit's sets (each made from this one's): image, those
+    //! the fit can use; straightened, their lens-straightened coordinates (straighten); kept and
+    //! censoredSet, of those the uncensored and the censored (censor), g the side of the latter
+    GridPixels image, straightened, kept, censoredSet;
+    Size grid = Size(-1, -1);         // image's coordinates are all pixels of a window of this half-size
     bool clipped = false;             // some pixels were outside the image or not finite
     float minValue = 0, maxValue = 0; // range of the gray values
     double halfRange = 0;             // (maxValue - minValue) / 2
@@ -69,16 +91,11 @@ struct CV_EXPORTS WindowData  // (exported for the tests)
     //! load's pixels of a window inside the image, of integer gray levels (none is NaN)
     void loadWhole();
     //! the coarse grid (every other row and column) or all the pixels the fit uses
-    PixelSet pixels(bool coarse) const
-    {
-        return coarse ? PixelSet{cu.data(), cv.data(), cval.data(), (int)cu.size()}
-                      : PixelSet{u.data(), v.data(), val.data(), (int)u.size()};
-    }
+    PixelSet pixels(bool coarse) const { return image.of(coarse).set(); }
     //! with a known lens (straighten()): the frame the model is fitted in and the fit's pixels
     //! there (the same pixels, but those without a ray, at their frame coordinates)
     bool straight = false;
     StraightFrame frame;
-    std::vector<float> su, sv, sval, scu, scv, scval;
     //! maps the pixels to the lens-straightened frame about the window centre; false when the
     //! centre has no ray or fewer than half of the pixels do
     bool straighten(const Lens& lens);
@@ -90,8 +107,6 @@ struct CV_EXPORTS WindowData  // (exported for the tests)
     bool censoredHigh = false, censoredLow = false;          // censored pixels at the upper / lower level
     //! the side of the only clipping level with censored pixels: +1 upper, -1 lower, 0 for none or both
     int clippedSide() const { return censoredHigh == censoredLow ? 0 : censoredHigh ? 1 : -1; }
-    std::vector<float> ku, kv, kval, kcu, kcv, kcval;        // the uncensored pixels (all, coarse grid)
-    std::vector<float> xu, xv, xside, xcu, xcv, xcside;      // the censored ones; side +1 upper, -1 lower
     float clipLow = -std::numeric_limits<float>::infinity(); // the clipping levels censor() was given
     float clipHigh = std::numeric_limits<float>::infinity();
     double censorLow = 0, censorHigh = 0;  // the true gray level is below / above these (gray levels)
@@ -110,19 +125,14 @@ struct CV_EXPORTS WindowData  // (exported for the tests)
     CensoredSet censoredPixels(bool coarse) const
     {
         if (!censored) return kNoCensoredPixels;
-        return coarse ? CensoredSet{xcu.data(), xcv.data(), xcside.data(), (int)xcu.size(), censorLow, censorHigh, censorNoise}
-                      : CensoredSet{xu.data(), xv.data(), xside.data(), (int)xu.size(), censorLow, censorHigh, censorNoise};
+        const PixelVectors& x = censoredSet.of(coarse);
+        return CensoredSet{x.u.data(), x.v.data(), x.g.data(), x.size(), censorLow, censorHigh, censorNoise};
     }
     //! the pixels in the coordinates of the fit: the straightened frame when there is one, less
     //! the censored ones
     PixelSet fitPixels(bool coarse) const
     {
-        if (censored)
-            return coarse ? PixelSet{kcu.data(), kcv.data(), kcval.data(), (int)kcu.size()}
-                          : PixelSet{ku.data(), kv.data(), kval.data(), (int)ku.size()};
-        if (!straight) return pixels(coarse);
-        return coarse ? PixelSet{scu.data(), scv.data(), scval.data(), (int)scu.size()}
-                      : PixelSet{su.data(), sv.data(), sval.data(), (int)su.size()};
+        return (censored ? kept : straight ? straightened : image).of(coarse).set();
     }
     //! a point in window coordinates (pixel offsets from the centre) in the fit's coordinates
     Point2d toFit(Point2d p) const
@@ -262,30 +272,13 @@ struct StageData;  // scratch buffers of the fit (corner_stage.hpp)
 void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int type, CornerFit& out, StageData& scratch,
                const Point2d* start = 0);
 
-//! CORNER_LIGHT_AUTO frees an illumination plane when it lowers the cost by this many residual
-//! variances: chi^2 with 2 degrees of freedom at p = 0.01 (a plane freed where the light is even
-//! costs position variance, one left out where a ramp is a bias: thresholds.md)
-constexpr double kLightPlaneChi2 = 9.21;
-//! the fitted gain plane may change the gain by at most this share of it within the window (the
-//! bright and dark levels do not swap: vignetting and oblique light change it by 5-20 %)
-constexpr double kMaxGainVariation = 0.5;
-
 //! the initial values, the coarse stage and the model check use the coarse grid (every other row
 //! and column) when it has at least this many pixels, else all of them (a square window's grid has
 //! 49 pixels at 15 x 15, 81 at 17 x 17: it is used from 17 x 17; a sparser grid misses the edges of
 //! sharp corners: thresholds.md)
 constexpr size_t kCoarseGridPixels = 50;
-//! the initial X-corner levels explain the far pixels when their RMS about them is within this
-//! share of the gain (the L-corner is then not looked at first)
-constexpr double kSaddleLevelsFit = 0.3;
-//! in windows of half-size below this (5 x 5, 7 x 7, 9 x 9) the gray levels of a blurred corner
-//! tell a wedge from a saddle only far from the edges (2 px): else the X-corner is fitted first
-//! (thresholds.md)
-constexpr int kMinLevelsHalfWindow = 5;
 
-// ---- the model check: does the fit explain its window?
-//! windows of at least this many pixels estimate their noise on every other pixel
-constexpr int kNoiseSparsePixels = 225;
+// ---- the model check: does the fit explain its window? (the thresholds the quad fit shares)
 //! smallest blur of a fit on pixel centres (the pixel box alone has sigma = 1/sqrt(12) = 0.29 px)
 constexpr double kMinSampledSigma = 0.2;
 //! a fit that ends beyond this share of maxShift from its start is held by the boundary
@@ -297,31 +290,15 @@ constexpr double kResidualFloor = 0.2;
 //! the fitted gain may exceed half the window's gray-level range by this factor (a blur as wide as
 //! the window hides part of the contrast, by 20 % for sigma = 3 px in an 11 x 11 window)
 constexpr double kMaxGainOverRange = 2.0;
-//! in a censored window each quadrant whose fitted level is on the visible side of the clip shows
-//! at least kMinVisiblePixels uncensored pixels kVisibleMargin (px) inside both its edges (on the grid
-//! the model check uses): a quadrant with none is the fit's invention, hidden on the clipped ground
-//! (thresholds.md)
-constexpr int kMinVisiblePixels = 2;
-constexpr double kVisibleMargin = 0.5;
-//! the flat parts of the model (for the level test) begin this many sigmas from the edges
-constexpr double kFlatMargin = 2.0;
-//! a quadrant's flat part is tested when it holds at least this many pixels
-constexpr int kMinFlatPixels = 4;
-//! its mean gray level may differ from the model's kappa +- lambda by this share of |lambda|
-//! (blur tails at 2 sigma: 5 %; a brightness ramp of 30 % of the contrast over the window: 30 %)
-constexpr double kLevelTolerance = 0.35;
 //! otherwise the RMSE may exceed the window's noise level by the factor
 //! kResidualNoiseRatio + kResidualNoiseSpread / sqrt(N) (N pixels): the chi-square spread of the
 //! RMSE and the spread of the median-based noise estimate, with a wide margin
 constexpr double kResidualNoiseRatio = 1.4;
 constexpr double kResidualNoiseSpread = 3.0;
-//! the gradient fallback needs the structure tensor's smaller eigenvalue above this share of the
-//! larger one: a straight edge (even sampled on the pixel grid) or a flat patch has no gradient corner
-constexpr double kMinTensorRatio = 0.01;
 //! the noise level assumed at least this share of the window's gray-level range (noise-free images)
 constexpr double kNoiseFloorShare = 1e-3;
 
-//! the window's gradients point in more than one direction (see kMinTensorRatio)
+//! the window's gradients point in more than one direction (corner_check.cpp: kMinTensorRatio)
 bool hasGradientCorner(const WindowData& w);
 //! cv::cornerSubPix of one corner (on the image when it is 8UC1 or 32FC1, else on a 32F gray
 //! patch around it); false when it cannot run or gives a non-finite point
@@ -430,9 +407,6 @@ private:
     int gx_ = 0, gy_ = 0;
     std::vector<int> start_, order_;  // bucket b holds order_[start_[b] .. start_[b + 1])
 };
-//! a neighbour's cell line is this much farther from its fitted corner (px): the fits' spread and
-//! the bias the neighbours' own windows leave
-constexpr double kFittedSlack = 0.3;
 //! and from a caller's corner that was not fitted: detectors give corners within 1 px
 constexpr double kInputSlack = 1.0;
 //! how far (px) the neighbours of a corner are looked for in a window of half-size (halfW, halfH):

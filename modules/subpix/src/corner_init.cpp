@@ -10,6 +10,14 @@
 
 namespace cv { namespace subpix {
 
+//! the initial X-corner levels explain the far pixels when their RMS about them is within this
+//! share of the gain (the L-corner is then not looked at first)
+constexpr double kSaddleLevelsFit = 0.3;
+//! in windows of half-size below this (5 x 5, 7 x 7, 9 x 9) the gray levels of a blurred corner
+//! tell a wedge from a saddle only far from the edges (2 px): else the X-corner is fitted first
+//! (thresholds.md)
+constexpr int kMinLevelsHalfWindow = 5;
+
 namespace {
 
 //! gradients below this share of the largest squared one carry no weight worth an orientation
@@ -199,7 +207,7 @@ void gainAndBlur(const GradientSums& st, const Levels& lv, const WindowData& w, 
 bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, InitialValues& out)
 {
     // on the coarse grid (every other pixel) when it is large enough: initial values need no more
-    const bool coarse = w.cu.size() >= kCoarseGridPixels;
+    const bool coarse = w.image.coarse.u.size() >= kCoarseGridPixels;
     const PixelSet px = w.pixels(coarse);
     // 1. gradients; 2. the edge directions, the gradient corner and the blur sums from them
     GradientSums st;
@@ -249,7 +257,7 @@ bool initialiseCorner(const WindowData& w, Point2d offset, double initialSigma, 
 void quadrantLevels(const WindowData& w, const CornerLines& lines, double margin, QuadrantStats& out, bool fitFrame,
                     bool coordinates)
 {
-    const bool coarse = w.cu.size() >= kCoarseGridPixels;
+    const bool coarse = w.image.coarse.u.size() >= kCoarseGridPixels;
     const PixelSet px = fitFrame ? w.fitPixels(coarse) : w.pixels(coarse);
     QuadrantSums q;
     modelKernel().quadrantSums(px.u, px.v, px.g, px.n, (float)lines.x0, (float)lines.y0, (float)std::sin(lines.alpha),

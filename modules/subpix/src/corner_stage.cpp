@@ -10,6 +10,11 @@
 
 namespace cv { namespace subpix {
 
+//! CORNER_LIGHT_AUTO frees an illumination plane when it lowers the cost by this many residual
+//! variances: chi^2 with 2 degrees of freedom at p = 0.01 (a plane freed where the light is even
+//! costs position variance, one left out where a ramp is a bias: thresholds.md)
+constexpr double kLightPlaneChi2 = 9.21;
+
 namespace {
 
 /** The illumination planes the window shows (CORNER_LIGHT_AUTO), from the normal equations ne
@@ -64,6 +69,7 @@ struct CornerProblem
     double maxSigma;  // the blur stays below the window's half-size
     int model;        // CornerModelType
     double minSigma;  // and above kMinSigma (kCoarseMinSigma on the coarse grid)
+    bool finalStep;   // the final step (ModelFit::finalStep): its own bounds and settled rule
 
     bool set(CornerModel& f, const State& x) const { return f.set(model, x.p, s.params.tanhRho, shape); }
     bool accumulate(const State& x, Normal& ne) const
@@ -80,7 +86,13 @@ struct CornerProblem
         for (int i = 0; i < NPARAMS; i++) xn.p[i] = x.p[i] + d[i];
         return xn;
     }
-    bool evaluable(const State& x) const { return CornerModel::admissible(x.p); }
+    //! (the final step also keeps the blur above minSigma and every parameter finite)
+    bool evaluable(const State& x) const
+    {
+        if (!finalStep) return CornerModel::admissible(x.p);
+        return std::all_of(x.p, x.p + NPARAMS, [](double v) { return std::isfinite(v); }) &&
+               x.p[P_SIGMA] > minSigma && CornerModel::admissible(x.p);
+    }
     bool inBound(const State& x) const
     {
         const double dx = x.p[P_X] - offset.x, dy = x.p[P_Y] - offset.y;
@@ -92,6 +104,22 @@ struct CornerProblem
     }
     //! the corner's move
     double stepSize2(const State&, const Vec& d) const { return d[P_X] * d[P_X] + d[P_Y] * d[P_Y]; }
+    //! kSettledChi2 residual variances: a stage's of its pixels at the current point (the cost over
+    //! the degrees of freedom); the final step's of the uncensored pixels, and only with censored
+    //! pixels (whose Tobit terms are far from the linearised model's quadratic)
+    double maxSettledDecrease(const Normal& ne) const
+    {
+        if (!finalStep) return kSettledChi2 / std::max(1, sd.n - freeCount(free)) * ne.cost;
+        return sd.x.n > 0 ? kSettledChi2 * ne.variance(freeCount(free)) : std::numeric_limits<double>::infinity();
+    }
+    //! the cost after a step taken unevaluated is the linearised one; so is the uncensored pixels'
+    //! sum of squares where no pixel is censored (with censored pixels: the one before the step,
+    //! the change being the censored terms' too); A and g stay those of the point before
+    void linearised(const State&, double change, Normal& ne) const
+    {
+        ne.cost = std::max(ne.cost + change, 0.0);
+        if (sd.x.n == 0) ne.rss = std::max(ne.rss + change, 0.0);
+    }
 };
 
 //! the small windows' stage takes its first step on the tanh form (tanhStep) from this many pixels:
@@ -100,23 +128,26 @@ constexpr int kTanhStepPixels = 40;
 
 /** The first step of the exact model's stage pb from x on the tanh form (a cheaper pass than the
 exact one's), taken without evaluating the tanh form again: kept (x moved, ne the exact normal
-equations there, lm told so) when the exact cost there is below the tanh form's at x; the passes
-it took. */
-int tanhStep(const CornerProblem& pb, CornerProblem::State& x, Normal& ne, LMSettings& lm)
+equations there) when the exact cost there is below the tanh form's at x. The driver's start:
+evaluated when the step was kept; the passes it took either way. */
+LMStart tanhStep(const CornerProblem& pb, CornerProblem::State& x, Normal& ne, double mu)
 {
+    LMStart st;
     CornerProblem pt = pb;
     pt.model = CORNER_MODEL_TANH;
     Normal n0;
-    if (!pt.accumulate(x, n0)) return 0;
-    const CornerProblem::Vec d = pt.step(n0, lm.mu);
+    if (!pt.accumulate(x, n0)) return st;
+    st.evaluations = 1;
+    const CornerProblem::Vec d = pt.step(n0, mu);
     const CornerProblem::State x1 = pt.update(x, d);
-    if (!(pb.inBound(x1) && pb.admissible(x1, d) && pb.accumulate(x1, ne))) return 1;
-    if (!(ne.cost < n0.cost)) return 2;
+    if (!(pb.inBound(x1) && pb.admissible(x1, d) && pb.accumulate(x1, ne))) return st;
+    st.evaluations = 2;
+    if (!(ne.cost < n0.cost)) return st;
     x = x1;
-    lm.evaluated = true;
-    lm.prevStep2 = pb.stepSize2(x, d);
-    lm.maxIters -= 1;  // (the step taken; ModelFit::stage asks for maxIters > 1)
-    return 2;
+    st.evaluated = true;
+    st.steps = 1;  // (ModelFit::stage asks for maxIters > 1)
+    st.stepSize2 = pb.stepSize2(x, d);
+    return st;
 }
 
 //! the fit of one corner in progress: its parameters, the normal equations there, the free ones
@@ -141,6 +172,12 @@ public:
     void run(const double* p0, CornerFit& out);
 
 private:
+    //! the current stage's pixels (sd) as a problem of the driver, the parameters free
+    CornerProblem problem(unsigned free, bool finalStep = false) const
+    {
+        return CornerProblem{s, sd, quad, shape, free, offset, (double)std::max(w.halfW, w.halfH), s.params.model,
+                             sd.coarse ? kCoarseMinSigma : kMinSigma, finalStep};
+    }
     Stage stage(int maxIters, double eps, double* p, Normal& ne, unsigned free, bool fromStart = false);
     bool finalStep(bool testLight);
     void curvatureTest(int maxIters);
@@ -158,36 +195,27 @@ private:
 
 /** Levenberg–Marquardt on the stage's pixels (sd), from p (updated in place) for at most maxIters
 steps, stopping when the corner moves by less than eps, the parameters free. ne receives the
-normal equations at the final p (at the previous one after a step below eps). fromStart: p are the
+normal equations at the final p (after a step below eps, taken unevaluated, the previous point's with
+the linearised cost: CornerProblem::linearised). fromStart: p are the
 initial values; the stage also stops on the rate test, and its first step is on the tanh form
 (tanhStep: the exact model, no censored pixel, kTanhStepPixels; the rate test ends the stage at the
 exact step after it: without it, the coarse stage of 23 x 23 windows took 3.43 instead of 3.09
 passes per corner, with it 3.01). */
 Stage ModelFit::stage(int maxIters, double eps, double* p, Normal& ne, unsigned free, bool fromStart)
 {
-    const CornerProblem pb{s, sd, quad, shape, free, offset, (double)std::max(w.halfW, w.halfH), s.params.model,
-                           sd.coarse ? kCoarseMinSigma : kMinSigma};
+    const CornerProblem pb = problem(free);
     CornerProblem::State x;
     std::copy(p, p + NPARAMS, x.p);
     LMSettings lm;
     lm.maxIters = maxIters; lm.eps = eps;
-    // (not with censored pixels: see finalStep)
+    // (not with censored pixels: see CornerProblem::maxSettledDecrease)
     lm.mu = s.params.lmDamping; lm.maxRejects = s.params.lmMaxRejects; lm.rateTest = fromStart && sd.x.n == 0;
-    // (a residual variance is the cost over the degrees of freedom)
-    lm.maxSettledDecrease = kSettledChi2 / std::max(1, sd.n - freeCount(free));
     // (the L-corner has no tanh form: CornerModel::set)
     const bool tanhFirst = fromStart && sd.x.n == 0 && maxIters > 1 && pb.model == CORNER_MODEL_EXACT &&
                            shape != CORNER_TYPE_L && sd.n >= kTanhStepPixels;
-    const int first = tanhFirst ? tanhStep(pb, x, ne, lm) : 0;
-    LMResult r = levenbergMarquardt(pb, x, ne, lm);
-    r.evaluations += first;
+    const LMStart start = tanhFirst ? tanhStep(pb, x, ne, lm.mu) : LMStart();
+    const LMResult r = levenbergMarquardt(pb, x, ne, lm, start);
     std::copy(x.p, x.p + NPARAMS, p);
-    if (r.linearStep)
-    {
-        // the cost after the last step, taken on the linearised model (as finalStep's)
-        ne.cost = std::max(ne.cost + r.linearChange, 0.0);
-        if (sd.x.n == 0) ne.rss = std::max(ne.rss + r.linearChange, 0.0);  // (see finalStep)
-    }
     Stage st;
     st.iterations = r.evaluations;
     st.status = r.status == LM_CONVERGED ? (int)CORNER_CONVERGED : r.status == LM_MAX_ITER ? (int)CORNER_MAX_ITER
@@ -255,33 +283,26 @@ constexpr double kFinalStep = 0.25;
 constexpr double kCurvatureChi2 = 13.8;
 
 /** The coarse stage's last step is below kCoarseEps: the solution is within a few hundredths of a
-pixel of the optimum over the fine pixels (sd). One Gauss–Newton step there on the linearised
-model, without evaluating the model again (as cv::cornerSubPix takes its last step); the cost is
-the linearised one. The same normal equations tell whether the window shows uneven light
-(testLight: lightPlanes). False when the step is not one to take on the linearised model. */
+pixel of the optimum over the fine pixels (sd). One Gauss–Newton step there through the driver
+(LMSettings::evaluateSteps false: taken on the linearised model, without evaluating the model again,
+as cv::cornerSubPix takes its last step, when it is below kFinalStep and its bounds hold:
+CornerProblem with finalStep); the cost is the linearised one. The normal equations at the start tell
+whether the window shows uneven light (testLight: lightPlanes). False when the step is not taken. */
 bool ModelFit::finalStep(bool testLight)
 {
     CornerModel f0;
     if (!f0.set(s.params.model, fs.p, s.params.tanhRho, shape)) return false;
-    Normal& ne = fs.ne;
-    accumulate(f0, quad, sd, ne, false, testLight || (fs.free & FREE_PLANES));
-    if (testLight) fs.free = lightPlanes(ne, fs.free);
-    const VecP delta = dampedStep<NPARAMS>(ne.A, ne.g, 1e-9, fs.free);
-    double pn[NPARAMS];
-    for (int i = 0; i < NPARAMS; i++) pn[i] = fs.p[i] + delta[i];
-    const double dx = pn[P_X] - offset.x, dy = pn[P_Y] - offset.y;
-    if (!(delta.allFinite() && delta[P_X] * delta[P_X] + delta[P_Y] * delta[P_Y] <= kFinalStep * kFinalStep &&
-          dx * dx + dy * dy <= s.maxShift * s.maxShift && pn[P_SIGMA] > kMinSigma &&
-          CornerModel::admissible(pn)))
-        return false;
-    const double change = linearisedChange<NPARAMS>(ne.A, ne.g, delta);
-    // with censored pixels, whose Tobit terms are far from the linearised model's quadratic, only a
-    // step that settles the cost (kSettledChi2) is taken unevaluated; the uncensored pixels' sum of
-    // squares is the one before it (the change is the censored terms' too)
-    if (sd.x.n > 0 && -change > kSettledChi2 * ne.variance(freeCount(fs.free))) return false;
-    ne.cost = std::max(ne.cost + change, 0.0);
-    if (sd.x.n == 0) ne.rss = std::max(ne.rss + change, 0.0);
-    std::copy(pn, pn + NPARAMS, fs.p);
+    accumulate(f0, quad, sd, fs.ne, false, testLight || (fs.free & FREE_PLANES));
+    if (testLight) fs.free = lightPlanes(fs.ne, fs.free);
+    const CornerProblem pb = problem(fs.free, true);
+    CornerProblem::State x;
+    std::copy(fs.p, fs.p + NPARAMS, x.p);
+    LMSettings lm;
+    lm.maxIters = 1; lm.eps = kFinalStep; lm.mu = 1e-9; lm.evaluateSteps = false;
+    LMStart start;
+    start.evaluated = true;
+    if (!levenbergMarquardt(pb, x, fs.ne, lm, start).linearStep) return false;
+    std::copy(x.p, x.p + NPARAMS, fs.p);
     return true;
 }
 

@@ -10,6 +10,12 @@
 
 namespace cv {
 
+namespace subpix {
+//! a neighbour's cell line is this much farther from its fitted corner (px): the fits' spread and
+//! the bias the neighbours' own windows leave
+constexpr double kFittedSlack = 0.3;
+}
+
 namespace {
 
 //! what every corner of one call shares: the image, the settings, the window and zero zone

@@ -167,6 +167,11 @@ struct QuadProblem
         for (int i = 0; i < 4; i++) m = std::max(m, d[2 * i] * d[2 * i] + d[2 * i + 1] * d[2 * i + 1]);
         return m;
     }
+    //! a step below eps ends the iterations whatever it predicts
+    double maxSettledDecrease(const Normal&) const { return std::numeric_limits<double>::infinity(); }
+    //! after a step taken unevaluated, the normal equations evaluated there (the fit's RMSE and
+    //! covariance are those at its corners)
+    void linearised(const QuadVec& q, double, Normal& ne) const { accumulate(q, ne); }
 };
 
 //! each edge's offset and gain by linear regression of its band's gray levels on 2 Phi(s / sigma) - 1
@@ -338,7 +343,6 @@ QuadFit fitQuad(const Mat& gray, Point origin, bool clipped, const Point2d* c, i
     f.q = q;
     f.pixels = 0;  // (those not censored: the residual's)
     for (const BandPixel& p : px) f.pixels += !cens.on || p.side == 0;
-    if (lm.linearStep) pb.accumulate(q, ne);  // (the converged step was not evaluated)
     f.rmse = std::sqrt(ne.rss / std::max(f.pixels, 1));
     f.status = quadCheck(f, pb, lm.status, bandHalfRange(px), s, halfWidth, BandImage{gray, origin}, f.noise);
     if (f.status >= CORNER_FAILED) return f;

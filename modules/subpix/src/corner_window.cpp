@@ -11,6 +11,9 @@
 
 namespace cv { namespace subpix {
 
+//! windows of at least this many pixels estimate their noise on every other pixel
+constexpr int kNoiseSparsePixels = 225;
+
 namespace {
 
 //! fills buf with the gray values (gray.hpp) of the rows/columns that are inside the image
@@ -54,21 +57,23 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone, c
     censored = censoredHigh = censoredLow = false;
     clipLow = -std::numeric_limits<float>::infinity(); clipHigh = std::numeric_limits<float>::infinity();
     // a window of integer gray levels inside the image, without a zero zone or a cell: all its
-    // pixels, whose coordinates the last such window of its size has left in u, v, cu, cv
+    // pixels, whose coordinates the last such window of its size has left in image
     const bool whole = (img.depth() == CV_8U || img.depth() == CV_16U) && !(cell && cell->n > 0) &&
                        (zeroZone.width < 0 || zeroZone.height < 0) && center.x - halfW >= 0 && center.y - halfH >= 0 &&
                        center.x + halfW < img.cols && center.y + halfH < img.rows;
     if (whole)
     {
         loadWhole();
-        return val.size() >= 25;
+        return image.all.size() >= 25;
     }
     grid = Size(-1, -1);
     // the usable pixels, written through pointers into buffers of the largest size
     const size_t maxN = (size_t)(2 * halfW + 1) * (2 * halfH + 1);
-    u.resize(maxN); v.resize(maxN); val.resize(maxN);
-    cu.resize(maxN / 2 + halfW + halfH + 2); cv.resize(cu.size()); cval.resize(cu.size());
-    float *pu = u.data(), *pv = v.data(), *pg = val.data(), *qu = cu.data(), *qv = cv.data(), *qg = cval.data();
+    PixelVectors &all = image.all, &coarse = image.coarse;
+    all.resize(maxN);
+    coarse.resize(maxN / 2 + halfW + halfH + 2);
+    float *pu = all.u.data(), *pv = all.v.data(), *pg = all.g.data();
+    float *qu = coarse.u.data(), *qv = coarse.v.data(), *qg = coarse.g.data();
     size_t n = 0, nc = 0;
     float lo = std::numeric_limits<float>::max(), hi = -lo;
     for (int j = -halfH; j <= halfH; j++)
@@ -98,13 +103,13 @@ bool WindowData::load(const Mat& img, Point2d corner, Size win, Size zeroZone, c
             }
         }
     }
-    u.resize(n); v.resize(n); val.resize(n); cu.resize(nc); cv.resize(nc); cval.resize(nc);
+    all.resize(n); coarse.resize(nc);
     expected -= outsideCell;
     minValue = n > 0 ? lo : 0.f;
     maxValue = n > 0 ? hi : 0.f;
     halfRange = 0.5 * ((double)maxValue - (double)minValue);
-    clipped = (int)val.size() < expected;
-    return (int)val.size() >= std::max(25, expected / 2);
+    clipped = all.size() < expected;
+    return all.size() >= std::max(25, expected / 2);
 }
 
 void WindowData::loadWhole()
@@ -112,20 +117,20 @@ void WindowData::loadWhole()
     const int W = 2 * halfW + 1, H = 2 * halfH + 1;
     if (grid != Size(halfW, halfH))
     {
-        u.clear(); v.clear(); cu.clear(); cv.clear();
+        for (PixelVectors* p : {&image.all, &image.coarse}) { p->u.clear(); p->v.clear(); }
         for (int j = -halfH; j <= halfH; j++)
             for (int i = -halfW; i <= halfW; i++)
             {
-                u.push_back((float)i); v.push_back((float)j);
-                if (!(i & 1) && !(j & 1)) { cu.push_back((float)i); cv.push_back((float)j); }
+                image.all.u.push_back((float)i); image.all.v.push_back((float)j);
+                if (!(i & 1) && !(j & 1)) { image.coarse.u.push_back((float)i); image.coarse.v.push_back((float)j); }
             }
         grid = Size(halfW, halfH);
     }
     // the gray values row by row (those of the coarse grid: even rows and columns), their range
-    val.resize((size_t)W * H); cval.resize(cu.size());
+    image.all.g.resize((size_t)W * H); image.coarse.g.resize(image.coarse.u.size());
     float lo = std::numeric_limits<float>::max(), hi = -lo;
-    float* pg = val.data();
-    float* qg = cval.data();
+    float* pg = image.all.g.data();
+    float* qg = image.coarse.g.data();
     for (int j = -halfH; j <= halfH; j++, pg += W)
     {
         const float* r = row(j) - halfW;
@@ -151,14 +156,16 @@ bool WindowData::straighten(const Lens& lens)
     static thread_local std::vector<Point2d> frameGrid;
     const bool onGrid = frame.gridToFrame(halfW, halfH, frameGrid);
     const int W = 2 * halfW + 1;
-    const size_t n = u.size();
-    su.resize(n); sv.resize(n); sval.resize(n);
-    scu.clear(); scv.clear(); scval.clear();
+    const PixelVectors& px = image.all;
+    PixelVectors &all = straightened.all, &coarse = straightened.coarse;
+    const size_t n = px.u.size();
+    all.resize(n);
+    coarse.clear();
     size_t m = 0;
     Vec3d near(0, 0, 0);  // the previous pixel's ray, where the lens inversion starts (none yet)
     for (size_t k = 0; k < n; k++)
     {
-        const int i = (int)u[k], j = (int)v[k];
+        const int i = (int)px.u[k], j = (int)px.v[k];
         Point2d s;
         if (onGrid) s = frameGrid[(size_t)(j + halfH) * W + i + halfW];
         else if (!frame.toFrame(Point2d(center.x + i, center.y + j), s, &near))
@@ -167,13 +174,10 @@ bool WindowData::straighten(const Lens& lens)
             if (2 * (k + 1 - m) > n) return false;  // more than half of the pixels have no ray
             continue;
         }
-        su[m] = (float)s.x; sv[m] = (float)s.y; sval[m] = val[k]; m++;
-        if ((i & 1) == 0 && (j & 1) == 0)
-        {
-            scu.push_back((float)s.x); scv.push_back((float)s.y); scval.push_back(val[k]);
-        }
+        all.u[m] = (float)s.x; all.v[m] = (float)s.y; all.g[m] = px.g[k]; m++;
+        if ((i & 1) == 0 && (j & 1) == 0) coarse.push((float)s.x, (float)s.y, px.g[k]);
     }
-    su.resize(m); sv.resize(m); sval.resize(m);
+    all.resize(m);
     if (m < n) clipped = true;
     straight = true;
     return 2 * m >= n;
@@ -190,23 +194,23 @@ void WindowData::censor(float lo, float hi, double rounding, double noiseFloor)
     int n = 0;
     for (int m = 0; m < all.n; m++) n += side(all.g[m]) == 0;
     if (n == all.n || n < std::max(25, (int)(kMinUncensoredShare * all.n))) return;
-    auto split = [&](const PixelSet& px, std::vector<float>& ku_, std::vector<float>& kv_, std::vector<float>& kg,
-                     std::vector<float>& xu_, std::vector<float>& xv_, std::vector<float>& xs) {
-        ku_.clear(); kv_.clear(); kg.clear(); xu_.clear(); xv_.clear(); xs.clear();
+    // (kept and censoredSet from the fit's pixels: the straightened frame's where there is one)
+    auto split = [&](const PixelSet& px, PixelVectors& k, PixelVectors& x) {
+        k.clear(); x.clear();
         for (int m = 0; m < px.n; m++)
         {
             const float sd = side(px.g[m]);
-            if (sd == 0) { ku_.push_back(px.u[m]); kv_.push_back(px.v[m]); kg.push_back(px.g[m]); }
-            else { xu_.push_back(px.u[m]); xv_.push_back(px.v[m]); xs.push_back(sd); }
+            if (sd == 0) k.push(px.u[m], px.v[m], px.g[m]);
+            else x.push(px.u[m], px.v[m], sd);
         }
     };
-    split(all, ku, kv, kval, xu, xv, xside);
-    split(coarse, kcu, kcv, kcval, xcu, xcv, xcside);
+    split(all, kept.all, censoredSet.all);
+    split(coarse, kept.coarse, censoredSet.coarse);
     censorLow = lo + rounding; censorHigh = hi - rounding;
     // the likelihood's noise: the window's, where no pixel is clipped (a clipped plateau has none)
     censorNoise = std::max(windowNoise(*this), noiseFloor);
     censored = censorNoise > 0 && std::isfinite(censorNoise);  // (else fitted as it reads)
-    for (float sd : xside) (sd > 0 ? censoredHigh : censoredLow) = censored;
+    for (float sd : censoredSet.all.g) (sd > 0 ? censoredHigh : censoredLow) = censored;
 }
 
 float WindowData::clipSide(float g) const
@@ -216,14 +220,15 @@ float WindowData::clipSide(float g) const
 
 bool WindowData::fitGrid(std::vector<int>& idx) const
 {
-    // fitPixels(false) is u, v (or their straightened su, sv: the same pixels where all have a ray),
-    // less the censored ones, in their order
+    // fitPixels(false) is image's pixels (or their straightened coordinates: the same pixels where
+    // all have a ray), less the censored ones, in their order
     idx.clear();
-    if (straight && su.size() != u.size()) return false;
+    const PixelVectors& px = image.all;
+    if (straight && straightened.all.size() != px.size()) return false;
     const int W = 2 * halfW + 1;
-    for (size_t k = 0; k < u.size(); k++)
-        if (!censored || clipSide(val[k]) == 0)
-            idx.push_back(((int)v[k] + halfH) * W + (int)u[k] + halfW);
+    for (int k = 0; k < px.size(); k++)
+        if (!censored || clipSide(px.g[k]) == 0)
+            idx.push_back(((int)px.v[k] + halfH) * W + (int)px.u[k] + halfW);
     return (int)idx.size() == fitPixels(false).n;
 }
 

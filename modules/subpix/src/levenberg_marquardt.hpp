@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 #include <Eigen/Dense>
 
@@ -175,15 +176,20 @@ struct LMSettings
     //! also converged when the move the steps have left, were they to shrink on at the rate q of this
     //! step to the previous (undamped) one, s q / (1 - q), is at most eps (q at most 1/2)
     bool rateTest = false;
-    //! the squared size of the step that led to the start, for the rate test's first step (0: none)
-    double prevStep2 = 0;
-    //! the normal equations passed in are those at the start already (a step taken before)
-    bool evaluated = false;
-    //! a step of size at most eps ends the iterations only when the cost decrease the linearised
-    //! model predicts for it is at most this share of the cost (< 0: whatever it is): a corner
-    //! that stays put while the other parameters still move (a blur far from its value) has not
-    //! converged
-    double maxSettledDecrease = -1;
+    //! false: no step is evaluated; the one step that ends the iterations (below eps) is taken on the
+    //! linearised model, any other ends them where they are (LM_MAX_ITER) — a last step near the minimum
+    bool evaluateSteps = true;
+};
+
+/** Where the iterations start: by default the driver evaluates the problem at x. A caller that has
+the normal equations at x already (after a step of its own before the iterations, or evaluated with a
+test of its own) passes them in ne and says so here. */
+struct LMStart
+{
+    bool evaluated = false;  // ne holds the normal equations at x
+    int steps = 0;           // the steps taken to reach x (they count against LMSettings::maxIters)
+    int evaluations = 0;     // the evaluations of the problem they took
+    double stepSize2 = 0;    // the squared size of the last of them (the rate test's previous step; 0: none)
 };
 
 enum LMStatus { LM_CONVERGED, LM_MAX_ITER, LM_DIVERGED, LM_INVALID };
@@ -191,25 +197,31 @@ enum LMStatus { LM_CONVERGED, LM_MAX_ITER, LM_DIVERGED, LM_INVALID };
 struct LMResult
 {
     LMStatus status = LM_MAX_ITER;
-    int evaluations = 0;  // of the normal equations, the one at the start included
-    //! the last step was taken without evaluating the problem (below eps): the change of the cost
-    //! the linearised model predicts for it (ne holds the point before it)
-    bool linearStep = false;
-    double linearChange = 0;
+    int evaluations = 0;      // of the normal equations, the one at the start and LMStart's included
+    bool linearStep = false;  // the last step was taken without evaluating the problem (Problem::linearised)
 };
 
-/** Levenberg–Marquardt from x (updated in place); ne receives the normal equations at the last
-point evaluated (at the final x, except after a converged step below eps, which is taken without
-evaluating the problem again, as cv::cornerSubPix takes its last step). The problem provides
+/** Levenberg–Marquardt from x (updated in place); ne receives the normal equations at the final x:
+evaluated there, or — after a converged step below eps, taken without evaluating the problem again
+as cv::cornerSubPix takes its last step — those of the point before, moved to x by the problem
+(Problem::linearised). The problem provides
 
     typedef ... State;  typedef ... Vec;  Normal, with members A, g (J^T J, J^T r) and cost (sum r^2)
     bool accumulate(const State& x, Normal& ne)  the normal equations at x; false: x is not evaluable
     Vec step(const Normal& ne, double mu)         the damped step (dampedStep over the free parameters)
     State update(const State& x, const Vec& d)    x moved by d
-    bool evaluable(const State& x)                the problem can be evaluated at x
+    bool evaluable(const State& x)                the problem can be evaluated at x (a step below eps is
+                                                  taken unevaluated only to such an x)
     bool inBound(const State& x)                  x is inside the region the caller allows (e.g. maxShift)
     bool admissible(const State& x, const Vec& d) a step that may be tried (finite, inside the model's domain)
     double stepSize2(const State& x, const Vec& d) the squared size that eps bounds
+    double maxSettledDecrease(const Normal& ne)   a step below eps ends the iterations only when the cost
+                                                  decrease the linearised model predicts for it is at most
+                                                  this (a corner that stays put while the other parameters
+                                                  still move, a blur far from its value, has not converged)
+    void linearised(const State& x, double change, Normal& ne)  ne, of the point before, made the normal
+                                                  equations at x after a step taken unevaluated (change:
+                                                  the linearised model's change of the cost)
 
 The damping follows the gain ratio of each accepted step (Nielsen 1999: the actual over the
 predicted decrease); each rejected step multiplies it by 10. Stops: a step of size at most eps
@@ -219,16 +231,20 @@ maxSettledDecrease (LM_CONVERGED); a rejected step within 10 eps
 minimum, LM_DIVERGED when the steps kept leaving the bound); maxIters steps (LM_MAX_ITER); a start
 that cannot be evaluated (LM_INVALID). */
 template<class Problem, class State, class Normal>
-LMResult levenbergMarquardt(Problem& pb, State& x, Normal& ne, const LMSettings& s)
+LMResult levenbergMarquardt(Problem& pb, State& x, Normal& ne, const LMSettings& s, const LMStart& start = LMStart())
 {
     LMResult res;
-    if (!s.evaluated && !pb.accumulate(x, ne)) { res.status = LM_INVALID; return res; }
-    res.evaluations = s.evaluated ? 0 : 1;
+    res.evaluations = start.evaluations;
+    if (!start.evaluated)
+    {
+        if (!pb.accumulate(x, ne)) { res.status = LM_INVALID; return res; }
+        res.evaluations++;
+    }
     double mu = s.mu;
     int rejects = 0;
-    double prevSize2 = s.prevStep2;  // the last accepted step's size^2, when the damping did not rise after it
+    double prevSize2 = start.stepSize2;  // the last accepted step's size^2, when the damping did not rise after it
     Normal trial;
-    for (int it = 0; it < s.maxIters; it++)
+    for (int it = start.steps; it < s.maxIters; it++)
     {
         const typename Problem::Vec delta = pb.step(ne, mu);
         const State xn = pb.update(x, delta);
@@ -238,17 +254,18 @@ LMResult levenbergMarquardt(Problem& pb, State& x, Normal& ne, const LMSettings&
         const double change = linearisedChange(ne.A, ne.g, delta);
         // (a step below eps, or one the rate test has seen shrink enough: the other parameters must
         // be still too)
-        const bool still = s.maxSettledDecrease < 0 || -change <= s.maxSettledDecrease * ne.cost;
+        const bool still = -change <= pb.maxSettledDecrease(ne);
         const bool small = size2 <= s.eps * s.eps && still;
         const bool settled = small || (s.rateTest && still && q <= 0.5 && size2 * q * q <= s.eps * s.eps * (1 - q) * (1 - q));
         if (settled && inBound && pb.evaluable(xn))
         {
             x = xn;
+            pb.linearised(x, change, ne);
             res.status = LM_CONVERGED;
             res.linearStep = true;
-            res.linearChange = change;
             return res;
         }
+        if (!s.evaluateSteps) return res;  // (LM_MAX_ITER, x where it was)
         bool accepted = false;
         if (inBound && pb.admissible(xn, delta) && pb.accumulate(xn, trial))
         {

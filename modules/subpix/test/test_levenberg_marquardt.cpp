@@ -36,6 +36,10 @@ struct Rosenbrock
     bool inBound(const State& s) const { return std::hypot(s.x - start.x, s.y - start.y) <= radius; }
     bool admissible(const State&, const Vec& d) const { return d.allFinite(); }
     double stepSize2(const State&, const Vec& d) const { return d.squaredNorm(); }
+    double maxSettledDecrease(const Normal&) const { return std::numeric_limits<double>::infinity(); }
+    //! a step taken unevaluated: the linearised cost (A and g stay the point's before it)
+    double lastChange = 0;
+    void linearised(const State&, double change, Normal& ne) { lastChange = change; ne.cost += change; }
 };
 
 TEST(Subpix_LevenbergMarquardt, finds_the_rosenbrock_minimum)
@@ -69,13 +73,15 @@ TEST(Subpix_LevenbergMarquardt, rate_test_stops_when_the_steps_left_are_below_ep
     EXPECT_EQ(LM_CONVERGED, rr.status);
     EXPECT_LT(rr.evaluations, rp.evaluations);
     EXPECT_LT(std::hypot(xr.x - 1, xr.y - 1), eps);
-    // the last step was not evaluated: the normal equations are the point's before it, and the
-    // change the linearised model predicts takes the cost to the one there
+    // the last step was not evaluated: the problem's linearised() moved the cost of the point
+    // before it by the change the linearised model predicts, to about the cost there
     ASSERT_TRUE(rr.linearStep);
+    EXPECT_EQ(rate.evaluations, rr.evaluations);
     Rosenbrock::Normal at;
     rate.accumulate(xr, at);
-    EXPECT_GT(nr.cost, at.cost);
-    EXPECT_NEAR(nr.cost + rr.linearChange, at.cost, 1e-3 * (nr.cost - at.cost));
+    const double before = nr.cost - rate.lastChange;
+    EXPECT_GT(before, at.cost);
+    EXPECT_NEAR(nr.cost, at.cost, 1e-3 * (before - at.cost));
 }
 
 TEST(Subpix_LevenbergMarquardt, holds_the_parameters_that_are_not_free)
@@ -141,6 +147,10 @@ struct StillFirstStep
     bool inBound(const State&) const { return true; }
     bool admissible(const State&, const Vec& d) const { return d.allFinite(); }
     double stepSize2(const State&, const Vec& d) const { return d[0] * d[0]; }
+    //! (as a share of the cost; infinite: no test)
+    double settledShare = std::numeric_limits<double>::infinity();
+    double maxSettledDecrease(const Normal& ne) const { return settledShare * ne.cost; }
+    void linearised(const State&, double change, Normal& ne) const { ne.cost += change; }
 };
 
 TEST(Subpix_LevenbergMarquardt, a_still_parameter_is_not_convergence_while_the_others_move)
@@ -157,7 +167,7 @@ TEST(Subpix_LevenbergMarquardt, a_still_parameter_is_not_convergence_while_the_o
     EXPECT_NEAR(0.0, x.a, 1e-6);
     EXPECT_NEAR(2.0, x.b, 1e-6);
     // with it (the step's predicted decrease is the whole cost): on to the minimum
-    s.maxSettledDecrease = 0.01;
+    pb.settledShare = 0.01;
     x = StillFirstStep::State{0, 0};
     r = levenbergMarquardt(pb, x, ne, s);
     EXPECT_EQ(LM_CONVERGED, r.status);
@@ -167,15 +177,16 @@ TEST(Subpix_LevenbergMarquardt, a_still_parameter_is_not_convergence_while_the_o
     // the rate test, after a step of size 1 before the start, sees the corner's step shrink to 0 at
     // once: it too ends the iterations only when the predicted decrease is within maxSettledDecrease
     s.rateTest = true;
-    s.prevStep2 = 1;
-    s.maxSettledDecrease = -1;
+    LMStart before;
+    before.stepSize2 = 1;
+    pb.settledShare = std::numeric_limits<double>::infinity();
     x = StillFirstStep::State{0, 0};
-    r = levenbergMarquardt(pb, x, ne, s);
+    r = levenbergMarquardt(pb, x, ne, s, before);
     EXPECT_TRUE(r.linearStep);
     EXPECT_NEAR(0.0, x.a, 1e-6);
-    s.maxSettledDecrease = 0.01;
+    pb.settledShare = 0.01;
     x = StillFirstStep::State{0, 0};
-    r = levenbergMarquardt(pb, x, ne, s);
+    r = levenbergMarquardt(pb, x, ne, s, before);
     EXPECT_EQ(LM_CONVERGED, r.status);
     EXPECT_NEAR(4.0, x.a, 1e-5);
     EXPECT_NEAR(2.0, x.b, 1e-5);
@@ -252,18 +263,24 @@ TEST(Subpix_LevenbergMarquardt, free_cholesky_at_every_block_size)
     }
 }
 
+// 25 iterations from the start: near the minimum, still moving (x and its normal equations)
+static void nearTheMinimum(Rosenbrock& pb, Rosenbrock::State& x, Rosenbrock::Normal& ne)
+{
+    LMSettings s;
+    s.eps = 1e-12;
+    s.maxIters = 25;
+    ASSERT_EQ(LM_MAX_ITER, levenbergMarquardt(pb, x, ne, s).status);
+}
+
 TEST(Subpix_LevenbergMarquardt, a_stage_continued_from_a_step_taken_before)
 {
-    // the driver started at a point whose normal equations are known (LMSettings::evaluated) does
-    // not evaluate it again, and its rate test knows the step that led there (prevStep2): it ends
+    // the driver started at a point whose normal equations are known (LMStart::evaluated) does
+    // not evaluate it again, and its rate test knows the step that led there (stepSize2): it ends
     // at a first step that is small enough against that one, without evaluating anything
     Rosenbrock pb;
     Rosenbrock::State x = pb.start;
     Rosenbrock::Normal ne;
-    LMSettings s;
-    s.eps = 1e-12;
-    s.maxIters = 25;
-    ASSERT_EQ(LM_MAX_ITER, levenbergMarquardt(pb, x, ne, s).status);  // (near the minimum)
+    ASSERT_NO_FATAL_FAILURE(nearTheMinimum(pb, x, ne));
     // one more step d (taken before the stage), the normal equations there, the stage's first step d2
     const Rosenbrock::Vec d = pb.step(ne, 1e-9);
     const Rosenbrock::State start = pb.update(x, d);
@@ -276,25 +293,79 @@ TEST(Subpix_LevenbergMarquardt, a_stage_continued_from_a_step_taken_before)
     // eps between the move the rate test leaves and the step itself: only the rate test ends there
     c.rateTest = true;
     c.eps = 1.01 * std::sqrt(d2.squaredNorm()) * q / (1 - q);
-    c.evaluated = true;
-    c.prevStep2 = d.squaredNorm();
+    LMStart st;
+    st.evaluated = true;
+    st.steps = 1;
+    st.evaluations = 1;  // (the step before's: counted in the result)
+    st.stepSize2 = d.squaredNorm();
     Rosenbrock cont = pb;
     cont.evaluations = 0;
     Rosenbrock::State xc = start;
     Rosenbrock::Normal nc = atStart;
-    LMResult r = levenbergMarquardt(cont, xc, nc, c);
+    LMResult r = levenbergMarquardt(cont, xc, nc, c, st);
     EXPECT_EQ(LM_CONVERGED, r.status);
     EXPECT_EQ(0, cont.evaluations);
-    EXPECT_EQ(0, r.evaluations);
+    EXPECT_EQ(1, r.evaluations);
     EXPECT_TRUE(r.linearStep);
     EXPECT_NEAR(start.x + d2[0], xc.x, 1e-15);
     // without the step before, the same start evaluates its first step
-    c.prevStep2 = 0;
+    st.stepSize2 = 0;
     Rosenbrock fresh = cont;
     xc = start; nc = atStart;
-    r = levenbergMarquardt(fresh, xc, nc, c);
+    r = levenbergMarquardt(fresh, xc, nc, c, st);
     EXPECT_GE(fresh.evaluations, 1);
-    EXPECT_EQ(fresh.evaluations, r.evaluations);
+    EXPECT_EQ(fresh.evaluations + 1, r.evaluations);
+    // the steps before count against maxIters: with one allowed, and that one taken, none is left
+    c.maxIters = 1;
+    c.eps = 0;
+    xc = start; nc = atStart;
+    Rosenbrock none = cont;
+    r = levenbergMarquardt(none, xc, nc, c, st);
+    EXPECT_EQ(LM_MAX_ITER, r.status);
+    EXPECT_EQ(0, none.evaluations);
+    EXPECT_EQ(start.x, xc.x);
+}
+
+TEST(Subpix_LevenbergMarquardt, a_last_step_without_evaluations)
+{
+    // LMSettings::evaluateSteps = false (the corner fit's final step): a step below eps is taken
+    // on the linearised model; a larger one ends the iterations where they are; nothing evaluated
+    Rosenbrock pb;
+    Rosenbrock::State x = pb.start;
+    Rosenbrock::Normal ne;
+    ASSERT_NO_FATAL_FAILURE(nearTheMinimum(pb, x, ne));
+    LMStart st;
+    st.evaluated = true;
+    LMSettings last;
+    last.maxIters = 1;
+    last.mu = 1e-9;
+    last.evaluateSteps = false;
+    const Rosenbrock::Vec d = pb.step(ne, last.mu);
+    // eps above the step: taken, unevaluated
+    last.eps = 2 * std::sqrt(d.squaredNorm());
+    Rosenbrock a = pb;
+    a.evaluations = 0;
+    Rosenbrock::State xa = x;
+    Rosenbrock::Normal na = ne;
+    LMResult r = levenbergMarquardt(a, xa, na, last, st);
+    EXPECT_EQ(LM_CONVERGED, r.status);
+    EXPECT_TRUE(r.linearStep);
+    EXPECT_EQ(0, a.evaluations);
+    EXPECT_EQ(x.x + d[0], xa.x);
+    EXPECT_EQ(ne.cost + a.lastChange, na.cost);
+    // eps below it: not taken, nothing evaluated, x and ne as they were
+    last.eps = 0.5 * std::sqrt(d.squaredNorm());
+    Rosenbrock b = pb;
+    b.evaluations = 0;
+    Rosenbrock::State xb = x;
+    Rosenbrock::Normal nb = ne;
+    r = levenbergMarquardt(b, xb, nb, last, st);
+    EXPECT_EQ(LM_MAX_ITER, r.status);
+    EXPECT_FALSE(r.linearStep);
+    EXPECT_EQ(0, b.evaluations);
+    EXPECT_EQ(x.x, xb.x);
+    EXPECT_EQ(x.y, xb.y);
+    EXPECT_EQ(ne.cost, nb.cost);
 }
 
 }} // namespace
