@@ -29,13 +29,9 @@ unsigned lightPlanes(const Normal& ne, unsigned free)
     if (!chol.ok) return free;
     const int nf = chol.n - 4;  // the free parameters come first, then P_OFFSET_U, P_OFFSET_V, P_GAIN_U, P_GAIN_V
     double y[NPARAMS], dec[3] = {0, 0, 0};  // decrease with the free ones, + offset plane, + both planes
+    chol.forward(ne.g, y);
     for (int i = 0; i < chol.n; i++)
-    {
-        double s = ne.g[chol.idx[i]];
-        for (int k = 0; k < i; k++) s -= chol.L[i][k] * y[k];
-        y[i] = s / chol.L[i][i];
         for (int m = i < nf ? 0 : i < nf + 2 ? 1 : 2; m < 3; m++) dec[m] += y[i] * y[i];
-    }
     const double var = std::max(ne.rss - dec[2], 0.0) / std::max(1, ne.n - chol.n);
     if (!(var > 0)) return free;
     const double t = kLightPlaneChi2 * var;

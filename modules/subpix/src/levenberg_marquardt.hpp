@@ -62,6 +62,17 @@ template<int N> struct FreeCholesky
         for (int i = 0; i < n && i < N; i++) x[idx[i]] = y[i];
         return x;
     }
+    //! y = L^-1 b on the free parameters, in their order: |y_0..m|^2 = b_M^T (M_MM)^-1 b_M for the
+    //! leading m + 1 free parameters M (a factor of the whole block gives every leading block's)
+    void forward(const Vec& b, double* y) const
+    {
+        for (int i = 0; i < n && i < N; i++)
+        {
+            double s = b[idx[i]];
+            for (int k = 0; k < i; k++) s -= L[i][k] * y[k];
+            y[i] = s / L[i][i];
+        }
+    }
     //! column c of L^-1 (free parameters' order; 0 above c): (M^-1)_ij = sum_k y_i[k] y_j[k]
     void inverseColumn(int c, double* y) const
     {
@@ -127,6 +138,19 @@ template<int N>
 Eigen::Matrix<double, N, 1> dampedStep(const Eigen::Matrix<double, N, N>& A, const Eigen::Matrix<double, N, 1>& g,
                                        double mu, unsigned free)
 {
+#ifdef SUBPIX_MEASURE_EIGEN_LLT
+    // the alternative measured against FreeCholesky (doc/results.md, "The solves"): Eigen's
+    // fixed-size LLT of the whole matrix with the held rows and columns set to identity; slower
+    {
+        Eigen::Matrix<double, N, N> M = A;
+        Eigen::Matrix<double, N, 1> b = -g;
+        for (int i = 0; i < N; i++)
+            if ((free >> i) & 1) M(i, i) += mu * std::max(A(i, i), 1e-12);
+            else { M.row(i).setZero(); M.col(i).setZero(); M(i, i) = 1; b[i] = 0; }
+        const Eigen::LLT<Eigen::Matrix<double, N, N>> llt(M);
+        if (llt.info() == Eigen::Success) return llt.solve(b);
+    }
+#endif
     const FreeCholesky<N> chol(A, free, mu);
     if (chol.ok)
         return chol.solve(-g);

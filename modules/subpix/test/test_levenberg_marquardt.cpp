@@ -219,7 +219,8 @@ TEST(Subpix_LevenbergMarquardt, free_cholesky_at_every_block_size)
 {
     // a random symmetric positive definite 13 x 13 matrix; for free blocks of every size (the
     // fixed-size factorisations): the solve against a dense LDLT of the block, and the inverse's
-    // entries from the columns of L^-1 (the position covariance)
+    // entries from the columns of L^-1 (the position covariance), the leading blocks' quadratic
+    // forms from L^-1 b (the score test of the illumination planes)
     cv::RNG rng(13);
     Eigen::Matrix<double, 13, 40> J;
     for (int i = 0; i < 13; i++)
@@ -260,6 +261,15 @@ TEST(Subpix_LevenbergMarquardt, free_cholesky_at_every_block_size)
         for (int k = 0; k < n; k++) { s00 += y0[k] * y0[k]; s01 += y0[k] * y1[k]; }
         EXPECT_NEAR(inv(0, 0), s00, 1e-9 * std::abs(inv(0, 0))) << n;
         EXPECT_NEAR(inv(0, n > 1 ? 1 : 0), s01, 1e-9 * (std::abs(inv(0, 0)) + 1e-12)) << n;
+        // forward: |L^-1 b|^2 over the leading m free parameters is b_M^T (B_MM)^-1 b_M
+        double y[13], q = 0;
+        chol.forward(b, y);
+        for (int m = 1; m <= n; m++)
+        {
+            q += y[m - 1] * y[m - 1];
+            const double qm = bb.head(m).dot(B.topLeftCorner(m, m).ldlt().solve(bb.head(m)));
+            EXPECT_NEAR(qm, q, 1e-9 * (1 + std::abs(qm))) << n << " " << m;
+        }
     }
 }
 
