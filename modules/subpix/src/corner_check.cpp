@@ -32,9 +32,7 @@ constexpr double kMinTensorRatio = 0.01;
 bool residualWithinNoise(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise)
 {
     if (!(noise > 0)) noise = windowNoise(w);
-    const double tau = kResidualNoiseRatio + kResidualNoiseSpread / std::sqrt((double)std::max(fit.pixels, 1));
-    const double level = std::max(std::max(noise, s.quantNoise), kNoiseFloorShare * 2 * std::abs(fit.gain));
-    return fit.rmse <= tau * level;
+    return residualWithinNoiseLevel(fit.rmse, fit.pixels, noise, s.quantNoise, fit.gain);
 }
 
 //! the fit's RMSE is what the window's noise explains (or below kResidualFloor of the gain)
@@ -44,7 +42,7 @@ static bool residualExplained(const CornerFit& fit, const WindowData& w, const F
     // the gain far beyond the gray levels there are)
     // (not in a window with clipped pixels fitted as they read, too few left uncensored: the
     // clipped levels bias an L-corner's edges by far more than the noise shows)
-    if (!w.clippedAsRead() && fit.rmse <= kResidualFloor * std::min(std::abs(fit.gain), w.halfRange))
+    if (!w.clippedAsRead() && residualBelowFloor(fit.rmse, fit.gain, w.halfRange))
         return true;
     return residualWithinNoise(fit, w, s, noise);
 }

@@ -191,7 +191,44 @@ struct FitSettings
     bool correlatedNoise = false;  // CornerModelParams::correlatedNoise, with results asked for (CornerFit::repXX)
     float clipLow = -std::numeric_limits<float>::infinity();  // censored gray levels: <= clipLow, >= clipHigh
     float clipHigh = std::numeric_limits<float>::infinity();
+    //! the censored likelihood's levels are the clipping levels moved inwards by this (integer
+    //! depths: the quantisation's half step)
+    double censorRounding() const { return quantNoise > 0 ? 0.5 : 0.0; }
+    //! its noise sigma is at least this: the quantisation's, and kMinCensorNoise of half the range
+    double censorNoiseFloor(double halfRange) const { return std::max(quantNoise, kMinCensorNoise * halfRange); }
 };
+
+// ---- what both fits (cornerSubPixModelEx, cornerSubPixQuad) share: fit_settings.cpp
+
+//! the fit's settings from the caller's (the depth's defaults where none is given); the corner's
+//! shift limit defaultShift unless CornerModelParams::maxShift is given
+FitSettings fitSettings(int depth, TermCriteria criteria, double defaultShift, const CornerModelParams& params);
+//! the checks both APIs make of the image and the common parameters (fn: the API's name in the
+//! messages): a cv::Exception for each bad one
+void checkImageAndParams(const Mat& img, const CornerModelParams& params, const char* fn);
+//! the caller's corners (std::vector<Point2f>, N x 1 / 1 x N CV_32FC2 / CV_64FC2) as Point2d, and
+//! written back in the caller's type; count < 0 when they are none of those
+struct CallerCorners
+{
+    explicit CallerCorners(InputOutputArray corners);
+    void writeBack(const std::vector<Point2d>& refined);
+    Mat m;
+    bool isDouble = false;
+    int count = 0;
+    std::vector<Point2d> pts;
+};
+
+//! the clipping level a gray level is at (within kClipTolerance of lo or hi): -1 lower, +1 upper, 0 none
+inline int clipSide(float g, float lo, float hi)
+{
+    return g <= lo + kClipTolerance ? -1 : g >= hi - kClipTolerance ? 1 : 0;
+}
+//! the clipped pixels are censored when some of the n pixels are clipped and at least
+//! kMinUncensoredShare of them (and 25) are not
+inline bool censorable(int uncensored, int n)
+{
+    return uncensored < n && uncensored >= std::max(25, (int)(kMinUncensoredShare * n));
+}
 
 //! the clipping levels of CornerModelParams::censorClipped in s (clipLow, clipHigh): the caller's,
 //! or the limits of integer depths (none for float images, or without censorClipped)
@@ -431,8 +468,21 @@ inline float immerkaerResponse(const float* r0, const float* r1, const float* r2
 //! the noise level s from the |responses| of Immerkaer's operator: median / (0.6745 * 6), robust to
 //! the pixels near an apex (0 for none; reorders resp)
 double noiseFromResponses(std::vector<float>& resp);
-//! the fit's RMSE within kResidualNoiseRatio + kResidualNoiseSpread / sqrt(N) of the window's noise
-//! level; noise is estimated (windowNoise) when 0
+//! the residual test of both fits: an RMSE below kResidualFloor of the contrast (|gain|, or half
+//! the gray-level range when smaller) is explained whatever the noise level
+inline bool residualBelowFloor(double rmse, double gain, double halfRange)
+{
+    return rmse <= kResidualFloor * std::min(std::abs(gain), halfRange);
+}
+//! otherwise an RMSE of N pixels within kResidualNoiseRatio + kResidualNoiseSpread / sqrt(N) of
+//! the noise level (at least the quantisation's, and kNoiseFloorShare of the contrast 2 |gain|)
+inline bool residualWithinNoiseLevel(double rmse, int pixels, double noise, double quantNoise, double gain)
+{
+    const double tau = kResidualNoiseRatio + kResidualNoiseSpread / std::sqrt((double)std::max(pixels, 1));
+    return rmse <= tau * std::max(std::max(noise, quantNoise), kNoiseFloorShare * 2 * std::abs(gain));
+}
+//! residualWithinNoiseLevel for a corner fit, with the window's noise level (windowNoise) when
+//! noise is 0
 bool residualWithinNoise(const CornerFit& fit, const WindowData& w, const FitSettings& s, double& noise);
 //! fit.status, or CORNER_MODEL_MISMATCH when the fit does not explain the window; noise is
 //! estimated (windowNoise) when 0 and needed

@@ -150,7 +150,7 @@ CornerFit CornerRefinement::finish(const CornerStart& first, const std::vector<N
 bool CornerRefinement::load(Point2d at, Size win, Size zeroZone, const CornerCell* cell)
 {
     if (!w_.load(img_, at, win, zeroZone, cell) || (s_.lens && !w_.straighten(*s_.lens))) return false;
-    w_.censor(s_.clipLow, s_.clipHigh, s_.quantNoise > 0 ? 0.5 : 0.0, std::max(s_.quantNoise, kMinCensorNoise * w_.halfRange));
+    w_.censor(s_.clipLow, s_.clipHigh, s_.censorRounding(), s_.censorNoiseFloor(w_.halfRange));
     return true;
 }
 

@@ -127,12 +127,7 @@ private:
 //! the checks of the arguments, once, up front: a clear cv::Exception for each bad one
 static void validateArguments(const Mat& img, Size winSize, Size zeroZone, const CornerModelParams& params)
 {
-    if (img.empty())
-        CV_Error(Error::StsBadArg, "cornerSubPixModel: the image is empty");
-    const int depth = img.depth(), cn = img.channels();
-    CV_CheckType(img.type(), (depth == CV_8U || depth == CV_16U || depth == CV_32F || depth == CV_64F) &&
-                 (cn == 1 || cn == 3 || cn == 4),
-                 "cornerSubPixModel: the image must be 8U, 16U, 32F or 64F with 1, 3 or 4 channels");
+    subpix::checkImageAndParams(img, params, "cornerSubPixModel");
     CV_CheckGE(winSize.width, 2, "cornerSubPixModel: winSize.width must be at least 2");
     CV_CheckGE(winSize.height, 2, "cornerSubPixModel: winSize.height must be at least 2");
     CV_CheckLE(winSize.width * 2 + 1, img.cols, "cornerSubPixModel: the window is wider than the image");
@@ -150,34 +145,11 @@ static void validateArguments(const Mat& img, Size winSize, Size zeroZone, const
     CV_Check(params.initialSigma, params.initialSigma <= 0 || (params.initialSigma > subpix::kMinSigma && params.initialSigma < std::max(winSize.width, winSize.height)),
              "cornerSubPixModel: CornerModelParams::initialSigma must be <= 0 (estimated) or in (0.1, winSize)");
     CV_Check(params.tanhRho, params.tanhRho > 0 && params.tanhRho < 10, "cornerSubPixModel: CornerModelParams::tanhRho must be in (0, 10)");
-    CV_Check(params.lmDamping, params.lmDamping >= 0 && params.lmDamping < 1e6, "cornerSubPixModel: CornerModelParams::lmDamping must be in [0, 1e6)");
     CV_Check(params.illumination, params.illumination >= CORNER_LIGHT_UNIFORM && params.illumination <= CORNER_LIGHT_PLANES,
              "cornerSubPixModel: CornerModelParams::illumination must be CORNER_LIGHT_UNIFORM, CORNER_LIGHT_AUTO or CORNER_LIGHT_PLANES");
-    CV_Check(params.clipLow, std::isfinite(params.clipLow) && std::isfinite(params.clipHigh) &&
-             (params.clipLow < params.clipHigh || (params.clipLow == 0 && params.clipHigh == 0)),
-             "cornerSubPixModel: CornerModelParams::clipLow must be below clipHigh (or both 0: the depth's limits)");
-    CV_Check(params.minSNR, std::isfinite(params.minSNR) && std::isfinite(params.minContrast) && std::isfinite(params.maxShift),
-             "cornerSubPixModel: CornerModelParams::minSNR, minContrast and maxShift must be finite");
+    CV_Check(params.minSNR, std::isfinite(params.minSNR), "cornerSubPixModel: CornerModelParams::minSNR must be finite");
     if (params.cameraMatrix.empty() && (!params.distCoeffs.empty() || params.fisheye))
         CV_Error(Error::StsBadArg, "cornerSubPixModel: CornerModelParams::distCoeffs and fisheye need CornerModelParams::cameraMatrix");
-}
-
-//! the fit's settings from the caller's arguments (the image depth's defaults where none is given)
-static subpix::FitSettings fitSettings(int depth, Size winSize, TermCriteria criteria, const CornerModelParams& params)
-{
-    subpix::FitSettings s;
-    s.params = params;
-    s.criteria = criteria;
-    s.maxIters = (criteria.type & TermCriteria::COUNT) ? std::min(std::max(criteria.maxCount, 1), 100) : 100;
-    s.eps = (criteria.type & TermCriteria::EPS) ? std::max(criteria.epsilon, 0.0) : 0.0;
-    if (!std::isfinite(s.eps)) s.eps = 0;
-    s.maxShift = params.maxShift > 0 ? params.maxShift : std::max(2.0, 0.5 * std::min(winSize.width, winSize.height));
-    s.quantNoise = depth == CV_8U || depth == CV_16U ? std::sqrt(1.0 / 12) : 0.0;
-    s.minContrast = params.minContrast > 0 ? params.minContrast
-                  : depth == CV_8U ? 0.01 * 255 : depth == CV_16U ? 0.01 * 65535 : 0.0;
-    s.params.lmMaxRejects = std::max(0, std::min(params.lmMaxRejects, 100));
-    subpix::setClipLevels(params, depth, s);
-    return s;
 }
 
 
@@ -188,14 +160,12 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
 
     const Mat img = _image.getMat();
     validateArguments(img, winSize, zeroZone, params);
-    Mat cm = _corners.getMat();
-    int count = cm.empty() ? 0 : cm.checkVector(2, CV_32F);
-    const bool isDouble = count < 0;
-    if (isDouble)
-        count = cm.checkVector(2, CV_64F);
+    subpix::CallerCorners corners(_corners);
+    const int count = corners.count;
     CV_Check(count, count >= 0, "cornerSubPixModel: corners must be std::vector<Point2f> or an N×1 / 1×N CV_32FC2 / CV_64FC2 matrix");
 
-    subpix::FitSettings s = fitSettings(img.depth(), winSize, criteria, params);
+    // the corner's shift limit: half the window (at least 2 px)
+    subpix::FitSettings s = subpix::fitSettings(img.depth(), criteria, std::max(2.0, 0.5 * std::min(winSize.width, winSize.height)), params);
     s.correlatedNoise = params.correlatedNoise && _results.needed();  // (only the results report a covariance)
     // the calibrated lens: only a distorting one changes the fit (a pinhole's lines are straight)
     std::unique_ptr<subpix::Lens> lens;
@@ -205,9 +175,7 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
         if (lens->distorted()) s.lens = lens.get();
     }
 
-    std::vector<Point2d> pts(count);
-    for (int n = 0; n < count; n++)
-        pts[n] = isDouble ? cm.ptr<Point2d>()[n] : Point2d(cm.ptr<Point2f>()[n]);
+    std::vector<Point2d> pts(corners.pts);
 
     // N x CORNER_RESULT_COLS also for N = 0
     Mat results;
@@ -242,11 +210,7 @@ void cornerSubPixModelEx(InputArray _image, InputOutputArray _corners, Size winS
             rest(Range(0, count));
         }
     }
-    for (int n = 0; n < count; n++)
-    {
-        if (isDouble) cm.ptr<Point2d>()[n] = pts[n];
-        else cm.ptr<Point2f>()[n] = Point2f((float)pts[n].x, (float)pts[n].y);
-    }
+    corners.writeBack(pts);
     if (copyBack)
         results.copyTo(_results.getMat());
 }

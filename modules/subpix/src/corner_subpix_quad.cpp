@@ -222,7 +222,7 @@ double bandNoise(const Mat& gray, Point origin, const std::vector<BandPixel>& px
         const float* rows[3] = {gray.ptr<float>(r - 1) + c, gray.ptr<float>(r) + c, gray.ptr<float>(r + 1) + c};
         bool clip = false;
         for (int j = 0; j < 3; j++)
-            for (int i = -1; i <= 1; i++) clip = clip || rows[j][i] <= lo + kClipTolerance || rows[j][i] >= hi - kClipTolerance;
+            for (int i = -1; i <= 1; i++) clip = clip || clipSide(rows[j][i], lo, hi) != 0;
         const float x = immerkaerResponse(rows[0], rows[1], rows[2]);
         if (std::isfinite(x) && !clip) resp.push_back(std::abs(x));
     }
@@ -230,21 +230,20 @@ double bandNoise(const Mat& gray, Point origin, const std::vector<BandPixel>& px
 }
 
 /** The band's pixels at the clipping levels of s (BandPixel::side) and the censored likelihood's
-levels and noise (WindowData::censor's rules: the quantisation's half step, the noise of the band
-away from the clipped pixels, at least one pixel in four not censored); off when none is clipped. */
+levels and noise (WindowData::censor's rules: clipSide, censorable, FitSettings::censorRounding and
+censorNoiseFloor; the noise of the band away from the clipped pixels); off when none is clipped. */
 QuadCensoring censorBand(const Mat& gray, Point origin, const FitSettings& s, double halfRange, std::vector<BandPixel>& px)
 {
     QuadCensoring c;
     int n = 0;
     for (BandPixel& p : px)
     {
-        p.side = p.g <= s.clipLow + kClipTolerance ? -1 : p.g >= s.clipHigh - kClipTolerance ? 1 : 0;
+        p.side = clipSide(p.g, s.clipLow, s.clipHigh);
         n += p.side == 0;
     }
-    if (n == (int)px.size() || n < std::max(25, (int)(kMinUncensoredShare * px.size()))) return c;
-    const double rounding = s.quantNoise > 0 ? 0.5 : 0.0;
-    c.low = s.clipLow + rounding; c.high = s.clipHigh - rounding;
-    c.noise = std::max(bandNoise(gray, origin, px, s.clipLow, s.clipHigh), std::max(s.quantNoise, kMinCensorNoise * halfRange));
+    if (!censorable(n, (int)px.size())) return c;
+    c.low = s.clipLow + s.censorRounding(); c.high = s.clipHigh - s.censorRounding();
+    c.noise = std::max(bandNoise(gray, origin, px, s.clipLow, s.clipHigh), s.censorNoiseFloor(halfRange));
     c.on = c.noise > 0 && std::isfinite(c.noise);
     return c;
 }
@@ -289,11 +288,10 @@ int quadCheck(const QuadFit& f, const QuadProblem& pb, LMStatus lm, double halfR
     for (int i = 0; i < 4; i++)
         if (norm(corner(q, i) - corner(pb.start, i)) >= kBoundaryShare * pb.maxShift) return CORNER_MODEL_MISMATCH;
     // residual: as the corner fit's check (corner_check.cpp), on the band's pixels
-    if (!(f.rmse <= kResidualFloor * std::min(minGain, halfRange)))
+    if (!residualBelowFloor(f.rmse, minGain, halfRange))
     {
         noise = bandNoise(band.gray, band.origin, pb.px, s.clipLow, s.clipHigh);
-        const double tau = kResidualNoiseRatio + kResidualNoiseSpread / std::sqrt((double)std::max(f.pixels, 1));
-        if (!(f.rmse <= tau * std::max(std::max(noise, s.quantNoise), kNoiseFloorShare * 2 * minGain)))
+        if (!residualWithinNoiseLevel(f.rmse, f.pixels, noise, s.quantNoise, minGain))
             return CORNER_MODEL_MISMATCH;
     }
     return lm == LM_MAX_ITER ? CORNER_MAX_ITER : CORNER_CONVERGED;
@@ -433,45 +431,21 @@ void cornerSubPixQuad(InputArray _image, InputOutputArray _corners, int halfWidt
 {
     CV_INSTRUMENT_REGION();
     const Mat img = _image.getMat();
-    if (img.empty())
-        CV_Error(Error::StsBadArg, "cornerSubPixQuad: the image is empty");
-    const int depth = img.depth(), cn = img.channels();
-    CV_CheckType(img.type(), (depth == CV_8U || depth == CV_16U || depth == CV_32F || depth == CV_64F) &&
-                 (cn == 1 || cn == 3 || cn == 4),
-                 "cornerSubPixQuad: the image must be 8U, 16U, 32F or 64F with 1, 3 or 4 channels");
+    subpix::checkImageAndParams(img, params, "cornerSubPixQuad");
     CV_CheckGE(halfWidth, 2, "cornerSubPixQuad: halfWidth must be at least 2");
     CV_Check(params.initialSigma, params.initialSigma <= 0 || (params.initialSigma > subpix::kMinSigma && params.initialSigma < halfWidth),
              "cornerSubPixQuad: CornerModelParams::initialSigma must be <= 0 (1.5 px) or in (0.1, halfWidth)");
-    CV_Check(params.lmDamping, params.lmDamping >= 0 && params.lmDamping < 1e6, "cornerSubPixQuad: CornerModelParams::lmDamping must be in [0, 1e6)");
-    CV_Check(params.minContrast, std::isfinite(params.minContrast) && std::isfinite(params.maxShift),
-             "cornerSubPixQuad: CornerModelParams::minContrast and maxShift must be finite");
-    CV_Check(params.clipLow, std::isfinite(params.clipLow) && std::isfinite(params.clipHigh) &&
-             (params.clipLow < params.clipHigh || (params.clipLow == 0 && params.clipHigh == 0)),
-             "cornerSubPixQuad: CornerModelParams::clipLow must be below clipHigh (or both 0: the depth's limits)");
-    Mat cm = _corners.getMat();
-    int count = cm.empty() ? 0 : cm.checkVector(2, CV_32F);
-    const bool isDouble = count < 0;
-    if (isDouble) count = cm.checkVector(2, CV_64F);
+    subpix::CallerCorners corners(_corners);
+    const int count = corners.count;
     CV_Check(count, count >= 0 && count % 4 == 0,
              "cornerSubPixQuad: corners must be 4 points per quadrilateral (std::vector<Point2f>, or an N×1 / 1×N CV_32FC2 / CV_64FC2 matrix)");
 
-    // the corner fit's settings: criteria, damping, minimum contrast of the depth; the shift limit
-    // the band's half-width (a line that far off still lies in the band, and the second round's band
-    // follows it)
-    subpix::FitSettings s;
-    s.params = params;
-    s.maxIters = (criteria.type & TermCriteria::COUNT) ? std::min(std::max(criteria.maxCount, 1), 100) : 100;
-    s.eps = (criteria.type & TermCriteria::EPS) && std::isfinite(criteria.epsilon) ? std::max(criteria.epsilon, 0.0) : 0.0;
-    s.maxShift = params.maxShift > 0 ? params.maxShift : std::max(2.0, (double)halfWidth);
-    s.quantNoise = depth == CV_8U || depth == CV_16U ? std::sqrt(1.0 / 12) : 0.0;
-    s.minContrast = params.minContrast > 0 ? params.minContrast
-                  : depth == CV_8U ? 0.01 * 255 : depth == CV_16U ? 0.01 * 65535 : 0.0;
-    s.params.lmMaxRejects = std::max(0, std::min(params.lmMaxRejects, 100));
-    subpix::setClipLevels(params, depth, s);
+    // the corner fit's settings; the shift limit the band's half-width (a line that far off still
+    // lies in the band, and the second round's band follows it)
+    const subpix::FitSettings s = subpix::fitSettings(img.depth(), criteria, std::max(2.0, (double)halfWidth), params);
 
     const int quads = count / 4;
-    std::vector<Point2d> pts(count);
-    for (int n = 0; n < count; n++) pts[n] = isDouble ? cm.ptr<Point2d>()[n] : Point2d(cm.ptr<Point2f>()[n]);
+    const std::vector<Point2d>& pts = corners.pts;
     Mat results(count, CORNER_RESULT_COLS, CV_64F);
     std::vector<Point2d> out(pts);
     auto body = [&](const Range& range) {
@@ -492,11 +466,7 @@ void cornerSubPixQuad(InputArray _image, InputOutputArray _corners, int halfWidt
     };
     if (params.useThreads) parallel_for_(Range(0, quads), body);
     else body(Range(0, quads));
-    for (int n = 0; n < count; n++)
-    {
-        if (isDouble) cm.ptr<Point2d>()[n] = out[n];
-        else cm.ptr<Point2f>()[n] = Point2f((float)out[n].x, (float)out[n].y);
-    }
+    corners.writeBack(out);
     if (_results.needed())
     {
         _results.create(count, CORNER_RESULT_COLS, CV_64F);  // (0 x CORNER_RESULT_COLS for no corners)

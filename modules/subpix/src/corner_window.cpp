@@ -193,7 +193,7 @@ void WindowData::censor(float lo, float hi, double rounding, double noiseFloor)
     auto side = [this](float g) { return clipSide(g); };
     int n = 0;
     for (int m = 0; m < all.n; m++) n += side(all.g[m]) == 0;
-    if (n == all.n || n < std::max(25, (int)(kMinUncensoredShare * all.n))) return;
+    if (!censorable(n, all.n)) return;
     // (kept and censoredSet from the fit's pixels: the straightened frame's where there is one)
     auto split = [&](const PixelSet& px, PixelVectors& k, PixelVectors& x) {
         k.clear(); x.clear();
@@ -215,7 +215,7 @@ void WindowData::censor(float lo, float hi, double rounding, double noiseFloor)
 
 float WindowData::clipSide(float g) const
 {
-    return g <= clipLow + kClipTolerance ? -1.f : g >= clipHigh - kClipTolerance ? 1.f : 0.f;
+    return (float)subpix::clipSide(g, clipLow, clipHigh);
 }
 
 bool WindowData::fitGrid(std::vector<int>& idx) const
