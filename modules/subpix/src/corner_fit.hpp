@@ -383,8 +383,13 @@ private:
         bool (CornerRefinement::*decide)();
     };
     static const Attempt kFinishAttempts[];
+public:
+    //! kFinishAttempts' names, in order
+    static std::vector<const char*> attemptNames();
+private:
     bool lowContrast();
     bool neighboursCell();
+    bool explained();
     bool centralHalf();
     bool otherType();
     bool otherTypeHalf();

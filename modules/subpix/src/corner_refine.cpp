@@ -8,6 +8,10 @@
 #include "precomp.hpp"
 #include "corner_stage.hpp"
 
+#include <cstdlib>
+#include <sstream>
+#include <string>
+
 namespace cv { namespace subpix {
 
 /** p1: the initial values p0 with the level of the clipped side raised beyond the clipping level
@@ -115,8 +119,10 @@ static double positionVariance(const CornerFit& f)
 //   attempt               runs when                                     kept when
 //   low contrast          the first fit's contrast is within its noise  always: the gradient method's
 //                                                                       result, else the first fit's status
-//   neighbours' cell      neighbourCells, and lines through neighbours  the fit explains its window (the
-//                         on the fitted edges cross the window          first fit's, without a cell)
+//   neighbours' cell      neighbourCells, and lines through neighbours  never by itself: the fit on the cell
+//                         on the fitted edges cross the window          replaces the first fit
+//   explained             always                                        the fit (the first, or the cell's)
+//                                                                       explains its window
 //   central half          the window is larger than 5x5                 it explains its window (recentred)
 //   other type            CORNER_TYPE_AUTO, the first fit had a type    it explains its window (recentred)
 //   other type, half      as both above                                 it explains its window (recentred)
@@ -129,6 +135,7 @@ static double positionVariance(const CornerFit& f)
 const CornerRefinement::Attempt CornerRefinement::kFinishAttempts[] = {
     {"low contrast", &CornerRefinement::lowContrast},
     {"neighbours' cell", &CornerRefinement::neighboursCell},
+    {"explained", &CornerRefinement::explained},
     {"central half", &CornerRefinement::centralHalf},
     {"other type", &CornerRefinement::otherType},
     {"other type, central half", &CornerRefinement::otherTypeHalf},
@@ -136,13 +143,46 @@ const CornerRefinement::Attempt CornerRefinement::kFinishAttempts[] = {
     {"gradient method", &CornerRefinement::gradientMethod},
 };
 
+//! the attempts the environment variable OPENCV_SUBPIX_SKIP_ATTEMPTS names (their names, separated
+//! by ';'), as a mask over kFinishAttempts: for the ablation study (scripts/ablation.sh) only; an
+//! attempt turned off tries nothing and decides nothing
+static unsigned skippedAttempts()
+{
+    static const unsigned mask = [] {
+        const char* env = std::getenv("OPENCV_SUBPIX_SKIP_ATTEMPTS");
+        unsigned m = 0;
+        if (!env) return m;
+        std::stringstream names(env);
+        std::string name;
+        while (std::getline(names, name, ';'))
+        {
+            int i = 0;
+            for (const char* a : CornerRefinement::attemptNames())
+            {
+                if (name == a) m |= 1u << i;
+                i++;
+            }
+        }
+        return m;
+    }();
+    return mask;
+}
+
+std::vector<const char*> CornerRefinement::attemptNames()
+{
+    std::vector<const char*> names;
+    for (const Attempt& a : kFinishAttempts) names.push_back(a.name);
+    return names;
+}
+
 CornerFit CornerRefinement::finish(const CornerStart& first, const std::vector<Neighbour>& neighbours, Point2d& c1)
 {
     start_ = &first; neighbours_ = &neighbours;
     fit_ = first.fit; c1_ = first.c1; cell_ = 0;
+    const unsigned skipped = skippedAttempts();
     if (first.loaded)  // (else CORNER_OUTSIDE)
-        for (const Attempt& a : kFinishAttempts)
-            if ((this->*a.decide)()) break;
+        for (size_t i = 0; i < sizeof(kFinishAttempts) / sizeof(kFinishAttempts[0]); i++)
+            if (!((skipped >> i) & 1) && (this->*kFinishAttempts[i].decide)()) break;
     c1 = c1_;
     return fit_;
 }
@@ -258,6 +298,11 @@ bool CornerRefinement::neighboursCell()
         c1_ = c0_;
         if (fit_.status < CORNER_FAILED) fitToImage(w_, c0_, s_.maxShift, fit_, c1_);
     }
+    return false;  // (explained decides)
+}
+
+bool CornerRefinement::explained()
+{
     iterations_ = fit_.iterations;
     // (the retries' type: the first fit's, or the one asked for where it had no start)
     fit0Type_ = fit_.type >= 0 ? fit_.type : (int)s_.params.cornerType;
