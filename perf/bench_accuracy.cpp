@@ -136,10 +136,12 @@ std::string coverage(int trials)
     o << header("Coverage of the corner covariance under camera noise", "subpix_bench coverage --trials " + std::to_string(trials));
     o << "The Sec. 4.1 protocol of accuracy.md and robustness.md (σ_f = 1.5 px, σ_n = 5, window 31×31, " << trials
       << " trials per row, the same images for both methods). d² = eᵀC⁻¹e with e the error of cornerSubPixModelEx (the default parameters and correlatedNoise) and C its "
-         "reported position covariance (CORNER_COL_COV_XX, XY, YY; CornerModelParams::correlatedNoise: with the residual's "
-         "autocorrelation at lags within 2 px where it is significant): χ² with 2 degrees of freedom when C is right, mean 2 "
-         "(target 2 ± 15 %), 1 % beyond its 99 % point 9.21. Before that term (white noise assumed) the means were 2.25, 2.00, "
-         "2.09, 1.92, 2.22, 2.12, 4.55, 6.08, 1.90, 8.84, 9.48 and 0.90 in the rows' order (commit 15c00c8). Poisson: variance r² + k g (g the gray level) with the noise σ_n at "
+         "reported position covariance (CORNER_COL_COV_XX, XY, YY; CornerModelParams::correlatedNoise: the noise's "
+         "autocovariance at lags within 2 px, estimated from the residual's with the fit's projection taken out): χ² with 2 "
+         "degrees of freedom when C is right, mean 2 (target 2 ± 15 %), 1 % beyond its 99 % point 9.21. Before that term "
+         "(white noise assumed) the means were 2.25, 2.00, 2.09, 1.92, 2.22, 2.12, 4.55, 6.08, 1.90, 8.84, 9.48 and 0.90 in "
+         "the rows' order (commit 15c00c8); with the residual's plain autocorrelation where a Box–Pierce test found it "
+         "(commit 2e2dd1d) 2.16, 2.00, 2.04, 1.85, 2.20, 2.12, 2.76, 2.58, 1.86, 2.82, 2.91 and 1.34. Poisson: variance r² + k g (g the gray level) with the noise σ_n at "
          "g = 128 and the read noise r 40 % of it. Bayer: a BGGR mosaic of the scene (channel sensitivities B 0.6, G 1, R 0.75), "
          "the noise on each mosaic pixel, 8 bits, cv::cvtColor demosaicing, white balance, gray (0.114 B + 0.587 G + 0.299 R). "
          "Unsharp mask: g + 0.8 (g − G₁ₚₓ ∗ g) on the 8-bit image. CRLB: the ideal corner's bound (white noise σ_n); ratio = RMS / "

@@ -115,14 +115,28 @@ std::string speed(int trials)
         }
         us[m] = medianOf(reps);
     }
+    // the covariance's correlated-noise term: cornerSubPixModelEx with its results, without and with it
+    double usEx[2];
+    for (int k = 0; k < 2; k++)
+    {
+        CornerModelParams prm;
+        prm.useThreads = false;
+        prm.correlatedNoise = k == 1;
+        std::vector<double> reps;
+        for (int r = 0; r < 7; r++)
+        {
+            const auto t0 = std::chrono::steady_clock::now();
+            for (const Trial& tr : set) { Point2d p; refineWith(tr, prm, p); }
+            reps.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / set.size());
+        }
+        usEx[k] = medianOf(reps);
+    }
     setNumThreads(prevThreads);
     o << "| method | µs per corner | ratio to cv::cornerSubPix |\n|---|---|---|\n";
     for (int m = 0; m < M_COUNT; m++)
-    {
-        char buf[160];
-        snprintf(buf, sizeof(buf), "| %s | %.1f | %.2f× |\n", kMethodName[m], us[m], us[m] / us[M_CORNERSUBPIX]);
-        o << buf;
-    }
+        o << format("| %s | %.1f | %.2f× |\n", kMethodName[m], us[m], us[m] / us[M_CORNERSUBPIX]);
+    o << format("| cornerSubPixModelEx (EXACT, results) | %.1f | %.2f× |\n", usEx[0], usEx[0] / us[M_CORNERSUBPIX]);
+    o << format("| cornerSubPixModelEx, correlatedNoise | %.1f | %.2f× |\n", usEx[1], usEx[1] / us[M_CORNERSUBPIX]);
 
     // multi-thread speed-up on full boards
     o << "\nFull boards (exact model, default parameters), " << getNumberOfCPUs() << " CPUs: wall time of one "

@@ -110,68 +110,108 @@ void accumulate(const CornerModel& f, const PixelQuadrature& quad, StageData& sd
 //! the lags (dx, dy) of correlatedNoiseCovariance: half of those within kNoiseLag px on the grid
 //! (dy > 0, or dy = 0 and dx > 0; the others are their opposites): 12, demosaicing's reach
 constexpr int kNoiseLag = 2;
-//! the residual's autocorrelation is the noise's when its Box–Pierce statistic sum n_l rho_l^2
-//! exceeds chi^2 with 12 degrees of freedom at p = 0.01 (else the noise is white: no term)
-constexpr double kCorrelationChi2 = 26.22;
+constexpr int kNoiseLags = 1 + (2 * kNoiseLag + 1) * (2 * kNoiseLag + 1) / 2;  // with lag 0
 
 bool correlatedNoiseCovariance(const CornerModel& f, const PixelQuadrature& quad, StageData& sd, const WindowData& w,
                                const Normal& ne, unsigned free, Matx22d& extra)
 {
     extra = Matx22d::zeros();
-    static thread_local std::vector<int> grid;
-    static thread_local std::vector<double> rg, zg;
+    typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> MatR;
+    static thread_local std::vector<int> gridBuf, cellBuf;
+    static thread_local MatR jBuf, yBuf;
+    static thread_local std::vector<double> bufs;
+    std::vector<int>& grid = gridBuf;  // (one look-up of the thread's buffers)
+    std::vector<double>& buf = bufs;
     const int n = sd.n;
     if (n < 2 || !w.fitGrid(grid) || (int)grid.size() != n) return false;
     const FreeCholesky<NPARAMS> chol(ne.A, free);
-    if (!chol.ok) return false;
-    // b_x, b_y: the position's rows of A^-1; pixel i's residual r_i moves the position by -z_i r_i,
-    // z_i = (b_x . J_i, b_y . J_i)
-    const VecP bx = chol.solve(VecP::Unit(P_X)), by = chol.solve(VecP::Unit(P_Y));
-    // the model's pixel averages and Jacobian at f, the residuals r = model - data on the window's grid
+    if (!chol.ok || chol.n < 2 || chol.idx[0] != P_X || chol.idx[1] != P_Y) return false;
+    const int k = chol.n;
+    // the window's grid padded by kNoiseLag cells, so that the pixel at lag (dx, dy) of cell a is
+    // cell a + dy Wp + dx; the half-plane's lags after lag 0
+    const int W = 2 * w.halfW + 1, H = 2 * w.halfH + 1, Wp = W + 2 * kNoiseLag, Np = Wp * (H + 2 * kNoiseLag);
+    int lagOffset[kNoiseLags] = {0}, nl = 1;
+    for (int dy = 0; dy <= kNoiseLag; dy++)
+        for (int dx = dy == 0 ? 1 : -kNoiseLag; dx <= kNoiseLag; dx++) lagOffset[nl++] = dy * Wp + dx;
+    // per cell of that grid, in columns of Np (0 off the fit's pixels): the fit's pixels (mask 1),
+    // the residual r = model - data at f, and below the position's influence z and Y; the model's
+    // pixel averages and Jacobian J on the free parameters
     float* dC[NGEOM];
     pixelAverages(f, quad, sd, sd.u, sd.v, n, dC);
-    const int W = 2 * w.halfW + 1, H = 2 * w.halfH + 1;
-    rg.assign((size_t)W * H, std::numeric_limits<double>::quiet_NaN());
-    zg.assign((size_t)2 * W * H, 0.0);
-    double r2 = 0;
+    MatR& Jf = jBuf;
+    Jf.resize(n, k);
+    enum { C_MASK, C_R, C_ZX, C_ZY, C_Y };
+    buf.assign((size_t)Np * (C_Y + k), 0.0);
+    auto column = [&](int c) { return &buf[(size_t)c * Np]; };
+    std::vector<int>& cell = cellBuf;
+    cell.resize(n);
     for (int i = 0; i < n; i++)
     {
         double J[NPARAMS], dCi[NGEOM];
         for (int a = 0; a < NGEOM; a++) dCi[a] = dC[a][i];
         const double r = modelFromAverage(f.p, sd.u[i], sd.v[i], sd.C[i], dCi, J) - sd.val[i];
-        double zx = 0, zy = 0;
-        for (int k = 0; k < NPARAMS; k++) { zx += bx[k] * J[k]; zy += by[k] * J[k]; }
-        rg[grid[i]] = r;
-        zg[2 * grid[i]] = zx; zg[2 * grid[i] + 1] = zy;
-        r2 += r * r;
+        for (int j = 0; j < k; j++) Jf(i, j) = J[chol.idx[j]];
+        const int a = cell[i] = (grid[i] / W + kNoiseLag) * Wp + grid[i] % W + kNoiseLag;
+        column(C_MASK)[a] = 1; column(C_R)[a] = r;
     }
-    const double R0 = r2 / n;
-    if (!(R0 > 0)) return false;
-    // per lag l: the residual's autocovariance R_l over the pixel pairs at that lag, and the pairs'
-    // sum S_l + S_l^T of z_a z_b^T; the covariance's term sum_l R_l (S_l + S_l^T)
-    double q = 0;
-    for (int dy = 0; dy <= kNoiseLag; dy++)
-        for (int dx = dy == 0 ? 1 : -kNoiseLag; dx <= kNoiseLag; dx++)
+    // Y = J L^-T (A = L L^T: the hat matrix is H = Y Y^T); the position's influence
+    // z_a = (b_x . J_a, b_y . J_a) with b_x, b_y the position's rows of A^-1 (pixel a's residual
+    // moves the position by -z_a r_a): the first two columns of Y L^-1 (x, y lead the free parameters)
+    MatR Linv = MatR::Zero(k, k);
+    for (int c = 0; c < k; c++)
+    {
+        double col[NPARAMS];
+        chol.inverseColumn(c, col);
+        for (int i = c; i < k; i++) Linv(i, c) = col[i];
+    }
+    MatR& Y = yBuf;
+    Y.noalias() = Jf * Linv.transpose();
+    const Eigen::Matrix<double, Eigen::Dynamic, 2> Zf = Y * Linv.leftCols(2);
+    for (int i = 0; i < n; i++)
+    {
+        column(C_ZX)[cell[i]] = Zf(i, 0); column(C_ZY)[cell[i]] = Zf(i, 1);
+        for (int j = 0; j < k; j++) column(C_Y + j)[cell[i]] = Y(i, j);
+    }
+    // per lag l, E_l the symmetric indicator of the fit's pixel pairs at +-l (E_0 = I):
+    //   q_l = r^T E_l r, D_l = tr(E_l E_l) (the pairs, twice), h_l = tr(E_l H), S_l = Z^T E_l Z
+    double q[kNoiseLags], D[kNoiseLags], h[kNoiseLags];
+    Matx22d S[kNoiseLags];
+    for (int l = 0; l < nl; l++)
+    {
+        const int o = lagOffset[l], len = Np - o;
+        // sum_a u_a v_{a + o}: the pairs at lag l (zero-padded, so no pair leaves the grid)
+        auto lagSum = [&](int cu, int cv) {
+            return Eigen::Map<const Eigen::VectorXd>(column(cu), len).dot(Eigen::Map<const Eigen::VectorXd>(column(cv) + o, len));
+        };
+        const double both = l == 0 ? 1.0 : 2.0;  // (a pair at +-l counts twice in E_l)
+        q[l] = both * lagSum(C_R, C_R);
+        D[l] = both * lagSum(C_MASK, C_MASK);
+        h[l] = 0;
+        for (int j = 0; j < k; j++) h[l] += both * lagSum(C_Y + j, C_Y + j);
+        const double xx = lagSum(C_ZX, C_ZX), yy = lagSum(C_ZY, C_ZY), xy = lagSum(C_ZX, C_ZY), yx = lagSum(C_ZY, C_ZX);
+        S[l] = l == 0 ? Matx22d(xx, xy, xy, yy) : Matx22d(2 * xx, xy + yx, xy + yx, 2 * yy);
+    }
+    if (!(q[0] > 0) || !(D[0] > 0)) return false;
+    // the noise's covariance sum_l c_l E_l from the residual r = (I - H) noise:
+    //   E[q_l] = tr(E_l (I - H) C (I - H)) ~= D_l c_l - h_l s,  s = c_0 + 2 sum_{l>0} c_l,
+    // with H C ~= C H ~= s H (H even over the noise's reach); a plain autocorrelation of r would
+    // count the fit's projection as a negative correlation along the edges. In closed form:
+    //   c_l = (q_l + h_l s) / D_l,  s = alpha / (1 - beta),  alpha = sum w_l q_l / D_l,  beta = sum w_l h_l / D_l
+    double alpha = 0, beta = 0;
+    for (int l = 0; l < nl; l++)
+        if (D[l] > 0)
         {
-            double rr = 0, sxx = 0, sxy = 0, syy = 0;
-            int pairs = 0;
-            for (int y = 0; y + dy < H; y++)
-                for (int x = std::max(0, -dx); x < W && x + dx < W; x++)
-                {
-                    const int a = y * W + x, b = (y + dy) * W + x + dx;
-                    if (std::isnan(rg[a]) || std::isnan(rg[b])) continue;
-                    rr += rg[a] * rg[b];
-                    sxx += 2 * zg[2 * a] * zg[2 * b];
-                    sxy += zg[2 * a] * zg[2 * b + 1] + zg[2 * a + 1] * zg[2 * b];
-                    syy += 2 * zg[2 * a + 1] * zg[2 * b + 1];
-                    pairs++;
-                }
-            if (pairs == 0) continue;
-            const double R = rr / pairs;
-            q += pairs * (R / R0) * (R / R0);
-            extra += Matx22d(R * sxx, R * sxy, R * sxy, R * syy);
+            const double wl = l == 0 ? 1.0 : 2.0;
+            alpha += wl * q[l] / D[l]; beta += wl * h[l] / D[l];
         }
-    return q > kCorrelationChi2;
+    if (!(beta < 0.5)) return false;  // (the model takes most of the window's degrees of freedom)
+    const double s = alpha / (1 - beta);
+    // the covariance sum_l c_l S_l, less the white one the result has (sigma^2 S_0)
+    const double sigma2 = ne.variance(freeCount(free));
+    extra = ((q[0] + h[0] * s) / D[0] - sigma2) * S[0];
+    for (int l = 1; l < nl; l++)
+        if (D[l] > 0) extra += ((q[l] + h[l] * s) / D[l]) * S[l];
+    return std::isfinite(extra(0, 0)) && std::isfinite(extra(0, 1)) && std::isfinite(extra(1, 1));
 }
 
 }} // namespace cv::subpix

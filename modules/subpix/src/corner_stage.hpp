@@ -92,9 +92,10 @@ inline void accumulate(const CornerModel& f, const PixelQuadrature& quad, StageD
 /** The position covariance's term of noise correlated between neighbouring pixels (JPEG,
 demosaicing, sharpening) at the fit's parameters f over the stage's pixels (all of the window's,
 sd) with ne's A = J^T J on the free parameters: the sandwich A^-1 J^T Sigma J A^-1 of the
-least-squares position, less its white part, with Sigma the residual's autocovariance at the lags
-within kNoiseLag px on the window's pixel grid (stationary across the window). extra is that term;
-true when the autocorrelation is significant (kCorrelationChi2), else the noise is taken as white. */
+least-squares position, less its white part, with Sigma the noise's autocovariance at the lags
+within kNoiseLag px on the window's pixel grid (stationary across the window), estimated without
+bias from the residual's (the moments E[r^T E_l r] of the residual r = (I - H) noise, H the hat
+matrix). extra is that term; false where it cannot be computed (the noise is then taken as white). */
 bool correlatedNoiseCovariance(const CornerModel& f, const PixelQuadrature& quad, StageData& sd, const WindowData& w,
                                const Normal& ne, unsigned free, Matx22d& extra);
 

@@ -212,9 +212,10 @@ TEST(Subpix_CornerSubPixModel, covariance_holds_under_white_and_demosaiced_noise
     // 300 trials: the mean of chi^2_2 has a standard deviation of 0.12 there
     const double white = meanWhitenedError(false, 300), demosaiced = meanWhitenedError(true, 300);
     std::cout << "mean d^2: white noise " << white << ", demosaiced " << demosaiced << std::endl;
+    // the target band 2 +- 15 % (2.33 demosaiced with the residual's plain autocorrelation; 2.00 with
+    // the fit's projection taken out; coverage.md has conditions still outside it)
     EXPECT_GT(white, 1.7); EXPECT_LT(white, 2.3);
-    // (2.33 here; the target band 2 +- 15 % is not reached in every condition of coverage.md)
-    EXPECT_GT(demosaiced, 1.7); EXPECT_LT(demosaiced, 2.8);
+    EXPECT_GT(demosaiced, 1.7); EXPECT_LT(demosaiced, 2.3);
 }
 
 TEST(Subpix_CornerSubPixModel, image_types_and_channels)

@@ -134,7 +134,7 @@ enum CornerResultColumn
     CORNER_COL_GAIN       = 5,  //!< gain \f$\lambda\f$: half the bright-dark difference (gray levels)
     CORNER_COL_OFFSET     = 6,  //!< offset \f$\kappa\f$: mean of bright and dark levels (gray levels)
     CORNER_COL_ITERATIONS = 7,  //!< Gauss–Newton iterations (Jacobian evaluations) used
-    CORNER_COL_COV_XX     = 8,  //!< covariance of the corner position \f$\hat\sigma^2 (J^TJ)^{-1}\f$, plus, with CornerModelParams::correlatedNoise where the residual's autocorrelation at lags within 2 px is significant (noise correlated by JPEG, demosaicing, sharpening), the sandwich's term \f$(J^TJ)^{-1} J^T (\hat\Sigma - \hat\sigma^2 I) J (J^TJ)^{-1}\f$ with \f$\hat\Sigma\f$ that autocovariance; xx (px²)
+    CORNER_COL_COV_XX     = 8,  //!< covariance of the corner position \f$\hat\sigma^2 (J^TJ)^{-1}\f$, plus, with CornerModelParams::correlatedNoise (noise correlated by JPEG, demosaicing, sharpening), the sandwich's term \f$(J^TJ)^{-1} J^T (\hat\Sigma - \hat\sigma^2 I) J (J^TJ)^{-1}\f$ with \f$\hat\Sigma\f$ the noise's autocovariance at lags within 2 px; xx (px²)
     CORNER_COL_COV_XY     = 9,  //!< covariance, xy (px²)
     CORNER_COL_COV_YY     = 10, //!< covariance, yy (px²)
     CORNER_COL_SHIFT      = 11, //!< distance between the input and the refined corner (px)
@@ -203,7 +203,7 @@ struct CV_EXPORTS_W_SIMPLE CornerModelParams
     CV_PROP_RW double clipLow;         //!< with censorClipped: pixels <= clipLow or >= clipHigh are censored; clipLow = clipHigh = 0 (default): the depth's limits, 0 and 255 for 8U, 0 and 65535 for 16U, none for float images
     CV_PROP_RW double clipHigh;        //!< see clipLow
     CV_PROP_RW bool   neighbourCells;  //!< the other corners of the call on a corner's fitted edges bound its window (see @ref tutorial_subpix_corner_model_neighbours); false: every window is fitted whole
-    CV_PROP_RW bool   correlatedNoise; //!< the covariance columns add the term of the noise's correlation between neighbouring pixels (JPEG, demosaicing, sharpening) where the residual shows it: the sandwich of the residual's autocorrelation at lags within 2 px, where a Box–Pierce test finds it at 1 % (doc/results/coverage.md); it costs a model evaluation and the lags' sums per fit (about 2.5× the fit's own time at 31×31); false (default): \f$\hat\sigma^2 (J^TJ)^{-1}\f$, the noise taken as white
+    CV_PROP_RW bool   correlatedNoise; //!< the covariance columns add the term of the noise's correlation between neighbouring pixels (JPEG, demosaicing, sharpening): the sandwich of the noise's autocovariance at lags within 2 px, estimated without bias from the residual's (the residual is the noise less its projection on the model; doc/results/coverage.md); it costs a model evaluation and the lags' sums per fit (doc/results/speed.md); false (default): \f$\hat\sigma^2 (J^TJ)^{-1}\f$, the noise taken as white
 };
 
 /** @brief Refines corner locations by fitting a blurred-corner model; a drop-in for cv::cornerSubPix.
