@@ -253,7 +253,7 @@ struct CornerFit
     double rmse = -1, sigma = 0, alpha = 0, beta = 0, gain = 0, offset = 0;
     double covXX = 0, covXY = 0, covYY = 0;  // position covariance, the noise white (the fit's decisions)
     //! the reported one: with the noise's correlation between neighbouring pixels where the residual
-    //! shows it (FitSettings::correlatedNoise, correlatedNoiseCovariance), else cov
+    //! shows it (FitSettings::correlatedNoise, NoiseLags), else cov
     double repXX = 0, repXY = 0, repYY = 0;
     double curvA = 0, curvB = 0;
     double offsetU = 0, offsetV = 0, gainU = 0, gainV = 0;  // slopes of the illumination planes (fit coordinates)

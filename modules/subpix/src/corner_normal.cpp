@@ -107,18 +107,20 @@ void accumulate(const CornerModel& f, const PixelQuadrature& quad, StageData& sd
     if (sd.x.n > 0) accumulateCensored(f, quad, sd, ne, ng, planes);
 }
 
-//! the lags (dx, dy) of correlatedNoiseCovariance: half of those within kNoiseLag px on the grid
-//! (dy > 0, or dy = 0 and dx > 0; the others are their opposites): 12, demosaicing's reach
-constexpr int kNoiseLag = 2;
-constexpr int kNoiseLags = 1 + (2 * kNoiseLag + 1) * (2 * kNoiseLag + 1) / 2;  // with lag 0
-
-bool correlatedNoiseCovariance(const CornerModel& f, const PixelQuadrature& quad, StageData& sd, const WindowData& w,
-                               const Normal& ne, unsigned free, Matx22d& extra)
+Matx22d NoiseLags::positionCovariance() const
 {
-    extra = Matx22d::zeros();
+    Matx22d C = Matx22d::zeros();
+    for (int l = 0; l < kNoiseLags; l++) C += c[l] * S[l];
+    return C;
+}
+
+bool noiseLags(const CornerModel& f, const PixelQuadrature& quad, StageData& sd, const WindowData& w, const Normal& ne,
+               unsigned free, bool linearised, NoiseLags& out)
+{
     typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> MatR;
     static thread_local std::vector<int> gridBuf, cellBuf;
     static thread_local MatR jBuf, yBuf;
+    static thread_local Eigen::VectorXd rBuf;
     static thread_local std::vector<double> bufs;
     std::vector<int>& grid = gridBuf;  // (one look-up of the thread's buffers)
     std::vector<double>& buf = bufs;
@@ -167,15 +169,21 @@ bool correlatedNoiseCovariance(const CornerModel& f, const PixelQuadrature& quad
     MatR& Y = yBuf;
     Y.noalias() = Jf * Linv.transpose();
     const Eigen::Matrix<double, Eigen::Dynamic, 2> Zf = Y * Linv.leftCols(2);
+    // linearised: the residual (I - H) r of the fit with all the free parameters from f
+    Eigen::VectorXd& r = rBuf;
+    r.resize(n);
+    for (int i = 0; i < n; i++) r[i] = column(C_R)[cell[i]];
+    if (linearised) r -= Y * (Y.transpose() * r);
     for (int i = 0; i < n; i++)
     {
+        column(C_R)[cell[i]] = r[i];
         column(C_ZX)[cell[i]] = Zf(i, 0); column(C_ZY)[cell[i]] = Zf(i, 1);
         for (int j = 0; j < k; j++) column(C_Y + j)[cell[i]] = Y(i, j);
     }
     // per lag l, E_l the symmetric indicator of the fit's pixel pairs at +-l (E_0 = I):
     //   q_l = r^T E_l r, D_l = tr(E_l E_l) (the pairs, twice), h_l = tr(E_l H), S_l = Z^T E_l Z
     double q[kNoiseLags], D[kNoiseLags], h[kNoiseLags];
-    Matx22d S[kNoiseLags];
+    Matx22d* S = out.S;
     for (int l = 0; l < nl; l++)
     {
         const int o = lagOffset[l], len = Np - o;
@@ -205,13 +213,9 @@ bool correlatedNoiseCovariance(const CornerModel& f, const PixelQuadrature& quad
             alpha += wl * q[l] / D[l]; beta += wl * h[l] / D[l];
         }
     if (!(beta < 0.5)) return false;  // (the model takes most of the window's degrees of freedom)
-    const double s = alpha / (1 - beta);
-    // the covariance sum_l c_l S_l, less the white one the result has (sigma^2 S_0)
-    const double sigma2 = ne.variance(freeCount(free));
-    extra = ((q[0] + h[0] * s) / D[0] - sigma2) * S[0];
-    for (int l = 1; l < nl; l++)
-        if (D[l] > 0) extra += ((q[l] + h[l] * s) / D[l]) * S[l];
-    return std::isfinite(extra(0, 0)) && std::isfinite(extra(0, 1)) && std::isfinite(extra(1, 1));
+    out.s = alpha / (1 - beta);
+    for (int l = 0; l < nl; l++) out.c[l] = D[l] > 0 ? (q[l] + h[l] * out.s) / D[l] : 0.0;
+    return std::isfinite(out.s) && out.c[0] > 0;
 }
 
 }} // namespace cv::subpix

@@ -22,8 +22,9 @@ namespace {
 plane, each freed when the decrease of the cost it adds to a Gauss–Newton step is significant
 (a score test: chi^2 with 2 degrees of freedom in units of the residual variance). The decrease
 g_M^T A_MM^-1 g_M of a leading set M of parameters is |L_M^-1 g_M|^2 with the Cholesky factor of
-all of them, whose order is the free ones, the offset plane, the gain plane (P_*): one factorisation. */
-unsigned lightPlanes(const Normal& ne, unsigned free)
+all of them, whose order is the free ones, the offset plane, the gain plane (P_*): one factorisation.
+lowFrequency: the noise's low-frequency density over its variance (1: white noise; NoiseLags). */
+unsigned lightPlanes(const Normal& ne, unsigned free, double lowFrequency)
 {
     const FreeCholesky<NPARAMS> chol(ne.A, free | FREE_PLANES);
     if (!chol.ok) return free;
@@ -34,7 +35,7 @@ unsigned lightPlanes(const Normal& ne, unsigned free)
         for (int m = i < nf ? 0 : i < nf + 2 ? 1 : 2; m < 3; m++) dec[m] += y[i] * y[i];
     const double var = std::max(ne.rss - dec[2], 0.0) / std::max(1, ne.n - chol.n);
     if (!(var > 0)) return free;
-    const double t = kLightPlaneChi2 * var;
+    const double t = kLightPlaneChi2 * var * lowFrequency;
     if (!(dec[1] - dec[0] > t)) return free;
     return free | FREE_OFFSET_PLANE | (dec[2] - dec[1] > t ? (unsigned)FREE_GAIN_PLANE : 0u);
 }
@@ -289,7 +290,15 @@ bool ModelFit::finalStep(bool testLight)
     CornerModel f0;
     if (!f0.set(s.params.model, fs.p, s.params.tanhRho, shape)) return false;
     accumulate(f0, quad, sd, fs.ne, false, testLight || (fs.free & FREE_PLANES));
-    if (testLight) fs.free = lightPlanes(fs.ne, fs.free);
+    if (testLight)
+    {
+        // with correlated noise the planes' score has the variance of the noise's low-frequency
+        // density s (their columns are smooth), not the pixels' variance c_0: the test in units of s
+        NoiseLags noise;
+        const double lowFrequency = s.correlatedNoise && noiseLags(f0, quad, sd, w, fs.ne, fs.free | FREE_PLANES, true, noise) &&
+                                    noise.s > 0 ? noise.s / noise.c[0] : 1.0;
+        fs.free = lightPlanes(fs.ne, fs.free, lowFrequency);
+    }
     const CornerProblem pb = problem(fs.free, true);
     CornerProblem::State x;
     std::copy(fs.p, fs.p + NPARAMS, x.p);
@@ -496,14 +505,17 @@ void ModelFit::run(const double* p0, CornerFit& out)
     result(out);
     if (out.status < CORNER_FAILED && sd.x.n > 0) ridgeDeviation(fineIters, out);
     out.repXX = out.covXX; out.repXY = out.covXY; out.repYY = out.covYY;
+    // with correlated noise (CornerModelParams::correlatedNoise) the sandwich of the noise's
+    // autocovariance, where it is a covariance (a negative correlation's terms may exceed the white one)
     CornerModel f;
-    Matx22d extra;
+    NoiseLags noise;
     if (out.status < CORNER_FAILED && s.correlatedNoise && f.set(s.params.model, fs.p, s.params.tanhRho, shape) &&
-        correlatedNoiseCovariance(f, quad, sd, w, fs.ne, fs.free, extra))
+        noiseLags(f, quad, sd, w, fs.ne, fs.free, false, noise))
     {
-        // (kept where it leaves a covariance: the term of a negative correlation may exceed the white one)
-        const double xx = out.covXX + extra(0, 0), xy = out.covXY + extra(0, 1), yy = out.covYY + extra(1, 1);
-        if (xx > 0 && yy > 0 && xx * yy - xy * xy > 0) { out.repXX = xx; out.repXY = xy; out.repYY = yy; }
+        // (the white part sigma^2 S_0 replaced: cov keeps the censored pixels' information)
+        const Matx22d C = Matx22d(out.covXX, out.covXY, out.covXY, out.covYY) + noise.positionCovariance() -
+                          fs.ne.variance(freeCount(fs.free)) * noise.S[0];
+        if (C(0, 0) > 0 && C(1, 1) > 0 && C(0, 0) * C(1, 1) - C(0, 1) * C(0, 1) > 0) { out.repXX = C(0, 0); out.repXY = C(0, 1); out.repYY = C(1, 1); }
     }
 }
 

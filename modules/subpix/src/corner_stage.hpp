@@ -89,15 +89,31 @@ inline void accumulate(const CornerModel& f, const PixelQuadrature& quad, StageD
     accumulate(f, quad, sd, ne, (free & FREE_CURVED) != 0, (free & FREE_PLANES) != 0);
 }
 
-/** The position covariance's term of noise correlated between neighbouring pixels (JPEG,
-demosaicing, sharpening) at the fit's parameters f over the stage's pixels (all of the window's,
-sd) with ne's A = J^T J on the free parameters: the sandwich A^-1 J^T Sigma J A^-1 of the
-least-squares position, less its white part, with Sigma the noise's autocovariance at the lags
-within kNoiseLag px on the window's pixel grid (stationary across the window), estimated without
-bias from the residual's (the moments E[r^T E_l r] of the residual r = (I - H) noise, H the hat
-matrix). extra is that term; false where it cannot be computed (the noise is then taken as white). */
-bool correlatedNoiseCovariance(const CornerModel& f, const PixelQuadrature& quad, StageData& sd, const WindowData& w,
-                               const Normal& ne, unsigned free, Matx22d& extra);
+//! the lags (dx, dy) of the noise's autocovariance: half of those within kNoiseLag px on the grid
+//! (dy > 0, or dy = 0 and dx > 0; the others are their opposites) after lag 0: 13, demosaicing's reach
+constexpr int kNoiseLag = 2;
+constexpr int kNoiseLags = 1 + (2 * kNoiseLag + 1) * (2 * kNoiseLag + 1) / 2;
+
+//! the noise's autocovariance over a window (stationary across it), with the position's sums it enters
+struct NoiseLags
+{
+    double c[kNoiseLags];       // c_l: the noise's covariance of two pixels at lag +-l (c_0 its variance; gray levels^2)
+    double s = 0;               // its low-frequency density c_0 + 2 sum_{l>0} c_l: the variance a smooth sum of pixels sees
+    Matx22d S[kNoiseLags];      // Z^T E_l Z, z_a the position's move per unit residual at pixel a
+    //! the sandwich A^-1 J^T Sigma J A^-1 of the least-squares position with Sigma = sum_l c_l E_l
+    Matx22d positionCovariance() const;
+};
+
+/** The noise's autocovariance (JPEG, demosaicing and sharpening correlate neighbouring pixels) at the
+fit's parameters f over the stage's pixels (all of the window's, sd) with ne's A = J^T J on the free
+parameters, estimated without bias from the residual's: the residual is the noise less its projection
+on the model (H the hat matrix), which a plain autocorrelation would read as a negative correlation
+along the edges. linearised: from the residual (I - H) r of the linearised fit with all the free
+parameters, where f is not their optimum (the light test's point, the fit without the planes it tests);
+else from r itself (the fit's own residual, with whatever misfit it keeps). False where it cannot be
+computed. */
+bool noiseLags(const CornerModel& f, const PixelQuadrature& quad, StageData& sd, const WindowData& w, const Normal& ne,
+               unsigned free, bool linearised, NoiseLags& out);
 
 //! the fit's schedule for one corner type from the initial parameters p0 (coarse stage, final
 //! step, curved edges, covariance); offset: the caller's corner (the maxShift bound)
