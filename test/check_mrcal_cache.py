@@ -31,7 +31,8 @@ def main():
     rejects = sum(w is None for pts in model.values() for _, _, w in pts)
     assert rejects == removed, f"{rejects} points left out, the self-check removed {removed}"
     weights = [w for pts in model.values() for _, _, w in pts if w is not None]
-    med = statistics.median(weights)
+    # the nominal sigma is the upper median of the corners' sigmas: the weight 1 is the lower median
+    med = statistics.median_low(weights)
     assert abs(med - 1) < 1e-3, f"the median weight is {med}, not 1"
     assert max(weights) / min(weights) > 1.5, "the weights do not vary"
     assert all(w == 1 for pts in csp.values() for _, _, w in pts), "cv::cornerSubPix's corners weigh 1, none left out"
