@@ -124,6 +124,8 @@ std::string robustness(int trials)
 //! against the errors it describes, under camera noise that is not white, and the accuracy beside it
 std::string coverage(int trials)
 {
+    // the sensor's noise drawn this many times on each rendered scene (the renders are the cost)
+    const int kCoverageDraws = 10;
     const double psf = 1.5, noise = 5;
     const Condition conds[] = {{"ideal corner", C_IDEAL, 0}, {"additive ramp 10 % / 31 px", C_RAMP, 0.10},
                                {"falloff 20 % / 31 px", C_FALLOFF, 0.20}, {"clipped, bright 25 % over", C_CLIP, 0.25},
@@ -134,21 +136,28 @@ std::string coverage(int trials)
                                {"unsharp mask 0.8, 1 px", C_SHARPEN, 0.8}};
     std::ostringstream o;
     o << header("Coverage of the corner covariance under camera noise", "subpix_bench coverage --trials " + std::to_string(trials));
-    o << "The Sec. 4.1 protocol of accuracy.md and robustness.md (σ_f = 1.5 px, σ_n = 5, window 31×31, " << trials
-      << " trials per row, the same images for both methods). d² = eᵀC⁻¹e with e the error of cornerSubPixModelEx (the default parameters and correlatedNoise) and C its "
+    o << "The Sec. 4.1 protocol of accuracy.md and robustness.md (σ_f = 1.5 px, σ_n = 5, window 31×31; " << trials
+      << " rendered scenes per row, the sensor's noise and processing drawn " << kCoverageDraws << " times on each: "
+      << trials * kCoverageDraws << " trials, the same images for both methods). d² = eᵀC⁻¹e with e the error of cornerSubPixModelEx (the default parameters and correlatedNoise) and C its "
          "reported position covariance (CORNER_COL_COV_XX, XY, YY; CornerModelParams::correlatedNoise: the noise's "
-         "autocovariance at lags within 2 px, estimated from the residual's with the fit's projection taken out, which also "
-         "puts the illumination planes' score test in units of the noise's low-frequency density): χ² with 2 degrees of "
+         "autocovariance at lags within 2 px, estimated from the residual's with the fit's projection taken out and the pixels within 2 noise sigmas "
+         "of a censored level left out (their readings are truncated), times 1 + the estimate's relative sampling variance, "
+         "its low-frequency density floored at one standard deviation of the estimate; it also puts the illumination planes' score test in units of the noise's low-frequency density): χ² with 2 degrees of "
          "freedom when C is right, mean 2 (target 2 ± 15 %), 1 % beyond its 99 % point 9.21. Before that term (white noise "
          "assumed) the means were 2.25, 2.00, 2.09, 1.92, 2.22, 2.12, 4.55, 6.08, 1.90, 8.84, 9.48 and 0.90 in the rows' order "
          "(commit 15c00c8); with the residual's plain autocorrelation where a Box–Pierce test found it (commit 2e2dd1d) 2.16, "
          "2.00, 2.04, 1.85, 2.20, 2.12, 2.76, 2.58, 1.86, 2.82, 2.91 and 1.34; with the projection taken out and the light "
-         "test for white noise (commit be3dec9) 2.11, 2.01, 1.87, 1.96, 2.10, 2.12, 2.50, 2.30, 1.97, 2.42, 2.52 and 1.56. Poisson: variance r² + k g (g the gray level) with the noise σ_n at "
+         "test for white noise (commit be3dec9) 2.11, 2.01, 1.87, 1.96, 2.10, 2.12, 2.50, 2.30, 1.97, 2.42, 2.52 and 1.56 (those at 200 "
+         "trials, one noise draw per scene); without the truncated readings left out and the sampling term (commit 0dbd69e, these 2000 trials) 1.95, 2.15, 1.72, 2.10, 2.07, 1.97, 2.55, 2.35, 2.17, 2.12, "
+         "2.15 and 1.65 (in the sharpened windows with a censored level the truncated readings inflated the estimate of s). "
+         "Tried and left out: an edge scale (the residual's variance weighted by each pixel's squared influence on the "
+         "position over the window's) brought JPEG 75 to 2.30 but JPEG 50 to 1.68, and on OpenCV's left*.jpg it read the "
+         "model's misfit at the edges as noise (it predicted some views' corners noisier than their calibration residual). Poisson: variance r² + k g (g the gray level) with the noise σ_n at "
          "g = 128 and the read noise r 40 % of it. Bayer: a BGGR mosaic of the scene (channel sensitivities B 0.6, G 1, R 0.75), "
          "the noise on each mosaic pixel, 8 bits, cv::cvtColor demosaicing, white balance, gray (0.114 B + 0.587 G + 0.299 R). "
          "Unsharp mask: g + 0.8 (g − G₁ₚₓ ∗ g) on the 8-bit image. CRLB: the ideal corner's bound (white noise σ_n); ratio = RMS / "
          "CRLB over the trials without failure (error > 0.5 px or a reported failure).\n\n";
-    o << "| condition | mean d² | beyond the 99 % point | RMS px | ×CRLB | fail | cv::cornerSubPix RMS | ×CRLB | fail |\n"
+    o << "| condition | mean d² ± its standard error over the scenes | beyond the 99 % point | RMS px | ×CRLB | fail | cv::cornerSubPix RMS | ×CRLB | fail |\n"
          "|---|---|---|---|---|---|---|---|---|\n";
     RNG rng(20261222);
     for (const Condition& cond : conds)
@@ -156,10 +165,19 @@ std::string coverage(int trials)
         Stats sc, sm;
         std::vector<double> d2;
         double c2 = 0;
-        for (int k = 0; k < trials; k++)
+        Trial tr;
+        double b = 0;
+        std::vector<double> sceneSum(trials, 0.0);
+        std::vector<int> sceneCount(trials, 0);
+        for (int k = 0; k < trials * kCoverageDraws; k++)
         {
-            const Trial tr = makeTrial(rng, psf, noise, Mat(), 0, false, &cond);
-            const double b = crlb(tr, psf, noise);
+            // a scene every kCoverageDraws trials, the sensor's noise drawn anew on each
+            if (k % kCoverageDraws == 0)
+            {
+                tr = makeTrial(rng, psf, noise, Mat(), 0, false, &cond);
+                b = crlb(tr, psf, noise);
+            }
+            else sensorImage(rng, tr.scene, noise, &cond, tr.image);
             c2 += b * b;
             Point2d r;
             const bool okc = refine(M_CORNERSUBPIX, tr, r);
@@ -176,11 +194,17 @@ std::string coverage(int trials)
             if (res.at<double>(0, CORNER_COL_STATUS) >= CORNER_FAILED || std::hypot(e.x, e.y) > 0.5 || !(det > 0)) { sm.failures++; continue; }
             sm.err.push_back(std::hypot(e.x, e.y));
             d2.push_back((yy * e.x * e.x - 2 * xy * e.x * e.y + xx * e.y * e.y) / det);
+            sceneSum[k / kCoverageDraws] += d2.back(); sceneCount[k / kCoverageDraws]++;
         }
         double mean = 0; int beyond = 0;
         for (double d : d2) { mean += d / std::max<size_t>(1, d2.size()); beyond += d > 9.2103; }
-        const double cr = std::sqrt(c2 / trials);
-        o << format("| %s | %.2f | %.1f %% | %.4f | %.2f | %d | %.4f | %.2f | %d |\n", cond.name, mean,
+        // the mean's standard error over the scenes (the draws of one scene are not independent)
+        double ss = 0; int scenes = 0;
+        for (int j = 0; j < trials; j++)
+            if (sceneCount[j] > 0) { const double dm = sceneSum[j] / sceneCount[j] - mean; ss += dm * dm; scenes++; }
+        const double se = scenes > 1 ? std::sqrt(ss / (scenes - 1) / scenes) : 0.0;
+        const double cr = std::sqrt(c2 / (trials * kCoverageDraws));
+        o << format("| %s | %.2f ± %.2f | %.1f %% | %.4f | %.2f | %d | %.4f | %.2f | %d |\n", cond.name, mean, se,
                     100.0 * beyond / std::max<size_t>(1, d2.size()), sm.rms(), sm.rms() / cr, sm.failures, sc.rms(), sc.rms() / cr, sc.failures);
         std::cerr << "." << std::flush;
     }

@@ -64,6 +64,66 @@ Mat hiResPsf(const Condition& c, double phi)
     return k / sum(k)[0];
 }
 
+//! what the sensor and the camera's processing make of the render f (float gray levels): noise of
+//! std noise, 8-bit quantisation, and cond's sensor and codec (Poisson, Bayer, sharpening, JPEG)
+void sensorImage(RNG& rng, const Mat& f0, double noise, const Condition* cond, Mat& image)
+{
+    const int kind = cond ? cond->kind : (int)C_IDEAL;
+    Mat f = f0.clone();
+    Mat n(f.size(), CV_32F);
+    rng.fill(n, RNG::NORMAL, 0, noise);
+    if (kind == C_POISSON)
+    {
+        // signal-dependent (shot) noise plus read noise: variance r^2 + k g, noise at gray level 128
+        const double r = cond->amount * noise, k = (noise * noise - r * r) / 128.0;
+        for (int y = 0; y < f.rows; y++)
+            for (int x = 0; x < f.cols; x++)
+                n.at<float>(y, x) *= (float)(std::sqrt(r * r + k * std::max(0.f, f.at<float>(y, x))) / noise);
+    }
+    if (kind == C_BAYER)
+    {
+        // a colour sensor behind a BGGR mosaic: each pixel sees one channel (sensitivities B 0.6,
+        // G 1, R 0.75 of a gray scene), its own noise, 8 bits; demosaiced by cv::cvtColor, white
+        // balanced, converted to gray (0.114 B + 0.587 G + 0.299 R), 8 bits (and JPEG at amount)
+        const double sens[3] = {0.6, 1.0, 0.75};
+        Mat raw(f.size(), CV_8U);
+        for (int y = 0; y < f.rows; y++)
+            for (int x = 0; x < f.cols; x++)
+            {
+                const int ch = (y % 2 == 0 && x % 2 == 0) ? 0 : (y % 2 == 1 && x % 2 == 1) ? 2 : 1;  // BG / GR rows
+                raw.at<uchar>(y, x) = saturate_cast<uchar>(f.at<float>(y, x) * sens[ch] + n.at<float>(y, x));
+            }
+        Mat bgr, gray(f.size(), CV_32F);
+        cvtColor(raw, bgr, COLOR_BayerRG2BGR);  // (OpenCV's code for the BGGR pattern)
+        for (int y = 0; y < f.rows; y++)
+            for (int x = 0; x < f.cols; x++)
+            {
+                const Vec3b p = bgr.at<Vec3b>(y, x);
+                gray.at<float>(y, x) = (float)(0.114 * p[0] / sens[0] + 0.587 * p[1] / sens[1] + 0.299 * p[2] / sens[2]);
+            }
+        gray.convertTo(image, CV_8U);
+    }
+    else
+    {
+        f += n;
+        f.convertTo(image, CV_8U);
+    }
+    if (kind == C_SHARPEN)
+    {
+        // in-camera sharpening after the sensor: unsharp mask g + amount (g - G_1px * g)
+        Mat g, b;
+        image.convertTo(g, CV_32F);
+        GaussianBlur(g, b, Size(0, 0), 1.0);
+        Mat(g + cond->amount * (g - b)).convertTo(image, CV_8U);
+    }
+    if (kind == C_JPEG || (kind == C_BAYER && cond->amount > 0))
+    {
+        std::vector<uchar> buf;
+        imencode(".jpg", image, buf, {IMWRITE_JPEG_QUALITY, (int)cond->amount});
+        image = imdecode(buf, IMREAD_GRAYSCALE);
+    }
+}
+
 //! the rest of a trial once the pose and the corner (i, j) are drawn: the corner and its true edge
 //! directions, gray levels, the render of the patch around it, noise, quantisation, initial corner;
 //! false when the pose is outside the protocol (shear, image border). cond: the robustness study's
@@ -145,58 +205,8 @@ bool finishTrial(RNG& rng, const Camera& cam, const Mat& rvec, const Mat& tvec, 
         f.convertTo(f, CV_32F, scale, shift);
         tr.gMin = tr.gMin * scale + shift; tr.gMax = tr.gMax * scale + shift;  // the levels at the corner
     }
-    Mat n(f.size(), CV_32F);
-    rng.fill(n, RNG::NORMAL, 0, noise);
-    if (kind == C_POISSON)
-    {
-        // signal-dependent (shot) noise plus read noise: variance r^2 + k g, noise at gray level 128
-        const double r = cond->amount * noise, k = (noise * noise - r * r) / 128.0;
-        for (int y = 0; y < f.rows; y++)
-            for (int x = 0; x < f.cols; x++)
-                n.at<float>(y, x) *= (float)(std::sqrt(r * r + k * std::max(0.f, f.at<float>(y, x))) / noise);
-    }
-    if (kind == C_BAYER)
-    {
-        // a colour sensor behind a BGGR mosaic: each pixel sees one channel (sensitivities B 0.6,
-        // G 1, R 0.75 of a gray scene), its own noise, 8 bits; demosaiced by cv::cvtColor, white
-        // balanced, converted to gray (0.114 B + 0.587 G + 0.299 R), 8 bits (and JPEG at amount)
-        const double sens[3] = {0.6, 1.0, 0.75};
-        Mat raw(f.size(), CV_8U);
-        for (int y = 0; y < f.rows; y++)
-            for (int x = 0; x < f.cols; x++)
-            {
-                const int ch = (y % 2 == 0 && x % 2 == 0) ? 0 : (y % 2 == 1 && x % 2 == 1) ? 2 : 1;  // BG / GR rows
-                raw.at<uchar>(y, x) = saturate_cast<uchar>(f.at<float>(y, x) * sens[ch] + n.at<float>(y, x));
-            }
-        Mat bgr, gray(f.size(), CV_32F);
-        cvtColor(raw, bgr, COLOR_BayerRG2BGR);  // (OpenCV's code for the BGGR pattern)
-        for (int y = 0; y < f.rows; y++)
-            for (int x = 0; x < f.cols; x++)
-            {
-                const Vec3b p = bgr.at<Vec3b>(y, x);
-                gray.at<float>(y, x) = (float)(0.114 * p[0] / sens[0] + 0.587 * p[1] / sens[1] + 0.299 * p[2] / sens[2]);
-            }
-        gray.convertTo(tr.image, CV_8U);
-    }
-    else
-    {
-        f += n;
-        f.convertTo(tr.image, CV_8U);
-    }
-    if (kind == C_SHARPEN)
-    {
-        // in-camera sharpening after the sensor: unsharp mask g + amount (g - G_1px * g)
-        Mat g, b;
-        tr.image.convertTo(g, CV_32F);
-        GaussianBlur(g, b, Size(0, 0), 1.0);
-        Mat(g + cond->amount * (g - b)).convertTo(tr.image, CV_8U);
-    }
-    if (kind == C_JPEG || (kind == C_BAYER && cond->amount > 0))
-    {
-        std::vector<uchar> buf;
-        imencode(".jpg", tr.image, buf, {IMWRITE_JPEG_QUALITY, (int)cond->amount});
-        tr.image = imdecode(buf, IMREAD_GRAYSCALE);
-    }
+    tr.scene = f;
+    sensorImage(rng, f, noise, cond, tr.image);
     tr.truth = Point2d(c[0] - tr.origin.x, c[1] - tr.origin.y);
     tr.init = tr.truth + Point2d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
     // the camera of the patch: the principal point moved by the patch's origin

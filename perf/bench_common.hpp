@@ -36,6 +36,7 @@ const int kWin = 15;          // 31x31 window
 struct Trial
 {
     Mat image;          // 8-bit patch
+    Mat scene;          // the render before the sensor (float gray levels; sensorImage)
     Point2d truth;      // true corner, patch coordinates
     Point2d init;       // initial corner, patch coordinates
     double alpha, beta; // true edge inclinations (image)
@@ -108,6 +109,8 @@ Matx33d eulerToR(double yaw, double pitch, double roll);
 Camera paperCamera(const Mat& dist);
 //! the PSF of a defocus or a linear motion at kHiRes x the resolution, normalised to sum 1
 Mat hiResPsf(const Condition& c, double phi);
+//! the sensor's and the camera's image of a render (noise, 8 bits, cond's sensor and codec)
+void sensorImage(RNG& rng, const Mat& f, double noise, const Condition* cond, Mat& image);
 //! the rest of a trial once the pose and the corner (i, j) are drawn (see bench_common.cpp)
 bool finishTrial(RNG& rng, const Camera& cam, const Mat& rvec, const Mat& tvec, Size board, int i, int j, bool lCorner,
                  double psf, double noise, Trial& tr, const Condition* cond = 0);

@@ -118,7 +118,9 @@ struct PoseView
     double blobSigma = 0;
     int win = 0;
 
-    PoseView(Size inner, bool polluted, RNG& rng)
+    //! supersample: the render's samples per pixel along each axis (at 4 the samples' staircase
+    //! moves the corners by about their own noise at sigma_n = 2: the posecov study renders at 8)
+    PoseView(Size inner, bool polluted, RNG& rng, int supersample = 4)
     {
         const Mat K = (Mat_<double>(3, 3) << kF, 0, 648, 0, kF, 486, 0, 0, 1);
         const Size squares(inner.width + 1, inner.height + 1);
@@ -137,7 +139,7 @@ struct PoseView
         box.x -= 30; box.y -= 30; box.width += 60; box.height += 60;
         box &= Rect(Point(0, 0), kImage);
         Mat fimg;
-        renderChessboard(fimg, box, K, noArray(), rvec, tvec, squares, kSquare, 30, 200, 1.0, 4);
+        renderChessboard(fimg, box, K, noArray(), rvec, tvec, squares, kSquare, 30, 200, 1.0, supersample);
         const int nc = (int)truth.total();
         const int ib = rng.uniform(0, nc);
         blob = Point2d(truth.at<Vec2d>(ib)[0] - box.x, truth.at<Vec2d>(ib)[1] - box.y);
@@ -275,7 +277,9 @@ std::string poseCovariance(int trials)
                 "subpix_bench posecov --trials " + std::to_string(trials));
     o << "Coverage of the 6×6 covariance C of (rvec, tvec): the whitened pose error eᵀC⁻¹e, e = (rvec − truth, tvec − truth), "
          "is χ² with 6 degrees of freedom when C is right: mean 6 (target 6 ± 15 %), 1 % beyond its 99 % point 16.81. "
-         "Rendered: the `pose` protocol (9×6 boards, f = 3500 px, PSF σ = 1 px, σ_n = 2, 8-bit; polluted: a bright blob on "
+         "Rendered: the `pose` protocol (9×6 boards, f = 3500 px, PSF σ = 1 px, σ_n = 2, 8-bit, rendered at 8×8 samples per pixel: at pose.md's 4×4 "
+         "the samples' staircase moved the corners by about their own noise (commit 0dbd69e: means 6.83 and 7.48, "
+         "median factors 1.34 and 1.21); polluted: a bright blob on "
          "a random corner), corners from cornerSubPixModelEx, their 2×2 covariances (CORNER_COL_COV_XX..YY) as weights, "
          "zero for the corners cornerWeights' boxplot rejects. OpenCV's recipe: cv::cornerSubPix → cv::solvePnP (ITERATIVE) "
          "and s²(JᵀJ)⁻¹ with J from cv::projectPoints and s² the reprojection residual over 2n − 6. Synthetic: 9×6 points "
@@ -291,7 +295,7 @@ std::string poseCovariance(int trials)
         Coverage model, ocv;
         for (int k = 0; k < trials; k++)
         {
-            const PoseView v(Size(9, 6), polluted != 0, rng);
+            const PoseView v(Size(9, 6), polluted != 0, rng, 8);
             std::vector<Point2f> ca = v.init, cb = v.init;
             cornerSubPix(v.img, ca, Size(v.win, v.win), Size(-1, -1), kCrit);
             Mat r1, t1;

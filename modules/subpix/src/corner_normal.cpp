@@ -111,7 +111,20 @@ Matx22d NoiseLags::positionCovariance() const
 {
     Matx22d C = Matx22d::zeros();
     for (int l = 0; l < kNoiseLags; l++) C += c[l] * S[l];
-    return C;
+    // in no direction is the noise's density taken below one standard deviation of its own estimate
+    // (sqrt(v) c_0): an estimate within its noise of zero would report the position known to a
+    // fraction of its error. With S_0 = L L^T, the eigenvalues of L^-1 C L^-T floored at that
+    const double a = std::sqrt(S[0](0, 0));
+    if (!(a > 0)) return Matx22d::zeros();
+    const double b = S[0](1, 0) / a, d2 = S[0](1, 1) - b * b;
+    if (!(d2 > 0)) return Matx22d::zeros();
+    const Matx22d L(a, 0, b, std::sqrt(d2)), Li = L.inv();
+    Matx22d M = Li * C * Li.t(), V;
+    Vec2d e;
+    eigen(M, e, V);  // (rows of V: the eigenvectors)
+    const double low = std::sqrt(sampling) * c[0];
+    M = V.t() * Matx22d(std::max(e[0], low), 0, 0, std::max(e[1], low)) * V;
+    return (1 + sampling) * (L * M * L.t());
 }
 
 bool noiseLags(const CornerModel& f, const PixelQuadrature& quad, StageData& sd, const WindowData& w, const Normal& ne,
@@ -147,15 +160,23 @@ bool noiseLags(const CornerModel& f, const PixelQuadrature& quad, StageData& sd,
     auto column = [&](int c) { return &buf[(size_t)c * Np]; };
     std::vector<int>& cell = cellBuf;
     cell.resize(n);
+    // next to a censored level the pixels that read are a truncated sample (their residual leans away
+    // from the level, alike at every lag): the moments leave out the pixels whose model lies within
+    // kTruncationSigmas of the noise from a censored level (unless fewer than a quarter would be left)
+    const double reach = w.censored ? kTruncationSigmas * w.censorNoise : 0.0;
+    const double truncatedLow = w.censored ? w.censorLow + reach : -HUGE_VAL, truncatedHigh = w.censored ? w.censorHigh - reach : HUGE_VAL;
+    int moments = 0;
     for (int i = 0; i < n; i++)
     {
         double J[NPARAMS], dCi[NGEOM];
         for (int a = 0; a < NGEOM; a++) dCi[a] = dC[a][i];
-        const double r = modelFromAverage(f.p, sd.u[i], sd.v[i], sd.C[i], dCi, J) - sd.val[i];
+        const double model = modelFromAverage(f.p, sd.u[i], sd.v[i], sd.C[i], dCi, J), r = model - sd.val[i];
         for (int j = 0; j < k; j++) Jf(i, j) = J[chol.idx[j]];
         const int a = cell[i] = (grid[i] / W + kNoiseLag) * Wp + grid[i] % W + kNoiseLag;
-        column(C_MASK)[a] = 1; column(C_R)[a] = r;
+        column(C_MASK)[a] = model > truncatedLow && model < truncatedHigh; column(C_R)[a] = r;
+        moments += column(C_MASK)[a] > 0;
     }
+    if (moments < n / 4) for (int i = 0; i < n; i++) column(C_MASK)[cell[i]] = 1;
     // Y = J L^-T (A = L L^T: the hat matrix is H = Y Y^T); the position's influence
     // z_a = (b_x . J_a, b_y . J_a) with b_x, b_y the position's rows of A^-1 (pixel a's residual
     // moves the position by -z_a r_a): the first two columns of Y L^-1 (x, y lead the free parameters)
@@ -174,11 +195,13 @@ bool noiseLags(const CornerModel& f, const PixelQuadrature& quad, StageData& sd,
     r.resize(n);
     for (int i = 0; i < n; i++) r[i] = column(C_R)[cell[i]];
     if (linearised) r -= Y * (Y.transpose() * r);
+    // (the pixels left out of the moments are 0 in the columns)
     for (int i = 0; i < n; i++)
     {
-        column(C_R)[cell[i]] = r[i];
+        const double m = column(C_MASK)[cell[i]];
+        column(C_R)[cell[i]] = m * r[i];
         column(C_ZX)[cell[i]] = Zf(i, 0); column(C_ZY)[cell[i]] = Zf(i, 1);
-        for (int j = 0; j < k; j++) column(C_Y + j)[cell[i]] = Y(i, j);
+        for (int j = 0; j < k; j++) column(C_Y + j)[cell[i]] = m * Y(i, j);
     }
     // per lag l, E_l the symmetric indicator of the fit's pixel pairs at +-l (E_0 = I):
     //   q_l = r^T E_l r, D_l = tr(E_l E_l) (the pairs, twice), h_l = tr(E_l H), S_l = Z^T E_l Z
@@ -215,6 +238,11 @@ bool noiseLags(const CornerModel& f, const PixelQuadrature& quad, StageData& sd,
     if (!(beta < 0.5)) return false;  // (the model takes most of the window's degrees of freedom)
     out.s = alpha / (1 - beta);
     for (int l = 0; l < nl; l++) out.c[l] = D[l] > 0 ? (q[l] + h[l] * out.s) / D[l] : 0.0;
+    // the estimate's relative sampling variance for white noise: var(c_0) = 2 c_0^2 / D_0 and, over
+    // the D_l / 2 pairs, var(c_l) = 2 c_0^2 / D_l, so var(s) / c_0^2 = 2 / D_0 + 4 sum_{l>0} 2 / D_l
+    out.sampling = D[0] > 0 ? 2 / D[0] : 0;
+    for (int l = 1; l < nl; l++)
+        if (D[l] > 0) out.sampling += 8 / D[l];
     return std::isfinite(out.s) && out.c[0] > 0;
 }
 

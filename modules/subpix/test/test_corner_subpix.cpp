@@ -155,8 +155,11 @@ TEST(Subpix_CornerSubPixModel, covariance_predicts_scatter)
 // seeded renders of the Sec. 4.1 corner (sigma_f 1.5 px, noise 5, 31 x 31 window), the noise white
 // or correlated between neighbouring pixels by a colour sensor's demosaicing: a BGGR mosaic with its
 // own noise per pixel, cv::cvtColor's demosaicing, white balance, gray (without the residual's
-// correlation the demosaiced corners' mean was 8.8: doc/results/coverage.md)
-static double meanWhitenedError(bool demosaic, int trials)
+// correlation the demosaiced corners' mean was 8.8: doc/results/coverage.md), or by in-camera
+// sharpening (unsharp mask g + 0.8 (g - G_1px * g) on the 8-bit image; the dark level 10, so that the
+// overshoot clips at 0 and the window has a censored level)
+enum CameraNoise { NOISE_WHITE, NOISE_DEMOSAICED, NOISE_SHARPENED };
+static double meanWhitenedError(CameraNoise kind, int trials)
 {
     double d2 = 0;
     int n = 0;
@@ -167,11 +170,19 @@ static double meanWhitenedError(bool demosaic, int trials)
         sc.psf = 1.5; sc.squarePx = 40; sc.size = Size(72, 72);
         sc.corner = Point2d(35.5 + rng.uniform(0.0, 1.0), 35.5 + rng.uniform(0.0, 1.0));
         sc.rotation = rng.uniform(0.0, CV_PI / 2);
+        if (kind == NOISE_SHARPENED) sc.gMin = 10;
         const Mat f = sc.renderFloat();
         Mat noise(f.size(), CV_32F), img;
         rng.fill(noise, RNG::NORMAL, 0, 5);
-        if (!demosaic) Mat(f + noise).convertTo(img, CV_8U);
-        else
+        if (kind != NOISE_DEMOSAICED) Mat(f + noise).convertTo(img, CV_8U);
+        if (kind == NOISE_SHARPENED)
+        {
+            Mat g, blurred;
+            img.convertTo(g, CV_32F);
+            GaussianBlur(g, blurred, Size(0, 0), 1.0);
+            Mat(g + 0.8 * (g - blurred)).convertTo(img, CV_8U);
+        }
+        if (kind == NOISE_DEMOSAICED)
         {
             const double sens[3] = {0.6, 1.0, 0.75};  // B, G, R of a gray scene
             Mat raw(f.size(), CV_8U), bgr;
@@ -207,15 +218,18 @@ static double meanWhitenedError(bool demosaic, int trials)
     return d2 / std::max(n, 1);
 }
 
-TEST(Subpix_CornerSubPixModel, covariance_holds_under_white_and_demosaiced_noise)
+TEST(Subpix_CornerSubPixModel, covariance_holds_under_white_demosaiced_and_sharpened_noise)
 {
     // 300 trials: the mean of chi^2_2 has a standard deviation of 0.12 there
-    const double white = meanWhitenedError(false, 300), demosaiced = meanWhitenedError(true, 300);
-    std::cout << "mean d^2: white noise " << white << ", demosaiced " << demosaiced << std::endl;
-    // the target band 2 +- 15 % (2.33 demosaiced with the residual's plain autocorrelation; 2.00 with
-    // the fit's projection taken out; coverage.md has conditions still outside it)
+    const double white = meanWhitenedError(NOISE_WHITE, 300), demosaiced = meanWhitenedError(NOISE_DEMOSAICED, 300),
+                 sharpened = meanWhitenedError(NOISE_SHARPENED, 300);
+    std::cout << "mean d^2: white noise " << white << ", demosaiced " << demosaiced << ", sharpened " << sharpened << std::endl;
+    // the target band 2 +- 15 % (demosaiced: 2.33 with the residual's plain autocorrelation, 2.00 with
+    // the fit's projection taken out, 1.82 with the truncation and sampling terms; sharpened: 1.17
+    // with the truncated readings in the moments, 1.99 without them)
     EXPECT_GT(white, 1.7); EXPECT_LT(white, 2.3);
     EXPECT_GT(demosaiced, 1.7); EXPECT_LT(demosaiced, 2.3);
+    EXPECT_GT(sharpened, 1.7); EXPECT_LT(sharpened, 2.3);
 }
 
 TEST(Subpix_CornerSubPixModel, image_types_and_channels)
