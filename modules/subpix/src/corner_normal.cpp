@@ -149,8 +149,8 @@ bool noiseLags(const CornerModel& f, const PixelQuadrature& quad, StageData& sd,
     for (int dy = 0; dy <= kNoiseLag; dy++)
         for (int dx = dy == 0 ? 1 : -kNoiseLag; dx <= kNoiseLag; dx++) lagOffset[nl++] = dy * Wp + dx;
     // per cell of that grid, in columns of Np (0 off the fit's pixels): the fit's pixels (mask 1),
-    // the residual r = model - data at f, and below the position's influence z and Y; the model's
-    // pixel averages and Jacobian J on the free parameters
+    // the residual r = model - data at f (first in r, the fit's pixels in order), and below the
+    // position's influence z and Y; the model's pixel averages and Jacobian J on the free parameters
     float* dC[NGEOM];
     pixelAverages(f, quad, sd, sd.u, sd.v, n, dC);
     MatR& Jf = jBuf;
@@ -165,15 +165,18 @@ bool noiseLags(const CornerModel& f, const PixelQuadrature& quad, StageData& sd,
     // kTruncationSigmas of the noise from a censored level (unless fewer than a quarter would be left)
     const double reach = w.censored ? kTruncationSigmas * w.censorNoise : 0.0;
     const double truncatedLow = w.censored ? w.censorLow + reach : -HUGE_VAL, truncatedHigh = w.censored ? w.censorHigh - reach : HUGE_VAL;
+    Eigen::VectorXd& r = rBuf;
+    r.resize(n);
     int moments = 0;
     for (int i = 0; i < n; i++)
     {
         double J[NPARAMS], dCi[NGEOM];
         for (int a = 0; a < NGEOM; a++) dCi[a] = dC[a][i];
-        const double model = modelFromAverage(f.p, sd.u[i], sd.v[i], sd.C[i], dCi, J), r = model - sd.val[i];
+        const double model = modelFromAverage(f.p, sd.u[i], sd.v[i], sd.C[i], dCi, J);
+        r[i] = model - sd.val[i];
         for (int j = 0; j < k; j++) Jf(i, j) = J[chol.idx[j]];
         const int a = cell[i] = (grid[i] / W + kNoiseLag) * Wp + grid[i] % W + kNoiseLag;
-        column(C_MASK)[a] = model > truncatedLow && model < truncatedHigh; column(C_R)[a] = r;
+        column(C_MASK)[a] = model > truncatedLow && model < truncatedHigh;
         moments += column(C_MASK)[a] > 0;
     }
     if (moments < n / 4) for (int i = 0; i < n; i++) column(C_MASK)[cell[i]] = 1;
@@ -191,9 +194,6 @@ bool noiseLags(const CornerModel& f, const PixelQuadrature& quad, StageData& sd,
     Y.noalias() = Jf * Linv.transpose();
     const Eigen::Matrix<double, Eigen::Dynamic, 2> Zf = Y * Linv.leftCols(2);
     // linearised: the residual (I - H) r of the fit with all the free parameters from f
-    Eigen::VectorXd& r = rBuf;
-    r.resize(n);
-    for (int i = 0; i < n; i++) r[i] = column(C_R)[cell[i]];
     if (linearised) r -= Y * (Y.transpose() * r);
     // (the pixels left out of the moments are 0 in the columns)
     for (int i = 0; i < n; i++)
