@@ -130,6 +130,37 @@ std::string features(const std::string& dataDir)
               << beyondG << " / " << beyondM << " |\n";
         }
     }
+    // windows that hold no corner: a flat gray level under noise
+    o << "\n#### Windows without a corner\n\nA flat 640×480 image (gray level 128, Gaussian noise σ_n, 8 bits; seeded), "
+         "a corner suggested every 20 px on a grid (23 × 31 windows), the same calls. Every model fit there (X or L, a status "
+         "below CORNER_GRADIENT) is a corner the model claims where there is none; grad: the gradient fallback "
+         "(cv::cornerSubPix's point, as the drop-in gives it); kept: failure statuses (input kept).\n\n"
+         "| σ_n | win | windows | cornerSubPix moved | model fits | grad | kept |\n|---|---|---|---|---|---|---|\n";
+    RNG rng(20261224);
+    for (double sn : {1.0, 2.0, 5.0})
+    {
+        Mat f(480, 640, CV_32F), img;
+        rng.fill(f, RNG::NORMAL, 128, sn);
+        f.convertTo(img, CV_8U);
+        std::vector<Point2f> c0;
+        for (int y = 20; y < img.rows; y += 20)
+            for (int x = 20; x < img.cols; x += 20) c0.push_back(Point2f(x + 0.3f, y + 0.2f));
+        for (int win : {5, 10})
+        {
+            std::vector<Point2f> g = c0, m = c0;
+            cornerSubPix(img, g, Size(win, win), Size(-1, -1), kCrit);
+            Mat res;
+            cornerSubPixModelEx(img, m, Size(win, win), Size(-1, -1), kCrit, res);
+            int moved = 0, fits = 0, ng = 0, kept = 0;
+            for (size_t i = 0; i < c0.size(); i++)
+            {
+                moved += cv::norm(g[i] - c0[i]) > 1e-3;
+                const int st = (int)res.at<double>((int)i, CORNER_COL_STATUS);
+                kept += st >= CORNER_FAILED; ng += st == CORNER_GRADIENT; fits += st < CORNER_GRADIENT;
+            }
+            o << format("| %g | %d | %d | %d | %d | %d | %d |\n", sn, win, (int)c0.size(), moved, fits, ng, kept);
+        }
+    }
     return o.str();
 }
 

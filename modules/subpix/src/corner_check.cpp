@@ -15,8 +15,8 @@ constexpr double kMaxGainVariation = 0.5;
 //! in a censored window each quadrant whose fitted level is on the visible side of the clip shows
 //! at least kMinVisiblePixels uncensored pixels kVisibleMargin (px) inside both its edges (on the grid
 //! the model check uses): a quadrant with none is the fit's invention, hidden on the clipped ground
-//! (thresholds.md)
-constexpr int kMinVisiblePixels = 2;
+//! (ablation.md row kMinVisiblePixels)
+SUBPIX_THRESHOLD(int, kMinVisiblePixels, 2);
 constexpr double kVisibleMargin = 0.5;
 //! the flat parts of the model (for the level test) begin this many sigmas from the edges
 constexpr double kFlatMargin = 2.0;

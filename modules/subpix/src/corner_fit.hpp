@@ -9,6 +9,7 @@
 #include <limits>
 #include <vector>
 #include "corner_model.hpp"
+#include "ablation.hpp"
 #include "lens.hpp"
 
 namespace cv { namespace subpix {
@@ -160,8 +161,8 @@ constexpr double kMinUncensoredShare = 0.1;
 //! other level beyond the clipping level is repeated from the initial values with that level
 //! raised beyond the clipping level by kRaisedLevelShare of the step, the lower cost kept: from the
 //! levels as read the Tobit likelihood has a minimum with the clipped side's edges moved outwards
-//! (thresholds.md)
-constexpr double kClippedLevelShare = 0.1;
+//! (ablation.md row kClippedLevelShare)
+SUBPIX_THRESHOLD(double, kClippedLevelShare, 0.1);
 constexpr double kRaisedLevelShare = 0.5;
 //! a gray level within this of a clipping level is at it (gray levels converted from 3 or 4
 //! clipped channels are the limit up to float rounding)
@@ -175,8 +176,8 @@ constexpr double kMinCensorNoise = 1e-3;
 constexpr double kMinSigma = 0.1;
 //! ... and above this (px) on the coarse grid (every other pixel of every other row): a sharper
 //! edge falls between its samples, and the grid's cost has minima the window's has not
-//! (thresholds.md); the fine stage frees it down to kMinSigma
-constexpr double kCoarseMinSigma = 0.5;
+//! (ablation.md row kCoarseMinSigma); the fine stage frees it down to kMinSigma
+SUBPIX_THRESHOLD(double, kCoarseMinSigma, 0.5);
 
 struct FitSettings
 {
@@ -312,8 +313,8 @@ void fitCorner(const WindowData& w, Point2d offset, const FitSettings& s, int ty
 //! the initial values, the coarse stage and the model check use the coarse grid (every other row
 //! and column) when it has at least this many pixels, else all of them (a square window's grid has
 //! 49 pixels at 15 x 15, 81 at 17 x 17: it is used from 17 x 17; a sparser grid misses the edges of
-//! sharp corners: thresholds.md)
-constexpr size_t kCoarseGridPixels = 50;
+//! sharp corners: ablation.md row kCoarseGridPixels)
+SUBPIX_THRESHOLD(size_t, kCoarseGridPixels, 50);
 
 // ---- the model check: does the fit explain its window? (the thresholds the quad fit shares)
 //! smallest blur of a fit on pixel centres (the pixel box alone has sigma = 1/sqrt(12) = 0.29 px)
@@ -322,8 +323,8 @@ constexpr double kMinSampledSigma = 0.2;
 constexpr double kBoundaryShare = 0.95;
 //! an RMSE below this share of the gain |lambda| (or of half the window's gray-level range, when
 //! smaller) is explained whatever the noise level: what real blur, JPEG and uneven light leave in
-//! good fits of photos stays below it (thresholds.md)
-constexpr double kResidualFloor = 0.2;
+//! good fits of photos stays below it (ablation.md row kResidualFloor)
+SUBPIX_THRESHOLD(double, kResidualFloor, 0.2);
 //! the fitted gain may exceed half the window's gray-level range by this factor (a blur as wide as
 //! the window hides part of the contrast, by 20 % for sigma = 3 px in an 11 x 11 window)
 constexpr double kMaxGainOverRange = 2.0;
@@ -342,8 +343,8 @@ bool hasGradientCorner(const WindowData& w);
 bool gradientCorner(const Mat& img, Point2d c0, Size win, Size zeroZone, const TermCriteria& crit, Point2d& out);
 //! a fit whose position's larger standard deviation exceeds this (px) may have converged in a
 //! minimum of a window whose centre is far from the corner: the fit is then repeated on the window
-//! centred at it, from it (thresholds.md)
-constexpr double kRecentreDeviation = 0.5;
+//! centred at it, from it (ablation.md row kRecentreDeviation)
+SUBPIX_THRESHOLD(double, kRecentreDeviation, 0.5);
 //! the first fit of a corner of cornerSubPixModelEx, on the caller's window (CornerRefinement::start)
 struct CornerStart
 {

@@ -15,8 +15,8 @@ namespace cv { namespace subpix {
 constexpr double kSaddleLevelsFit = 0.3;
 //! in windows of half-size below this (5 x 5, 7 x 7, 9 x 9) the gray levels of a blurred corner
 //! tell a wedge from a saddle only far from the edges (2 px): else the X-corner is fitted first
-//! (thresholds.md)
-constexpr int kMinLevelsHalfWindow = 5;
+//! (ablation.md row kMinLevelsHalfWindow)
+SUBPIX_THRESHOLD(int, kMinLevelsHalfWindow, 5);
 
 namespace {
 

@@ -7,10 +7,7 @@
 // retries (central half, other type) and the gradient fallback, an ordered list of attempts.
 #include "precomp.hpp"
 #include "corner_stage.hpp"
-
-#include <cstdlib>
-#include <sstream>
-#include <string>
+#include "ablation.hpp"
 
 namespace cv { namespace subpix {
 
@@ -132,37 +129,26 @@ static double positionVariance(const CornerFit& f)
 // start() is the first fit (the suggested type on the caller's window, recentred when its position
 // is uncertain); inside a fit, a censored window whose clipped level the fit left at the clip is
 // fitted again from a raised level (raisedStart), the lower cost kept.
+// What each buys, turned off in turn: doc/results/ablation.md (its row named after each comment).
 const CornerRefinement::Attempt CornerRefinement::kFinishAttempts[] = {
-    {"low contrast", &CornerRefinement::lowContrast},
-    {"neighbours' cell", &CornerRefinement::neighboursCell},
-    {"explained", &CornerRefinement::explained},
-    {"central half", &CornerRefinement::centralHalf},
-    {"other type", &CornerRefinement::otherType},
-    {"other type, central half", &CornerRefinement::otherTypeHalf},
-    {"caller's window", &CornerRefinement::callersWindow},
-    {"gradient method", &CornerRefinement::gradientMethod},
+    {"low contrast", &CornerRefinement::lowContrast},        // else retries claim corners in noise (skip0)
+    {"neighbours' cell", &CornerRefinement::neighboursCell},  // small squares: error of the bound (skip1)
+    {"explained", &CornerRefinement::explained},              // (the first fit, or the cell's, is the result)
+    {"central half", &CornerRefinement::centralHalf},         // a neighbour or clipped ground in the rim (skip2)
+    {"other type", &CornerRefinement::otherType},             // an L-corner the levels read as X (skip3)
+    {"other type, central half", &CornerRefinement::otherTypeHalf},  // both, on boards (skip4)
+    {"caller's window", &CornerRefinement::callersWindow},    // no measured case: to be removed (skip5)
+    {"gradient method", &CornerRefinement::gradientMethod},   // the drop-in's contract (skip6)
 };
 
-//! the attempts the environment variable OPENCV_SUBPIX_SKIP_ATTEMPTS names (their names, separated
-//! by ';'), as a mask over kFinishAttempts: for the ablation study (scripts/ablation.sh) only; an
-//! attempt turned off tries nothing and decides nothing
+//! the attempts the ablation study turns off (ablation.hpp: none outside a SUBPIX_ABLATION build), as
+//! a mask over kFinishAttempts; an attempt turned off tries nothing and decides nothing
 static unsigned skippedAttempts()
 {
     static const unsigned mask = [] {
-        const char* env = std::getenv("OPENCV_SUBPIX_SKIP_ATTEMPTS");
         unsigned m = 0;
-        if (!env) return m;
-        std::stringstream names(env);
-        std::string name;
-        while (std::getline(names, name, ';'))
-        {
-            int i = 0;
-            for (const char* a : CornerRefinement::attemptNames())
-            {
-                if (name == a) m |= 1u << i;
-                i++;
-            }
-        }
+        int i = 0;
+        for (const char* a : CornerRefinement::attemptNames()) m |= (attemptSkipped(a) ? 1u : 0u) << i++;
         return m;
     }();
     return mask;

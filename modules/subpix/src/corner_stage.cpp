@@ -12,8 +12,8 @@ namespace cv { namespace subpix {
 
 //! CORNER_LIGHT_AUTO frees an illumination plane when it lowers the cost by this many residual
 //! variances: chi^2 with 2 degrees of freedom at p = 0.01 (a plane freed where the light is even
-//! costs position variance, one left out where a ramp is a bias: thresholds.md)
-constexpr double kLightPlaneChi2 = 9.21;
+//! costs position variance, one left out where a ramp is a bias: ablation.md row kLightPlaneChi2)
+SUBPIX_THRESHOLD(double, kLightPlaneChi2, 9.21);
 
 namespace {
 
@@ -42,8 +42,9 @@ unsigned lightPlanes(const Normal& ne, unsigned free, double lowFrequency)
 
 //! a step of the corner below eps ends a stage only when the cost decrease it predicts is at most
 //! this many residual variances (the variance at the current point: an upper bound far from the
-//! optimum): a small step of the corner may still change the blur a lot (thresholds.md)
-constexpr double kSettledChi2 = 50.0;
+//! optimum): a small step of the corner may still change the blur a lot
+//! (ablation.md row kSettledChi2)
+SUBPIX_THRESHOLD(double, kSettledChi2, 50.0);
 
 struct Stage
 {
@@ -120,8 +121,9 @@ struct CornerProblem
 };
 
 //! the small windows' stage takes its first step on the tanh form (tanhStep) from this many pixels:
-//! below, the cheaper pass does not pay for the steps it adds (thresholds.md)
-constexpr int kTanhStepPixels = 40;
+//! below, the cheaper pass does not pay for the steps it adds (a speed rule whose gain the ablation
+//! no longer measures: ablation.md row kTanhStepPixels)
+SUBPIX_THRESHOLD(int, kTanhStepPixels, 40);
 
 /** The first step of the exact model's stage pb from x on the tanh form (a cheaper pass than the
 exact one's), taken without evaluating the tanh form again: kept (x moved, ne the exact normal
@@ -398,8 +400,9 @@ void ModelFit::result(CornerFit& out) const
 constexpr double kRidgeFactor = 1.25;
 constexpr double kRidgeMaxFactor = 8.0;
 //! ridgeDeviation looks at fits whose clipped level lies beyond the clip by at least this share of
-//! the step between the levels: nearer the clip the scan costs time and finds nothing (thresholds.md)
-constexpr double kRidgeMinExcess = 0.25;
+//! the step between the levels: nearer the clip the scan costs time and finds nothing
+//! (ablation.md row kRidgeMinExcess)
+SUBPIX_THRESHOLD(double, kRidgeMinExcess, 0.25);
 //! the fits within this many residual variances of the fit's cost bound its position's deviation
 //! (the 4-sigma region of a chi^2 with one degree of freedom)
 constexpr double kRidgeMaxChi2 = 16.0;
