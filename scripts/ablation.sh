@@ -15,7 +15,7 @@ BUILD=$(SUBPIX_BUILD_DIR="$REPO/build-ablation" bash "$REPO/scripts/build_standa
 SRC=$(bash "$REPO/scripts/fetch_opencv.sh")
 OUT=${2:-$(mktemp -d)}
 SRCDIR="$REPO/modules/subpix/src"
-ATTEMPTS=("low contrast" "neighbours' cell" "central half" "other type" "other type, central half" "caller's window" "gradient method")
+ATTEMPTS=("low contrast" "neighbours' cell" "central half" "other type" "other type, central half" "gradient method")
 # threshold=value (the value that turns the rule off) and what it means
 THRESHOLDS=("kClippedLevelShare=0|no raised start or clipped-level check at a level within the band"
             "kCoarseMinSigma=0.1|the coarse grid's blur down to kMinSigma"
@@ -26,7 +26,6 @@ THRESHOLDS=("kClippedLevelShare=0|no raised start or clipped-level check at a le
             "kMinVisiblePixels=0|no visible-quadrant check"
             "kRecentreDeviation=1e300|never recentred"
             "kSettledChi2=1e300|a small step ends a stage whatever it predicts"
-            "kTanhStepPixels=1000000000|no tanh first step"
             "kRidgeMinExcess=1e300|no ridge scan")
 # a name the library does not know would leave a row that moves nothing: check each
 for a in "${ATTEMPTS[@]}"; do grep -qF "{\"$a\", &CornerRefinement::" "$SRCDIR/corner_refine.cpp" || { echo "unknown attempt: $a" >&2; exit 1; }; done

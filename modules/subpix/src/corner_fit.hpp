@@ -394,7 +394,6 @@ private:
     bool centralHalf();
     bool otherType();
     bool otherTypeHalf();
-    bool callersWindow();
     bool gradientMethod();
 
     //! the window about `at` (and its straightened frame when the lens is known), censored

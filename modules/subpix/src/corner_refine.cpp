@@ -123,8 +123,6 @@ static double positionVariance(const CornerFit& f)
 //   central half          the window is larger than 5x5                 it explains its window (recentred)
 //   other type            CORNER_TYPE_AUTO, the first fit had a type    it explains its window (recentred)
 //   other type, half      as both above                                 it explains its window (recentred)
-//   caller's window       the cell was fitted, the first fit explained  always: the first fit, biased by the
-//                                                                       neighbours' edges maybe
 //   gradient method       always                                        always (gradientFallback's rules)
 // start() is the first fit (the suggested type on the caller's window, recentred when its position
 // is uncertain); inside a fit, a censored window whose clipped level the fit left at the clip is
@@ -137,8 +135,7 @@ const CornerRefinement::Attempt CornerRefinement::kFinishAttempts[] = {
     {"central half", &CornerRefinement::centralHalf},         // a neighbour or clipped ground in the rim (skip2)
     {"other type", &CornerRefinement::otherType},             // an L-corner the levels read as X (skip3)
     {"other type, central half", &CornerRefinement::otherTypeHalf},  // both, on boards (skip4)
-    {"caller's window", &CornerRefinement::callersWindow},    // no measured case: to be removed (skip5)
-    {"gradient method", &CornerRefinement::gradientMethod},   // the drop-in's contract (skip6)
+    {"gradient method", &CornerRefinement::gradientMethod},   // the drop-in's contract (skip5)
 };
 
 //! the attempts the ablation study turns off (ablation.hpp: none outside a SUBPIX_ABLATION build), as
@@ -319,16 +316,6 @@ Size CornerRefinement::halfZeroZone() const
 {
     const Size half = halfWindow();
     return Size(std::min(zeroZone_.width, half.width - 1), std::min(zeroZone_.height, half.height - 1));
-}
-
-bool CornerRefinement::callersWindow()
-{
-    // no fit on the cell: the caller's window explained, if biased by the neighbours' edges
-    if (!(cell_ && start_->fit.status < CORNER_FAILED)) return false;
-    fit_ = start_->fit;
-    fit_.iterations = iterations_;
-    c1_ = start_->c1;
-    return true;
 }
 
 bool CornerRefinement::gradientMethod()

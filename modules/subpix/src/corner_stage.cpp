@@ -120,35 +120,6 @@ struct CornerProblem
     }
 };
 
-//! the small windows' stage takes its first step on the tanh form (tanhStep) from this many pixels:
-//! below, the cheaper pass does not pay for the steps it adds (a speed rule whose gain the ablation
-//! no longer measures: ablation.md row kTanhStepPixels)
-SUBPIX_THRESHOLD(int, kTanhStepPixels, 40);
-
-/** The first step of the exact model's stage pb from x on the tanh form (a cheaper pass than the
-exact one's), taken without evaluating the tanh form again: kept (x moved, ne the exact normal
-equations there) when the exact cost there is below the tanh form's at x. The driver's start:
-evaluated when the step was kept; the passes it took either way. */
-LMStart tanhStep(const CornerProblem& pb, CornerProblem::State& x, Normal& ne, double mu)
-{
-    LMStart st;
-    CornerProblem pt = pb;
-    pt.model = CORNER_MODEL_TANH;
-    Normal n0;
-    if (!pt.accumulate(x, n0)) return st;
-    st.evaluations = 1;
-    const CornerProblem::Vec d = pt.step(n0, mu);
-    const CornerProblem::State x1 = pt.update(x, d);
-    if (!(pb.inBound(x1) && pb.admissible(x1, d) && pb.accumulate(x1, ne))) return st;
-    st.evaluations = 2;
-    if (!(ne.cost < n0.cost)) return st;
-    x = x1;
-    st.evaluated = true;
-    st.steps = 1;  // (ModelFit::stage asks for maxIters > 1)
-    st.stepSize2 = pb.stepSize2(x, d);
-    return st;
-}
-
 //! the fit of one corner in progress: its parameters, the normal equations there, the free ones
 struct FitState
 {
@@ -196,10 +167,8 @@ private:
 steps, stopping when the corner moves by less than eps, the parameters free. ne receives the
 normal equations at the final p (after a step below eps, taken unevaluated, the previous point's with
 the linearised cost: CornerProblem::linearised). fromStart: p are the
-initial values; the stage also stops on the rate test, and its first step is on the tanh form
-(tanhStep: the exact model, no censored pixel, kTanhStepPixels; the rate test ends the stage at the
-exact step after it: without it, the coarse stage of 23 x 23 windows took 3.43 instead of 3.09
-passes per corner, with it 3.01). */
+initial values; the stage also stops on the rate test (not with censored pixels: see
+CornerProblem::maxSettledDecrease). */
 Stage ModelFit::stage(int maxIters, double eps, double* p, Normal& ne, unsigned free, bool fromStart)
 {
     const CornerProblem pb = problem(free);
@@ -207,13 +176,8 @@ Stage ModelFit::stage(int maxIters, double eps, double* p, Normal& ne, unsigned 
     std::copy(p, p + NPARAMS, x.p);
     LMSettings lm;
     lm.maxIters = maxIters; lm.eps = eps;
-    // (not with censored pixels: see CornerProblem::maxSettledDecrease)
     lm.mu = s.params.lmDamping; lm.maxRejects = s.params.lmMaxRejects; lm.rateTest = fromStart && sd.x.n == 0;
-    // (the L-corner has no tanh form: CornerModel::set)
-    const bool tanhFirst = fromStart && sd.x.n == 0 && maxIters > 1 && pb.model == CORNER_MODEL_EXACT &&
-                           shape != CORNER_TYPE_L && sd.n >= kTanhStepPixels;
-    const LMStart start = tanhFirst ? tanhStep(pb, x, ne, lm.mu) : LMStart();
-    const LMResult r = levenbergMarquardt(pb, x, ne, lm, start);
+    const LMResult r = levenbergMarquardt(pb, x, ne, lm);
     std::copy(x.p, x.p + NPARAMS, p);
     Stage st;
     st.iterations = r.evaluations;
@@ -305,10 +269,8 @@ bool ModelFit::finalStep(bool testLight)
     CornerProblem::State x;
     std::copy(fs.p, fs.p + NPARAMS, x.p);
     LMSettings lm;
-    lm.maxIters = 1; lm.eps = kFinalStep; lm.mu = 1e-9; lm.evaluateSteps = false;
-    LMStart start;
-    start.evaluated = true;
-    if (!levenbergMarquardt(pb, x, fs.ne, lm, start).linearStep) return false;
+    lm.maxIters = 1; lm.eps = kFinalStep; lm.mu = 1e-9; lm.evaluateSteps = false; lm.startEvaluated = true;
+    if (!levenbergMarquardt(pb, x, fs.ne, lm).linearStep) return false;
     std::copy(x.p, x.p + NPARAMS, fs.p);
     return true;
 }
@@ -460,7 +422,7 @@ void ModelFit::ridgeDeviation(int maxIters, CornerFit& out)
 
 /** The schedule: a coarse stage on a quarter of the pixels (every other row and column) until the
 corner moves by less than kCoarseEps, or the steps shrink fast enough that the move they leave is
-(the rate test, LMSettings::rateTest), its first step on the tanh form (tanhStep); then the final
+(the rate test, LMSettings::rateTest); then the final
 step on all pixels (those beyond CornerModel::kTail sigmas of both edges enter the normal equations
 as the ideal step), or the Levenberg–Marquardt iterations on them when that step is too large. Small
 windows (a coarse grid below kCoarseGridPixels) run that stage on all pixels: its last step, whose

@@ -203,17 +203,9 @@ struct LMSettings
     //! false: no step is evaluated; the one step that ends the iterations (below eps) is taken on the
     //! linearised model, any other ends them where they are (LM_MAX_ITER) — a last step near the minimum
     bool evaluateSteps = true;
-};
-
-/** Where the iterations start: by default the driver evaluates the problem at x. A caller that has
-the normal equations at x already (after a step of its own before the iterations, or evaluated with a
-test of its own) passes them in ne and says so here. */
-struct LMStart
-{
-    bool evaluated = false;  // ne holds the normal equations at x
-    int steps = 0;           // the steps taken to reach x (they count against LMSettings::maxIters)
-    int evaluations = 0;     // the evaluations of the problem they took
-    double stepSize2 = 0;    // the squared size of the last of them (the rate test's previous step; 0: none)
+    //! true: ne holds the normal equations at x already (the caller evaluated them, e.g. with a test
+    //! of its own) and the driver does not evaluate x again
+    bool startEvaluated = false;
 };
 
 enum LMStatus { LM_CONVERGED, LM_MAX_ITER, LM_DIVERGED, LM_INVALID };
@@ -221,7 +213,7 @@ enum LMStatus { LM_CONVERGED, LM_MAX_ITER, LM_DIVERGED, LM_INVALID };
 struct LMResult
 {
     LMStatus status = LM_MAX_ITER;
-    int evaluations = 0;      // of the normal equations, the one at the start and LMStart's included
+    int evaluations = 0;      // of the normal equations, the one at the start included
     bool linearStep = false;  // the last step was taken without evaluating the problem (Problem::linearised)
 };
 
@@ -255,20 +247,19 @@ maxSettledDecrease (LM_CONVERGED); a rejected step within 10 eps
 minimum, LM_DIVERGED when the steps kept leaving the bound); maxIters steps (LM_MAX_ITER); a start
 that cannot be evaluated (LM_INVALID). */
 template<class Problem, class State, class Normal>
-LMResult levenbergMarquardt(Problem& pb, State& x, Normal& ne, const LMSettings& s, const LMStart& start = LMStart())
+LMResult levenbergMarquardt(Problem& pb, State& x, Normal& ne, const LMSettings& s)
 {
     LMResult res;
-    res.evaluations = start.evaluations;
-    if (!start.evaluated)
+    if (!s.startEvaluated)
     {
         if (!pb.accumulate(x, ne)) { res.status = LM_INVALID; return res; }
         res.evaluations++;
     }
     double mu = s.mu;
     int rejects = 0;
-    double prevSize2 = start.stepSize2;  // the last accepted step's size^2, when the damping did not rise after it
+    double prevSize2 = 0;  // the last accepted step's size^2, when the damping did not rise after it
     Normal trial;
-    for (int it = start.steps; it < s.maxIters; it++)
+    for (int it = 0; it < s.maxIters; it++)
     {
         const typename Problem::Vec delta = pb.step(ne, mu);
         const State xn = pb.update(x, delta);

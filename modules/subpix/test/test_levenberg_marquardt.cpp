@@ -174,19 +174,10 @@ TEST(Subpix_LevenbergMarquardt, a_still_parameter_is_not_convergence_while_the_o
     EXPECT_GT(r.evaluations, 1);
     EXPECT_NEAR(4.0, x.a, 1e-5);
     EXPECT_NEAR(2.0, x.b, 1e-5);
-    // the rate test, after a step of size 1 before the start, sees the corner's step shrink to 0 at
-    // once: it too ends the iterations only when the predicted decrease is within maxSettledDecrease
+    // the rate test too ends the iterations only where the predicted decrease is within it
     s.rateTest = true;
-    LMStart before;
-    before.stepSize2 = 1;
-    pb.settledShare = std::numeric_limits<double>::infinity();
     x = StillFirstStep::State{0, 0};
-    r = levenbergMarquardt(pb, x, ne, s, before);
-    EXPECT_TRUE(r.linearStep);
-    EXPECT_NEAR(0.0, x.a, 1e-6);
-    pb.settledShare = 0.01;
-    x = StillFirstStep::State{0, 0};
-    r = levenbergMarquardt(pb, x, ne, s, before);
+    r = levenbergMarquardt(pb, x, ne, s);
     EXPECT_EQ(LM_CONVERGED, r.status);
     EXPECT_NEAR(4.0, x.a, 1e-5);
     EXPECT_NEAR(2.0, x.b, 1e-5);
@@ -282,58 +273,40 @@ static void nearTheMinimum(Rosenbrock& pb, Rosenbrock::State& x, Rosenbrock::Nor
     ASSERT_EQ(LM_MAX_ITER, levenbergMarquardt(pb, x, ne, s).status);
 }
 
-TEST(Subpix_LevenbergMarquardt, a_stage_continued_from_a_step_taken_before)
+TEST(Subpix_LevenbergMarquardt, a_start_whose_normal_equations_are_known)
 {
-    // the driver started at a point whose normal equations are known (LMStart::evaluated) does
-    // not evaluate it again, and its rate test knows the step that led there (stepSize2): it ends
-    // at a first step that is small enough against that one, without evaluating anything
+    // the driver started at a point whose normal equations the caller has (startEvaluated) does not
+    // evaluate it again: near the minimum, with eps above the first step, it ends at that step
+    // (taken on the linearised model) without evaluating anything; without startEvaluated it
+    // evaluates the start once
     Rosenbrock pb;
     Rosenbrock::State x = pb.start;
     Rosenbrock::Normal ne;
     ASSERT_NO_FATAL_FAILURE(nearTheMinimum(pb, x, ne));
-    // one more step d (taken before the stage), the normal equations there, the stage's first step d2
-    const Rosenbrock::Vec d = pb.step(ne, 1e-9);
-    const Rosenbrock::State start = pb.update(x, d);
-    Rosenbrock::Normal atStart;
-    pb.accumulate(start, atStart);
     LMSettings c;
-    const Rosenbrock::Vec d2 = pb.step(atStart, c.mu);
-    const double q = std::sqrt(d2.squaredNorm() / d.squaredNorm());
-    ASSERT_LT(q, 0.25);
-    // eps between the move the rate test leaves and the step itself: only the rate test ends there
-    c.rateTest = true;
-    c.eps = 1.01 * std::sqrt(d2.squaredNorm()) * q / (1 - q);
-    LMStart st;
-    st.evaluated = true;
-    st.steps = 1;
-    st.evaluations = 1;  // (the step before's: counted in the result)
-    st.stepSize2 = d.squaredNorm();
-    Rosenbrock cont = pb;
-    cont.evaluations = 0;
-    Rosenbrock::State xc = start;
-    Rosenbrock::Normal nc = atStart;
-    LMResult r = levenbergMarquardt(cont, xc, nc, c, st);
+    const Rosenbrock::Vec d = pb.step(ne, c.mu);
+    c.eps = 2 * std::sqrt(d.squaredNorm());
+    c.startEvaluated = true;
+    Rosenbrock known = pb;
+    known.evaluations = 0;
+    Rosenbrock::State xk = x;
+    Rosenbrock::Normal nk = ne;
+    LMResult r = levenbergMarquardt(known, xk, nk, c);
     EXPECT_EQ(LM_CONVERGED, r.status);
-    EXPECT_EQ(0, cont.evaluations);
-    EXPECT_EQ(1, r.evaluations);
+    EXPECT_EQ(0, known.evaluations);
+    EXPECT_EQ(0, r.evaluations);
     EXPECT_TRUE(r.linearStep);
-    EXPECT_NEAR(start.x + d2[0], xc.x, 1e-15);
-    // without the step before, the same start evaluates its first step
-    st.stepSize2 = 0;
-    Rosenbrock fresh = cont;
-    xc = start; nc = atStart;
-    r = levenbergMarquardt(fresh, xc, nc, c, st);
-    EXPECT_GE(fresh.evaluations, 1);
-    EXPECT_EQ(fresh.evaluations + 1, r.evaluations);
-    // the steps before count against maxIters: with one allowed, and that one taken, none is left
-    c.maxIters = 1;
-    c.eps = 0;
-    xc = start; nc = atStart;
-    Rosenbrock none = cont;
-    r = levenbergMarquardt(none, xc, nc, c, st);
-    EXPECT_EQ(LM_MAX_ITER, r.status);
-    EXPECT_EQ(0, none.evaluations);
-    EXPECT_EQ(start.x, xc.x);
+    EXPECT_NEAR(x.x + d[0], xk.x, 1e-15);
+    c.startEvaluated = false;
+    Rosenbrock fresh = pb;
+    fresh.evaluations = 0;
+    Rosenbrock::State xf = x;
+    Rosenbrock::Normal nf;
+    r = levenbergMarquardt(fresh, xf, nf, c);
+    EXPECT_EQ(LM_CONVERGED, r.status);
+    EXPECT_EQ(1, fresh.evaluations);
+    EXPECT_EQ(1, r.evaluations);
+    EXPECT_NEAR(xk.x, xf.x, 1e-12);
 }
 
 TEST(Subpix_LevenbergMarquardt, a_last_step_without_evaluations)
@@ -344,9 +317,8 @@ TEST(Subpix_LevenbergMarquardt, a_last_step_without_evaluations)
     Rosenbrock::State x = pb.start;
     Rosenbrock::Normal ne;
     ASSERT_NO_FATAL_FAILURE(nearTheMinimum(pb, x, ne));
-    LMStart st;
-    st.evaluated = true;
     LMSettings last;
+    last.startEvaluated = true;
     last.maxIters = 1;
     last.mu = 1e-9;
     last.evaluateSteps = false;
@@ -357,7 +329,7 @@ TEST(Subpix_LevenbergMarquardt, a_last_step_without_evaluations)
     a.evaluations = 0;
     Rosenbrock::State xa = x;
     Rosenbrock::Normal na = ne;
-    LMResult r = levenbergMarquardt(a, xa, na, last, st);
+    LMResult r = levenbergMarquardt(a, xa, na, last);
     EXPECT_EQ(LM_CONVERGED, r.status);
     EXPECT_TRUE(r.linearStep);
     EXPECT_EQ(0, a.evaluations);
@@ -369,7 +341,7 @@ TEST(Subpix_LevenbergMarquardt, a_last_step_without_evaluations)
     b.evaluations = 0;
     Rosenbrock::State xb = x;
     Rosenbrock::Normal nb = ne;
-    r = levenbergMarquardt(b, xb, nb, last, st);
+    r = levenbergMarquardt(b, xb, nb, last);
     EXPECT_EQ(LM_MAX_ITER, r.status);
     EXPECT_FALSE(r.linearStep);
     EXPECT_EQ(0, b.evaluations);
