@@ -460,7 +460,7 @@ NB_MODULE(_subpix, m)
         .def_rw("clipLow", &P::clipLow, "censoring level; clipLow = clipHigh = 0: the depth's limits")
         .def_rw("clipHigh", &P::clipHigh, "see clipLow")
         .def_rw("neighbourCells", &P::neighbourCells, "the call's other corners bound each corner's window")
-        .def_rw("correlatedNoise", &P::correlatedNoise, "the noise may be correlated between neighbouring pixels (JPEG, demosaicing, sharpening): the covariance columns add the sandwich of its autocovariance within 2 px (times 1 + the estimate's sampling variance), and CORNER_LIGHT_AUTO's plane test counts in units of its low-frequency density");
+        .def_rw("correlatedNoise", &P::correlatedNoise, "the noise may be correlated between neighbouring pixels (JPEG, demosaicing, sharpening): the covariance columns add the sandwich of its autocovariance within 4 px (times 1 + the estimate's sampling variance), and CORNER_LIGHT_AUTO's plane test counts in units of its low-frequency density");
 
     // ---- functions (signatures of the cv2 bindings: required inputs first, then the optional
     // outputs and defaulted arguments in their C++ order)

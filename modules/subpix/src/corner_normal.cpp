@@ -143,11 +143,17 @@ bool noiseLags(const CornerModel& f, const PixelQuadrature& quad, StageData& sd,
     if (!chol.ok || chol.n < 2 || chol.idx[0] != P_X || chol.idx[1] != P_Y) return false;
     const int k = chol.n;
     // the window's grid padded by kNoiseLag cells, so that the pixel at lag (dx, dy) of cell a is
-    // cell a + dy Wp + dx; the half-plane's lags after lag 0
     const int W = 2 * w.halfW + 1, H = 2 * w.halfH + 1, Wp = W + 2 * kNoiseLag, Np = Wp * (H + 2 * kNoiseLag);
-    int lagOffset[kNoiseLags] = {0}, nl = 1;
+    // cell a + dy Wp + dx; the half-plane's lags after lag 0, and each one's ring (its max norm: 0
+    // for a lag of its own, within kNoiseLagOwn)
+    int lagOffset[kNoiseLags] = {0}, ring[kNoiseLags] = {0}, nl = 1;
     for (int dy = 0; dy <= kNoiseLag; dy++)
-        for (int dx = dy == 0 ? 1 : -kNoiseLag; dx <= kNoiseLag; dx++) lagOffset[nl++] = dy * Wp + dx;
+        for (int dx = dy == 0 ? 1 : -kNoiseLag; dx <= kNoiseLag; dx++)
+        {
+            const int m = std::max(std::abs(dx), dy);
+            ring[nl] = m > kNoiseLagOwn ? m : 0;
+            lagOffset[nl++] = dy * Wp + dx;
+        }
     // per cell of that grid, in columns of Np (0 off the fit's pixels): the fit's pixels (mask 1),
     // the residual r = model - data at f (first in r, the fit's pixels in order), and below the
     // position's influence z and Y; the model's pixel averages and Jacobian J on the free parameters
@@ -226,23 +232,46 @@ bool noiseLags(const CornerModel& f, const PixelQuadrature& quad, StageData& sd,
     // the noise's covariance sum_l c_l E_l from the residual r = (I - H) noise:
     //   E[q_l] = tr(E_l (I - H) C (I - H)) ~= D_l c_l - h_l s,  s = c_0 + 2 sum_{l>0} c_l,
     // with H C ~= C H ~= s H (H even over the noise's reach); a plain autocorrelation of r would
-    // count the fit's projection as a negative correlation along the edges. In closed form:
+    // count the fit's projection as a negative correlation along the edges. s from the lags of
+    // their own (fed the rings' too, the approximation's error at their reach biases all the
+    // others; coverage.md), in closed form:
     //   c_l = (q_l + h_l s) / D_l,  s = alpha / (1 - beta),  alpha = sum w_l q_l / D_l,  beta = sum w_l h_l / D_l
     double alpha = 0, beta = 0;
     for (int l = 0; l < nl; l++)
-        if (D[l] > 0)
+        if (ring[l] == 0 && D[l] > 0)
         {
             const double wl = l == 0 ? 1.0 : 2.0;
             alpha += wl * q[l] / D[l]; beta += wl * h[l] / D[l];
         }
     if (!(beta < 0.5)) return false;  // (the model takes most of the window's degrees of freedom)
     out.s = alpha / (1 - beta);
-    for (int l = 0; l < nl; l++) out.c[l] = D[l] > 0 ? (q[l] + h[l] * out.s) / D[l] : 0.0;
-    // the estimate's relative sampling variance for white noise: var(c_0) = 2 c_0^2 / D_0 and, over
-    // the D_l / 2 pairs, var(c_l) = 2 c_0^2 / D_l, so var(s) / c_0^2 = 2 / D_0 + 4 sum_{l>0} 2 / D_l
-    out.sampling = D[0] > 0 ? 2 / D[0] : 0;
+    // a ring's covariance from its pairs pooled: c_m = (sum q_l + s sum h_l) / sum D_l over its lags
+    double qRing[kNoiseLag + 1] = {0}, dRing[kNoiseLag + 1] = {0}, hRing[kNoiseLag + 1] = {0};
+    for (int l = 0; l < nl; l++)
+        if (ring[l] > 0) { qRing[ring[l]] += q[l]; dRing[ring[l]] += D[l]; hRing[ring[l]] += h[l]; }
+    for (int l = 0; l < nl; l++)
+    {
+        const int m = ring[l];
+        const double ql = m ? qRing[m] : q[l], dl = m ? dRing[m] : D[l], hl = m ? hRing[m] : h[l];
+        out.c[l] = dl > 0 ? (ql + hl * out.s) / dl : 0.0;
+    }
+    // the estimate's relative sampling variance for white noise, of the position's noise density
+    // t = tr(S_0^-1 sum_l c_l S_l) / 2 = sum_l tau_l c_l (tau_l = tr(S_0^-1 S_l) / 2): over the D_l / 2
+    // pairs var(c_l) = 2 c_0^2 / D_l (a ring's pooled, with the sum of its lags' tau), so
+    // var(t) / c_0^2 = sum_l tau_l^2 2 / D_l
+    const double det0 = S[0](0, 0) * S[0](1, 1) - S[0](0, 1) * S[0](1, 0);
+    if (!(det0 > 0)) return false;
+    const Matx22d S0inv = S[0].inv();
+    double tauRing[kNoiseLag + 1] = {0};
+    out.sampling = 2 / D[0];
     for (int l = 1; l < nl; l++)
-        if (D[l] > 0) out.sampling += 8 / D[l];
+    {
+        const double tau = 0.5 * trace(S0inv * S[l]);
+        if (ring[l] > 0) tauRing[ring[l]] += tau;
+        else if (D[l] > 0) out.sampling += tau * tau * 2 / D[l];
+    }
+    for (int m = kNoiseLagOwn + 1; m <= kNoiseLag; m++)
+        if (dRing[m] > 0) out.sampling += tauRing[m] * tauRing[m] * 2 / dRing[m];
     return std::isfinite(out.s) && out.c[0] > 0;
 }
 

@@ -89,10 +89,15 @@ inline void accumulate(const CornerModel& f, const PixelQuadrature& quad, StageD
     accumulate(f, quad, sd, ne, (free & FREE_CURVED) != 0, (free & FREE_PLANES) != 0);
 }
 
-//! the lags (dx, dy) of the noise's autocovariance: half of those within kNoiseLag px on the grid
-//! (dy > 0, or dy = 0 and dx > 0; the others are their opposites) after lag 0: 13, demosaicing's reach
-constexpr int kNoiseLag = 2;
+//! the lags (dx, dy) of the noise's autocovariance: half of those within kNoiseLag px (max norm) on
+//! the grid (dy > 0, or dy = 0 and dx > 0; the others are their opposites) after lag 0: 40, for JPEG,
+//! which correlates the noise across its 8x8 blocks (doc/results/thresholds.md)
+constexpr int kNoiseLag = 4;
 constexpr int kNoiseLags = 1 + (2 * kNoiseLag + 1) * (2 * kNoiseLag + 1) / 2;
+//! the lags within this many px (max norm) each have their own covariance (12: demosaicing's and
+//! sharpening's reach); those beyond share one per ring (max norm 3, 4): pooled pairs keep the
+//! estimate's sampling variance near that of the 12
+constexpr int kNoiseLagOwn = 2;
 //! noise sigmas from a censored level within which a pixel's reading is a truncated sample, left out
 //! of the autocovariance's moments (at 2 sigmas 2.3 % of the readings are cut: their bias is small)
 constexpr double kTruncationSigmas = 2;
@@ -101,9 +106,9 @@ constexpr double kTruncationSigmas = 2;
 struct NoiseLags
 {
     double c[kNoiseLags];       // c_l: the noise's covariance of two pixels at lag +-l (c_0 its variance; gray levels^2)
-    double s = 0;               // its low-frequency density c_0 + 2 sum_{l>0} c_l: the variance a smooth sum of pixels sees
+    double s = 0;               // its low-frequency density within kNoiseLagOwn, c_0 + 2 sum_{0<|l|<=2} c_l: the variance a smooth sum of pixels sees
     Matx22d S[kNoiseLags];      // Z^T E_l Z, z_a the position's move per unit residual at pixel a
-    double sampling = 0;        // v: the relative sampling variance of s (white noise; from the pairs' counts)
+    double sampling = 0;        // v: the relative sampling variance of the position's noise density tr(S_0^-1 C) / 2 (white noise; from the pairs' counts)
     //! the sandwich A^-1 J^T Sigma J A^-1 of the least-squares position with Sigma = sum_l c_l E_l,
     //! times 1 + v: an estimate s' of s with relative variance v makes E[e^T C^-1 e] = 2 E[s / s'] ~= 2 (1 + v)
     Matx22d positionCovariance() const;

@@ -157,8 +157,9 @@ TEST(Subpix_CornerSubPixModel, covariance_predicts_scatter)
 // own noise per pixel, cv::cvtColor's demosaicing, white balance, gray (without the residual's
 // correlation the demosaiced corners' mean was 8.8: doc/results/coverage.md), or by in-camera
 // sharpening (unsharp mask g + 0.8 (g - G_1px * g) on the 8-bit image; the dark level 10, so that the
-// overshoot clips at 0 and the window has a censored level)
-enum CameraNoise { NOISE_WHITE, NOISE_DEMOSAICED, NOISE_SHARPENED };
+// overshoot clips at 0 and the window has a censored level), or by JPEG (quality 75, whose
+// correlation reaches across its 8x8 blocks)
+enum CameraNoise { NOISE_WHITE, NOISE_DEMOSAICED, NOISE_SHARPENED, NOISE_JPEG };
 static double meanWhitenedError(CameraNoise kind, int trials)
 {
     double d2 = 0;
@@ -171,6 +172,7 @@ static double meanWhitenedError(CameraNoise kind, int trials)
         sc.corner = Point2d(35.5 + rng.uniform(0.0, 1.0), 35.5 + rng.uniform(0.0, 1.0));
         sc.rotation = rng.uniform(0.0, CV_PI / 2);
         if (kind == NOISE_SHARPENED) sc.gMin = 10;
+        if (kind == NOISE_JPEG) { sc.gMin = 20; sc.gMax = 235; sc.shearDeg = rng.uniform(60.0, 120.0); }
         const Mat f = sc.renderFloat();
         Mat noise(f.size(), CV_32F), img;
         rng.fill(noise, RNG::NORMAL, 0, 5);
@@ -201,6 +203,12 @@ static double meanWhitenedError(CameraNoise kind, int trials)
                     img.at<uchar>(y, x) = saturate_cast<uchar>(0.114 * p[0] / sens[0] + 0.587 * p[1] / sens[1] + 0.299 * p[2] / sens[2]);
                 }
         }
+        if (kind == NOISE_JPEG)
+        {
+            std::vector<uchar> buf;
+            imencode(".jpg", img, buf, {IMWRITE_JPEG_QUALITY, 75});
+            img = imdecode(buf, IMREAD_GRAYSCALE);
+        }
         const Point2d truth = sc.truth();
         std::vector<Point2f> c(1, Point2f((float)truth.x + 0.4f, (float)truth.y - 0.3f));
         Mat res;
@@ -218,18 +226,22 @@ static double meanWhitenedError(CameraNoise kind, int trials)
     return d2 / std::max(n, 1);
 }
 
-TEST(Subpix_CornerSubPixModel, covariance_holds_under_white_demosaiced_and_sharpened_noise)
+TEST(Subpix_CornerSubPixModel, covariance_holds_under_white_demosaiced_sharpened_and_jpeg_noise)
 {
     // 300 trials: the mean of chi^2_2 has a standard deviation of 0.12 there
     const double white = meanWhitenedError(NOISE_WHITE, 300), demosaiced = meanWhitenedError(NOISE_DEMOSAICED, 300),
-                 sharpened = meanWhitenedError(NOISE_SHARPENED, 300);
-    std::cout << "mean d^2: white noise " << white << ", demosaiced " << demosaiced << ", sharpened " << sharpened << std::endl;
+                 sharpened = meanWhitenedError(NOISE_SHARPENED, 300), jpeg = meanWhitenedError(NOISE_JPEG, 300);
+    std::cout << "mean d^2: white noise " << white << ", demosaiced " << demosaiced << ", sharpened " << sharpened
+              << ", JPEG 75 " << jpeg << std::endl;
     // the target band 2 +- 15 % (demosaiced: 2.33 with the residual's plain autocorrelation, 2.00 with
     // the fit's projection taken out, 1.82 with the truncation and sampling terms; sharpened: 1.17
     // with the truncated readings in the moments, 1.99 without them)
     EXPECT_GT(white, 1.7); EXPECT_LT(white, 2.3);
     EXPECT_GT(demosaiced, 1.7); EXPECT_LT(demosaiced, 2.3);
     EXPECT_GT(sharpened, 1.7); EXPECT_LT(sharpened, 2.3);
+    // (JPEG 75: 2.45 with kNoiseLag = 2, the correlation across its 8x8 blocks left out; the scene's
+    // contrast and angles as in doc/results/coverage.md, where the means were 2.41 and 2.21)
+    EXPECT_GT(jpeg, 1.7); EXPECT_LT(jpeg, 2.3);
 }
 
 TEST(Subpix_CornerSubPixModel, image_types_and_channels)

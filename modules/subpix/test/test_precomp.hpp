@@ -10,6 +10,7 @@
 #  include <gtest/gtest.h>
 #  include "opencv2/core.hpp"
 #  include "opencv2/imgproc.hpp"
+#  include "opencv2/imgcodecs.hpp"  // (in-tree, opencv2/ts.hpp brings it)
 #  define CV_TEST_MAIN(resourcesubdir) \
     int main(int argc, char** argv) { ::testing::InitGoogleTest(&argc, argv); return RUN_ALL_TESTS(); }
 namespace opencv_test { using namespace cv; }
