@@ -19,8 +19,8 @@ check "calibration YAML written" "grep -q camera_matrix '$work/cal.yml'"
 csp=$(awk -F'|' '/^\| cv::cornerSubPix/ {print $3}' "$work/main.txt")
 exact=$(awk -F'|' '/^\| cornerSubPixModel EXACT \|/ {print $3}' "$work/main.txt")
 check "EXACT RMS ($exact) below cornerSubPix RMS ($csp)" "awk 'BEGIN{exit !($exact < $csp)}'"
-# where the residual comes from: on the photos over twice the corners' noise (2.91x on left*.jpg; 4x4 renders,
-# whose edges the renderer misplaces, 1.83x), on exact renders about it
+# where the residual comes from: on the photos over twice the corners' noise (2.90x on left*.jpg; 4x4 renders,
+# whose edges the renderer misplaces, 1.89x), on exact renders about it
 ratio=$(awk -F'|' '/^\| RMS residual px/ {getline; getline; print $4}' "$work/main.txt")
 check "photos: the residual budget (residual $ratio x the corners' noise), the sentence and the figure" "[ -n '$ratio' ] && awk 'BEGIN{exit !($ratio > 2)}' && grep -q 'the rest is the lens model, the board or the capture' '$work/main.txt' && [ -s '$work/residual_vectors.png' ] && [ \$(grep -c '^| y [123]/3 |' '$work/main.txt') -eq 3 ]"
 # mrcal's corners cache (#37 item 4; scripts/mrcal_compare.sh calibrates from it with mrcal)
