@@ -18,6 +18,8 @@ SRC=$(bash "$REPO/scripts/fetch_opencv.sh")
 "$BUILD/perf/subpix_bench" lcorner --trials "${LCORNER_TRIALS:-500}" --out "$OUT/lcorner.md" >/dev/null  # (500: at 100 one trial moves a cell by 6 %, at 300 by 5 %)
 "$BUILD/perf/subpix_bench" robustness --trials "${TRIALS:-100}" --out "$OUT/robustness.md" >/dev/null
 "$BUILD/perf/subpix_bench" coverage --trials 200 --out "$OUT/coverage.md" >/dev/null
+bash "$REPO/scripts/install_deps.sh" python3-numpy python3-scipy python3-opencv >&2
+/usr/bin/python3 "$REPO/scripts/jpeg_weighting.py" > "$OUT/jpeg_weighting.md"  # (what a weighted fit could gain under JPEG)
 "$BUILD/perf/subpix_bench" neighbours --trials 3 --out "$OUT/neighbours.md" >/dev/null
 bash "$REPO/scripts/window_sweep.sh" > "$OUT/window_sweep.md"
 "$BUILD/perf/subpix_bench" features --data "$SRC/samples/data" --out "$OUT/features.md" >/dev/null
