@@ -143,9 +143,9 @@ bool noiseLags(const CornerModel& f, const PixelQuadrature& quad, StageData& sd,
     if (!chol.ok || chol.n < 2 || chol.idx[0] != P_X || chol.idx[1] != P_Y) return false;
     const int k = chol.n;
     // the window's grid padded by kNoiseLag cells, so that the pixel at lag (dx, dy) of cell a is
-    const int W = 2 * w.halfW + 1, H = 2 * w.halfH + 1, Wp = W + 2 * kNoiseLag, Np = Wp * (H + 2 * kNoiseLag);
-    // cell a + dy Wp + dx; the half-plane's lags after lag 0, and each one's ring (its max norm: 0
+    // cell a + dy Wp + dx; the half-plane's lags after lag 0, and each one's ring (its max norm; 0
     // for a lag of its own, within kNoiseLagOwn)
+    const int W = 2 * w.halfW + 1, H = 2 * w.halfH + 1, Wp = W + 2 * kNoiseLag, Np = Wp * (H + 2 * kNoiseLag);
     int lagOffset[kNoiseLags] = {0}, ring[kNoiseLags] = {0}, nl = 1;
     for (int dy = 0; dy <= kNoiseLag; dy++)
         for (int dx = dy == 0 ? 1 : -kNoiseLag; dx <= kNoiseLag; dx++)
@@ -234,7 +234,7 @@ bool noiseLags(const CornerModel& f, const PixelQuadrature& quad, StageData& sd,
     // with H C ~= C H ~= s H (H even over the noise's reach); a plain autocorrelation of r would
     // count the fit's projection as a negative correlation along the edges. s from the lags of
     // their own (fed the rings' too, the approximation's error at their reach biases all the
-    // others; coverage.md), in closed form:
+    // others: thresholds.md), in closed form:
     //   c_l = (q_l + h_l s) / D_l,  s = alpha / (1 - beta),  alpha = sum w_l q_l / D_l,  beta = sum w_l h_l / D_l
     double alpha = 0, beta = 0;
     for (int l = 0; l < nl; l++)
