@@ -110,7 +110,8 @@ struct NoiseLags
     Matx22d S[kNoiseLags];      // Z^T E_l Z, z_a the position's move per unit residual at pixel a
     double sampling = 0;        // v: the relative sampling variance of the position's noise density tr(S_0^-1 C) / 2 (white noise; from the pairs' counts)
     //! the sandwich A^-1 J^T Sigma J A^-1 of the least-squares position with Sigma = sum_l c_l E_l,
-    //! times 1 + v: an estimate s' of s with relative variance v makes E[e^T C^-1 e] = 2 E[s / s'] ~= 2 (1 + v)
+    //! times 1 + v: an estimate t' of the position's noise density t with relative variance v makes
+    //! E[e^T C^-1 e] = 2 E[t / t'] ~= 2 (1 + v)
     Matx22d positionCovariance() const;
 };
 
