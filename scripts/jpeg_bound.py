@@ -34,13 +34,12 @@ U(0, 63), bright U(191, 255); 4x4 supersampled pixel integration). Seeded; needs
 python3-opencv (apt).
   python3 scripts/jpeg_bound.py [SCENES] [PRIOR] [DRAWS]      (defaults 200, 16, 100; prints doc/results/jpeg_bound.md)
 """
-import sys
 
 import cv2
 import numpy as np
 from scipy.stats import norm
 
-from jpeg_weighting import N, NOISE, SIGMA_F, WIN, jacobian
+from jpeg_weighting import N, NOISE, SIGMA_F, WIN, arguments, jacobian
 
 # ITU-T T.81 Annex K's luminance table, which libjpeg scales by the quality
 LUMA = np.array([[16, 11, 10, 16, 24, 40, 51, 61], [12, 12, 14, 19, 26, 58, 60, 55], [14, 13, 16, 24, 40, 57, 69, 56],
@@ -96,9 +95,7 @@ def position(C):
 
 
 def main():
-    scenes = int(sys.argv[1]) if len(sys.argv) > 1 else 200
-    prior = int(sys.argv[2]) if len(sys.argv) > 2 else 16
-    draws = int(sys.argv[3]) if len(sys.argv) > 3 else 100
+    scenes, prior, draws = arguments(200, 16, 100)
     print("### The Cramér–Rao bound of a JPEG image of the corner")
     print()
     print(f"Regenerate: `python3 scripts/jpeg_bound.py {scenes} {prior} {draws}` (OpenCV {cv2.__version__}'s JPEG codec; the "

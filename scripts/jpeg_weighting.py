@@ -11,7 +11,8 @@ angles, the blur, offset, gain and the four illumination planes: 11 columns J), 
   least squares                          A^-1 J^T S J A^-1                         (what the fit does),
   weights from S's stationary part       the sandwich with W = (S averaged per lag within 4 px)^-1
                                          (what correlatedNoise's estimate could weight with),
-  weights from S itself                  the sandwich with W = S^-1                (GLS with S known),
+  weights from S itself                  the sandwich with W = S^-1                (GLS with S known: an oracle, S is
+                                                                                    measured at the scene's exact position),
 
 over that of white noise, sigma_n^2 (J^T J)^-1 (the ideal corner's bound), as RMS ratios over the scenes.
 Seeded; needs python3-numpy, python3-scipy and python3-opencv (apt).
@@ -39,19 +40,22 @@ def render(p, ss=4):
     return (lo + hi) / 2 + (hi - lo) / 2 * c
 
 
-def jacobian(p):
-    """the linearised model's columns over the window: x, y, the angles, the blur, then offset, gain, planes"""
+def jacobian(p, win=WIN, planes=True):
+    """the linearised model's columns over win (the window by default): x, y, the angles, the blur, then offset,
+    gain and (planes) the illumination planes; and the render"""
     cols = []
     for k in (2, 3, 0, 1, 6):
         step = 1e-4
         pp, pm = list(p), list(p)
         pp[k] += step
         pm[k] -= step
-        cols.append(((render(pp) - render(pm)) / (2 * step))[WIN].ravel())
+        cols.append(((render(pp) - render(pm)) / (2 * step))[win].ravel())
     f = render(p)
-    c = ((f - (p[4] + p[5]) / 2) / ((p[5] - p[4]) / 2))[WIN]
-    v, u = np.mgrid[-HALF:HALF + 1, -HALF:HALF + 1].astype(float)
-    cols += [np.ones(W * W), c.ravel(), u.ravel(), v.ravel(), (u * c).ravel(), (v * c).ravel()]
+    c = ((f - (p[4] + p[5]) / 2) / ((p[5] - p[4]) / 2))[win]
+    cols += [np.ones(c.size), c.ravel()]
+    if planes:
+        v, u = (np.mgrid[win] - N // 2).astype(float)
+        cols += [u.ravel(), v.ravel(), (u * c).ravel(), (v * c).ravel()]
     return np.stack(cols, 1), f
 
 
@@ -81,9 +85,14 @@ def weighted(J, Wt, S):
     return B @ J.T @ Wt @ S @ Wt @ J @ B
 
 
+def arguments(*defaults):
+    """the command line's integers, each in place of its default"""
+    given = [int(a) for a in sys.argv[1:1 + len(defaults)]]
+    return given + list(defaults[len(given):])
+
+
 def main():
-    scenes = int(sys.argv[1]) if len(sys.argv) > 1 else 8
-    draws = int(sys.argv[2]) if len(sys.argv) > 2 else 40000
+    scenes, draws = arguments(8, 40000)
     print("### What a weighted fit could gain under JPEG")
     print()
     print(f"Regenerate: `python3 scripts/jpeg_weighting.py {scenes} {draws}` (OpenCV {cv2.__version__}'s JPEG codec; the script's "
@@ -92,7 +101,9 @@ def main():
           f"{scenes} scenes: least squares (the fit), weights from S's stationary part within 4 px (what "
           "CornerModelParams::correlatedNoise estimates), weights from the full covariance (GLS: its non-stationarity along "
           "the codec's 8×8 grid included; measured on the other half of the draws, so the figure is what those weights "
-          "achieve, above the bound).")
+          "achieve). Those last weights are an oracle's: the covariance measured at the scene's exact position knows where "
+          "each DCT coefficient's mean lies in its quantisation bin, which a fraction of a pixel changes and one image does "
+          "not tell; the bound for an estimator that does not know it, averaged over the position, is in jpeg_bound.md.")
     print()
     print("| JPEG quality | least squares | weighted, stationary within 4 px | weighted by the full covariance |")
     print("|---|---|---|---|")

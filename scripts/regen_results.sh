@@ -20,6 +20,7 @@ SRC=$(bash "$REPO/scripts/fetch_opencv.sh")
 "$BUILD/perf/subpix_bench" coverage --trials 200 --out "$OUT/coverage.md" >/dev/null
 bash "$REPO/scripts/install_deps.sh" python3-numpy python3-scipy python3-opencv >&2
 /usr/bin/python3 "$REPO/scripts/jpeg_weighting.py" > "$OUT/jpeg_weighting.md"  # (what a weighted fit could gain under JPEG)
+/usr/bin/python3 "$REPO/scripts/jpeg_bound.py" > "$OUT/jpeg_bound.md"  # (the Cramér–Rao bound of a JPEG image of the corner)
 "$BUILD/perf/subpix_bench" neighbours --trials 3 --out "$OUT/neighbours.md" >/dev/null
 bash "$REPO/scripts/window_sweep.sh" > "$OUT/window_sweep.md"
 "$BUILD/perf/subpix_bench" features --data "$SRC/samples/data" --out "$OUT/features.md" >/dev/null

@@ -66,4 +66,7 @@ check "robustness study: a row per condition" "[ $rc -eq 0 ] && [ \$(grep -c '^|
 check "coverage study: a row per condition" "[ $rc -eq 0 ] && [ \$(grep -c '^| [a-zA-Z][a-zA-Z0-9 ,=%/.()+]* | [0-9.]* ± [0-9.]* | [0-9.]* % |' '$work/coverage.md') -eq 12 ]"
 "$BUILD/perf/subpix_bench" posecov --trials 3 --out "$work/posecov.md" > /dev/null 2>&1; rc=$?
 check "pose covariance study: its eight rows" "[ $rc -eq 0 ] && [ \$(grep -c '^| [rs][a-z]*[,:] .* | 3 | [0-9.]* |' '$work/posecov.md') -eq 8 ]"
+# the JPEG bound's two facts (doc/results/jpeg_bound.md): OpenCV's quantisation steps, the interval observation's information
+bash "$REPO/scripts/install_deps.sh" python3-scipy python3-opencv >&2
+check "jpeg_bound.py: OpenCV's DQT steps and the Fisher information of a quantised value" "/usr/bin/python3 '$REPO/test/check_jpeg_bound.py'"
 exit $fail
