@@ -243,6 +243,12 @@ def main(work, out_md, peers):
         W(s + ".")
     W("- The refine-only methods start within 1 px of the truth and never miss a corner; the detectors must find the "
       "board themselves, so their failures include missed boards and corners.")
+    n_images = len(man["images"])
+    for p in peers:
+        d = peer_meta[p].get("repeat_differs", [])
+        W("- Run twice on each of the %d images in the same process, %s answered otherwise on %d%s." % (
+            n_images, PEER_LABEL[p], len(d), (" (%s): its figures above are one run's, another's differ" % ", ".join(d[:6])
+                                              + (", …" if len(d) > 6 else "")) if d else ""))
     errs = {p: peer_meta[p]["errors"] for p in peers if peer_meta[p]["errors"]}
     if errs:
         for p, e in errs.items():

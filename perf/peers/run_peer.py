@@ -3,7 +3,8 @@
 
 usage: run_peer.py PEER manifest.json out.npz
 Writes, per image, the corners the peer reports (N x 2, x y in the peer's own pixel convention;
-0 x 2 when it finds no board) and its run time. Board detectors get the board size (inner corners).
+0 x 2 when it finds no board) and its run time, and the images on which a second run on the same file
+in the same process answered otherwise. Board detectors get the board size (inner corners).
 """
 import importlib.util
 import json
@@ -106,21 +107,29 @@ def main(peer, manifest_path, out):
     cv2.setNumThreads(1)
     man = json.load(open(manifest_path))
     run = PEERS[peer]()
-    res, times, errors = {}, {}, {}
+    res, times, errors, differs = {}, {}, {}, []
+
+    def corners(path, board):
+        try:
+            p = run(path, board)
+        except Exception as e:  # a peer crashing on one image is a failure on that image
+            errors[im["name"]] = repr(e)[:200]
+            return np.zeros((0, 2))
+        return p[np.all(np.isfinite(p), axis=1)] if len(p) else p
+
     for im in man["images"]:
         board = im.get("board", man["board"])
         t0 = time.perf_counter()
-        try:
-            p = run(im["path"], board)
-        except Exception as e:  # a peer crashing on one image is a failure on that image
-            p = np.zeros((0, 2))
-            errors[im["name"]] = repr(e)[:200]
+        p = corners(im["path"], board)
         times[im["name"]] = time.perf_counter() - t0
-        p = p[np.all(np.isfinite(p), axis=1)] if len(p) else p
+        # the same file again in the same process: a peer whose answer changes is not repeatable
+        again = corners(im["path"], board)
+        if p.shape != again.shape or not np.array_equal(p, again):
+            differs.append(im["name"])
         res[im["name"]] = p
         print("%s %s %d corners %.2fs" % (peer, im["name"], len(p), times[im["name"]]), file=sys.stderr, flush=True)
     np.savez(out, **res)
-    json.dump({"times": times, "errors": errors}, open(out + ".json", "w"), indent=1)
+    json.dump({"times": times, "errors": errors, "repeat_differs": differs}, open(out + ".json", "w"), indent=1)
 
 
 if __name__ == "__main__":
