@@ -51,7 +51,6 @@ from jpeg_weighting import N, NOISE, SIGMA_F, arguments, jacobian
 LUMA = np.array([[16, 11, 10, 16, 24, 40, 51, 61], [12, 12, 14, 19, 26, 58, 60, 55], [14, 13, 16, 24, 40, 57, 69, 56],
                  [14, 17, 22, 29, 51, 87, 80, 62], [18, 22, 37, 56, 68, 109, 103, 77], [24, 35, 55, 64, 81, 104, 113, 92],
                  [49, 64, 78, 87, 103, 121, 120, 101], [72, 92, 95, 98, 112, 100, 103, 99]], float)
-BLOCKS = (slice(8, 40),) * 2   # the 4x4 blocks that hold the window (pixels 9..39 of the 48x48 patch)
 S2 = NOISE ** 2 + 1 / 12       # the coefficients' noise variance: the sensor's and the 8-bit rounding
 PRIOR_SD = np.array([0.5, 0.5, np.radians(1), np.radians(1), 0.05, 2, 2])  # x, y, the angles, blur, offset, gain
 
@@ -88,6 +87,10 @@ def window(cx, cy):
     return slice(cy - 15, cy + 16), slice(cx - 15, cx + 16)
 
 
+CENTRED = window(N // 2, N // 2)  # the window centred on the corner's pixel (9..39 of the 48x48 patch)
+BLOCKS = cover(CENTRED)            # its 4x4 blocks (8..39)
+
+
 def fisher(mu, q):
     """the Fisher information about mu of the bin that mu + N(0, S2) falls in, bins of width q around multiples of q"""
     s = np.sqrt(S2)
@@ -116,6 +119,7 @@ def ideal(p, region):
 
 
 def position(C):
+    """the position's bound (trace of its 2x2 block) from an information matrix"""
     return np.trace(np.linalg.inv(C)[:2, :2])
 
 
@@ -145,7 +149,6 @@ def main():
           "prior, 4×4 blocks | averaged over the prior, the blocks the fit's window touches | least squares, OpenCV's codec | "
           "least squares, the bound's codec |")
     print("|---|---|---|---|---|---|---|")
-    centred = window(N // 2, N // 2)
     for quality in (95, 75, 50):
         rng = np.random.default_rng(20261226 + quality)
         q = steps(quality)
@@ -158,8 +161,8 @@ def main():
             # the window the fit reads in coverage.md: centred on the rounded initial corner, the truth +- 1 px
             init = window(*(int(np.floor(c + rng.uniform(-1, 1) + 0.5)) for c in p[2:4]))
             b1 = position(information(p, q, BLOCKS))
-            t["local"] += b1; t["same"] += ideal(p, BLOCKS); t["ideal"] += ideal(p, centred); t["ideal_init"] += ideal(p, init)
-            per.append(np.sqrt(b1 / ideal(p, centred)))
+            t["local"] += b1; t["same"] += ideal(p, BLOCKS); t["ideal"] += ideal(p, CENTRED); t["ideal_init"] += ideal(p, init)
+            per.append(np.sqrt(b1 / ideal(p, CENTRED)))
             # E I over the prior: the parameters (x, y, angles, blur) drawn directly, offset and gain through the levels
             E, Et = np.zeros((7, 7)), np.zeros((7, 7))
             for _ in range(prior):
@@ -169,7 +172,7 @@ def main():
                 Et += information(pp, q, cover(init)) / prior
             t["averaged"] += position(E + np.diag(PRIOR_SD ** -2.0))
             t["touched"] += position(Et + np.diag(PRIOR_SD ** -2.0))
-            Jw, f = jacobian(p, centred, planes=False)
+            Jw, f = jacobian(p, CENTRED, planes=False)
             G = np.linalg.solve(Jw.T @ Jw, Jw.T)[:2]  # the linearised least squares' position
             for _ in range(draws):
                 g = np.clip(np.round(f + rng.normal(0, NOISE, f.shape)), 0, 255).astype(np.uint8)
@@ -178,7 +181,7 @@ def main():
                 model = f.copy()  # (outside the blocks, which the window does not reach)
                 model[BLOCKS] = 128 + unblocks(np.round(blocks(g[BLOCKS] - 128.0) / q) * q, model[BLOCKS].shape)
                 for img, key in ((dec, "ls_cv"), (model, "ls_model")):
-                    e = G @ (img - f)[centred].ravel()
+                    e = G @ (img - f)[CENTRED].ravel()
                     t[key] += e @ e / draws
         r = lambda key, over="ideal": np.sqrt(t[key] / t[over])
         print(f"| {quality} | {r('local', 'same'):.3f}× | {r('local'):.3f}× ({min(per):.3f} – {max(per):.3f}) | {r('averaged'):.3f}× | "
