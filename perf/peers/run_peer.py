@@ -109,9 +109,9 @@ def main(peer, manifest_path, out):
     run = PEERS[peer]()
     res, times, errors, differs = {}, {}, {}, []
 
-    def corners(path, board):
+    def corners(im, board):
         try:
-            p = run(path, board)
+            p = run(im["path"], board)
         except Exception as e:  # a peer crashing on one image is a failure on that image
             errors[im["name"]] = repr(e)[:200]
             return np.zeros((0, 2))
@@ -120,10 +120,10 @@ def main(peer, manifest_path, out):
     for im in man["images"]:
         board = im.get("board", man["board"])
         t0 = time.perf_counter()
-        p = corners(im["path"], board)
+        p = corners(im, board)
         times[im["name"]] = time.perf_counter() - t0
         # the same file again in the same process: a peer whose answer changes is not repeatable
-        again = corners(im["path"], board)
+        again = corners(im, board)
         if p.shape != again.shape or not np.array_equal(p, again):
             differs.append(im["name"])
         res[im["name"]] = p
